@@ -20,6 +20,10 @@ option(FEATHERFOLD_EIGEN_NAN_INIT "Initialise Eigen matrices with NaN (debugging
 option(FEATHERFOLD_LAPACK "Use LAPACKE with OpenBLAS for the larger dense eigenproblems" ON)
 # Off by default: the binaries and the installed library then run on any x86-64 machine and give the same round-off
 # everywhere (CI, the example baselines). On for a build that only runs where it was compiled.
+# Precompiled headers: the third-party headers nearly every file parses (Eigen, nlohmann-json, fmt, yaml-cpp and the
+# standard library) compiled once per target instead of once per file, which was about 40 % of each file's compile
+# time. Off: every file is compiled with only its own includes (a check that each includes what it uses).
+option(FEATHERFOLD_PCH "Precompile the common third-party headers of each target" ON)
 option(FEATHERFOLD_NATIVE "Compile for this machine's vector instructions (-march=native)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -54,6 +58,9 @@ endif()
 file(GLOB_RECURSE FEATHERFOLD_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 add_library(featherfold ${FEATHERFOLD_SOURCES})
 add_library(featherfold::featherfold ALIAS featherfold)
+if(FEATHERFOLD_PCH)
+  target_precompile_headers(featherfold PRIVATE ${PROJECT_SOURCE_DIR}/cmake/featherfold_pch.hpp)
+endif()
 # In-tree users of the public headers (Python bindings): featherfold plus include/.
 add_library(featherfold_api INTERFACE)
 target_include_directories(featherfold_api INTERFACE ${PROJECT_SOURCE_DIR}/include)
@@ -102,6 +109,9 @@ file(GLOB FEATHERFOLD_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.
 add_executable(featherfold_cli ${FEATHERFOLD_APP_SOURCES})
 set_target_properties(featherfold_cli PROPERTIES OUTPUT_NAME featherfold)
 target_link_libraries(featherfold_cli PRIVATE featherfold CLI11::CLI11 featherfold_warnings)
+if(FEATHERFOLD_PCH)
+  target_precompile_headers(featherfold_cli PRIVATE ${PROJECT_SOURCE_DIR}/cmake/featherfold_pch.hpp)
+endif()
 
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

@@ -2,6 +2,9 @@
 file(GLOB FEATHERFOLD_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(featherfold_bench ${FEATHERFOLD_BENCH_SOURCES})
 target_link_libraries(featherfold_bench PRIVATE featherfold benchmark::benchmark benchmark::benchmark_main)
+if(FEATHERFOLD_PCH)
+  target_precompile_headers(featherfold_bench PRIVATE ${PROJECT_SOURCE_DIR}/cmake/featherfold_pch.hpp)
+endif()
 target_compile_definitions(featherfold_bench PRIVATE FEATHERFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(featherfold_bench PRIVATE FEATHERFOLD_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 # The C++ side of the NumPy/SciPy peer comparison (bench/peer/compare_kmethod.py).

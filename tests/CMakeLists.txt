@@ -9,6 +9,9 @@ target_link_libraries(featherfold_tests PRIVATE featherfold GTest::gtest GTest::
 target_compile_definitions(featherfold_tests PRIVATE
   FEATHERFOLD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FEATHERFOLD_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+if(FEATHERFOLD_PCH)
+  target_precompile_headers(featherfold_tests PRIVATE <gtest/gtest.h> ${PROJECT_SOURCE_DIR}/cmake/featherfold_pch.hpp)
+endif()
 include(GoogleTest)
 gtest_discover_tests(featherfold_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 

@@ -130,9 +130,9 @@ TEST(AirfoilSet, RejectsOverlapsAndGaps) {
 
 namespace {
 struct CaseDir {
-  std::filesystem::path dir;
+  ff::testing_support::ScratchFolder scratch{"airfoil_case"};
+  std::filesystem::path dir = scratch.dir;
   CaseDir() {
-    dir = ff::testing_support::scratch_dir("airfoil_case");
     std::filesystem::create_directories(dir / "tables");
     std::ofstream(dir / "tables" / "grid.csv") << kCsv;
     std::ofstream c81(dir / "tables" / "tip.c81");

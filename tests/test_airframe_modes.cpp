@@ -279,7 +279,8 @@ TEST(AirframeModes, SemispanFrequenciesAgainstTableIV) {
 TEST(AirframeModes, WritesCsvWithUnitsAndJson) {
   const auto c = io::load_airframe_case(std::string(FEATHERFOLD_EXAMPLES_DIR) + "/semispan/airframe.yaml");
   const auto r = airframe_modes(c.model, c.options);
-  const auto dir = ff::testing_support::scratch_dir("airframe");
+  const ff::testing_support::ScratchFolder scratch("airframe");
+  const auto& dir = scratch.dir;
   io::write_airframe_modes(r, dir, *c.units);
   const auto f = read_text(dir / "airframe_frequencies.csv");
   EXPECT_NE(f.find("frequency [Hz]"), std::string::npos);

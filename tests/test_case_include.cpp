@@ -11,22 +11,14 @@
 #include "io/airframe_input.hpp"
 #include "io/case_show.hpp"
 #include "io/featherstop_input.hpp"
+#include "test_support.hpp"
 
 using namespace ff;
 namespace fs = std::filesystem;
 
 namespace {
 
-/// A folder with an aircraft file and a case that includes it.
-struct Folder {
-  fs::path dir;
-  explicit Folder(const std::string& name) : dir(fs::temp_directory_path() / name) { fs::create_directories(dir); }
-  ~Folder() { fs::remove_all(dir); }
-  std::string write(const std::string& file, const std::string& text) const {
-    std::ofstream(dir / file) << text;
-    return (dir / file).string();
-  }
-};
+using Folder = ff::testing_support::ScratchFolder;
 
 const char* kAircraft = R"(units: SI
 title: test aircraft

@@ -76,7 +76,8 @@ TEST(FeatherStopOutput, HeadersCarryUnitsAndAnglesAreDegrees) {
 
 TEST(FeatherStopOutput, SummaryHasPeaksStatusAndFinalState) {
   const auto& u = *find_unit_system("in-lbf-s");
-  const auto dir = ff::testing_support::scratch_dir("featherstop-output");
+  const ff::testing_support::ScratchFolder scratch("featherstop-output");
+  const auto& dir = scratch.dir;
   FeatherStopModel m;
   m.title = "synthetic";
   RunOptions o;

@@ -12,21 +12,13 @@
 #include "io/study_input.hpp"
 #include "study/manifest.hpp"
 #include "study/study.hpp"
+#include "test_support.hpp"
 
 using namespace ff;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Folder {
-  fs::path dir;
-  explicit Folder(const std::string& name) : dir(fs::temp_directory_path() / name) { fs::create_directories(dir); }
-  ~Folder() { fs::remove_all(dir); }
-  std::string write(const std::string& file, const std::string& text) const {
-    std::ofstream(dir / file) << text;
-    return (dir / file).string();
-  }
-};
+using Folder = ff::testing_support::ScratchFolder;
 
 study::Sweep sweep(std::string key, std::vector<std::string> values, study::Mode mode = study::Mode::set, int line = 3) {
   study::Sweep s;

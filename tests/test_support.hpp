@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace ff::testing_support {
@@ -19,5 +20,22 @@ inline std::filesystem::path scratch_dir(const std::string& tag) {
   std::filesystem::create_directories(dir);
   return dir;
 }
+
+/// scratch_dir(tag) for the lifetime of the object: removed with everything in it at the end of the test.
+struct ScratchFolder {
+  std::filesystem::path dir;
+  explicit ScratchFolder(const std::string& tag) : dir(scratch_dir(tag)) {}
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  ~ScratchFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(dir, ignored);
+  }
+  /// Writes `text` to `file` in the folder and returns the file's path.
+  std::string write(const std::string& file, const std::string& text) const {
+    std::ofstream(dir / file) << text;
+    return (dir / file).string();
+  }
+};
 
 }  // namespace ff::testing_support

@@ -14,37 +14,23 @@
 #include <fmt/format.h>
 
 #include "core/diagnostics.hpp"
+#include "core/text.hpp"
 
 namespace ff::aero {
 namespace {
 
 const std::array<std::string, 5> kColumns = {"alpha_deg", "mach", "cl", "cd", "cm"};
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return {};
-  const auto e = s.find_last_not_of(" \t");
-  return s.substr(b, e - b + 1);
-}
-
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
   std::size_t start = 0;
   while (true) {
     const auto comma = line.find(',', start);
-    out.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    out.push_back(trim_blanks(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
   return out;
-}
-
-std::optional<double> parse_number(const std::string& t) {
-  if (t.empty()) return std::nullopt;
-  char* end = nullptr;
-  const double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
 }
 
 }  // namespace
@@ -67,7 +53,7 @@ AirfoilTable read_airfoil_csv(std::istream& in, const std::string& source, const
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::string t = trim(line);
+    const std::string t = trim_blanks(line);
     if (t.empty() || t[0] == '#') continue;
     const auto fields = split(t);
     if (index.empty()) {
@@ -93,7 +79,7 @@ AirfoilTable read_airfoil_csv(std::istream& in, const std::string& source, const
     std::array<double, 5> v{};
     for (std::size_t k = 0; k < kColumns.size(); ++k) {
       const auto& f = fields[static_cast<std::size_t>(index[k])];
-      const auto x = parse_number(f);
+      const auto x = parse_finite_number(f);
       if (!x) fail(line_no, kColumns[k], "a number in column '" + kColumns[k] + "'", f.empty() ? std::string("nothing") : "'" + f + "'");
       v[k] = *x;
     }

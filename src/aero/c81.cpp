@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "core/diagnostics.hpp"
+#include "core/text.hpp"
 
 namespace ff::aero {
 namespace {
@@ -21,22 +22,11 @@ constexpr std::size_t kField = 7;       // columns per number
 constexpr std::size_t kPerLine = 9;     // numbers per line after the first 7 columns
 constexpr std::size_t kNameWidth = 30;  // A30
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return {};
-  const auto e = s.find_last_not_of(" \t");
-  return s.substr(b, e - b + 1);
-}
-
 std::optional<double> parse_number(const std::string& text) {
-  std::string t = trim(text);
-  if (t.empty()) return std::nullopt;
+  std::string t = text;
   for (auto& c : t)
     if (c == 'D' || c == 'd') c = 'E';  // Fortran double-precision exponent
-  char* end = nullptr;
-  const double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
+  return parse_finite_number(t);
 }
 
 std::string columns(std::size_t field_index) {
@@ -60,7 +50,7 @@ class C81Parser {
       if (lines_[i].find('\t') != std::string::npos)
         fail(static_cast<int>(i + 1), "file", "fixed columns without tab characters (C81 is column-based)",
              "a tab character");
-    const std::string name = trim(h.substr(0, std::min(h.size(), kNameWidth)));
+    const std::string name = trim_blanks(h.substr(0, std::min(h.size(), kNameWidth)));
     static const char* const kCountNames[6] = {"ML", "NL", "MD", "ND", "MM", "NM"};
     int counts[6] = {};
     for (int k = 0; k < 6; ++k) {
@@ -75,17 +65,17 @@ class C81Parser {
              f.empty() ? std::string("nothing (line too short)") : "'" + f + "'");
       counts[k] = static_cast<int>(*v);
     }
-    if (h.size() > kNameWidth + 12 && !trim(h.substr(kNameWidth + 12)).empty())
-      fail(1, "header", "nothing after column 42", "'" + trim(h.substr(kNameWidth + 12)) + "'");
+    if (h.size() > kNameWidth + 12 && !trim_blanks(h.substr(kNameWidth + 12)).empty())
+      fail(1, "header", "nothing after column 42", "'" + trim_blanks(h.substr(kNameWidth + 12)) + "'");
     next_ = 1;
     CoefficientGrid cl = block("lift", counts[0], counts[1], "ML", "NL", "");
     CoefficientGrid cd = block("drag", counts[2], counts[3], "MD", "ND", fmt::format("the header says NL = {}", counts[1]));
     CoefficientGrid cm = block("moment", counts[4], counts[5], "MM", "NM", fmt::format("the header says ND = {}", counts[3]));
     for (std::size_t i = next_; i < lines_.size(); ++i)
-      if (!trim(lines_[i]).empty())
+      if (!trim_blanks(lines_[i]).empty())
         fail(static_cast<int>(i + 1), "file",
              "end of file after the moment table (do the header counts match the data?)",
-             "'" + trim(lines_[i]) + "'");
+             "'" + trim_blanks(lines_[i]) + "'");
     return AirfoilTable(name, std::move(cl), std::move(cd), std::move(cm),
                         options.provenance + " (" + source_ + ")", source_, options.coverage);
   }
@@ -111,7 +101,7 @@ class C81Parser {
     for (std::size_t k = 1; k <= count; ++k) {
       const std::size_t c0 = k * kField;
       const std::string f = c0 < line_text.size() ? line_text.substr(c0, kField) : std::string();
-      if (trim(f).empty()) {
+      if (trim_blanks(f).empty()) {
         fail(line_no, where, fmt::format("{} numbers for {}", total, record),
              fmt::format("{}", prior + k - 1));
       }
@@ -120,16 +110,16 @@ class C81Parser {
         const std::size_t idx = prior + k - 1;
         const std::string which = mach ? fmt::format(" (the Mach {} value)", (*mach)[idx])
                                        : fmt::format(" (Mach number {} of {})", idx + 1, total);
-        fail(line_no, where, fmt::format("a number in {} for {}{}", columns(k), record, which), "'" + trim(f) + "'");
+        fail(line_no, where, fmt::format("a number in {} for {}{}", columns(k), record, which), "'" + trim_blanks(f) + "'");
       }
       out.push_back(*v);
     }
     const std::size_t end = (count + 1) * kField;
-    if (line_text.size() > end && !trim(line_text.substr(end)).empty())
+    if (line_text.size() > end && !trim_blanks(line_text.substr(end)).empty())
       fail(line_no, where,
            fmt::format("{} numbers for {}{}", total, record,
                        count == kPerLine ? "" : " (nothing after column " + std::to_string(end) + ")"),
-           fmt::format("more: extra text '{}' after column {}", trim(line_text.substr(end)), end));
+           fmt::format("more: extra text '{}' after column {}", trim_blanks(line_text.substr(end)), end));
   }
 
   /// One of the three tables; `prev_hint` names the previous table's angle count for error messages.
@@ -148,9 +138,9 @@ class C81Parser {
       const std::string record = fmt::format("the {} Mach-number line", coeff);
       const std::string& l = take(where, fmt::format("{} Mach numbers ({})", n_mach, record), mach_hint);
       const std::string lead = l.substr(0, std::min(l.size(), kField));
-      if (!trim(lead).empty())
+      if (!trim_blanks(lead).empty())
         fail(line_no, where, fmt::format("7 blank columns starting {}", record),
-             fmt::format("'{}' in columns 1-7{}", trim(lead),
+             fmt::format("'{}' in columns 1-7{}", trim_blanks(lead),
                          prev_hint.empty() ? std::string()
                                            : " (a row of the previous table? " + prev_hint + ")"));
       read_fields(l, line_no, count, done, nm, where, record, nullptr, g.mach);
@@ -171,8 +161,8 @@ class C81Parser {
         fail(line_no, where,
              fmt::format("an angle of attack in columns 1-7 for the {} row {} of {} ({})", coeff, r + 1, n_alpha,
                          alpha_hint),
-             trim(lead).empty() ? std::string("blank columns (a Mach-number line? check the header counts)")
-                                : "'" + trim(lead) + "'");
+             trim_blanks(lead).empty() ? std::string("blank columns (a Mach-number line? check the header counts)")
+                                : "'" + trim_blanks(lead) + "'");
       }
       if (!g.alpha_deg.empty() && !(*alpha > g.alpha_deg.back()))
         fail(line_no, where, fmt::format("angles of attack increasing down the {} table", coeff),
@@ -191,10 +181,10 @@ class C81Parser {
         text_line = static_cast<int>(next_ + 1);
         text = &take(where, fmt::format("a continuation line of {}", record), mach_hint);
         const std::string cont_lead = text->substr(0, std::min(text->size(), kField));
-        if (!trim(cont_lead).empty())
+        if (!trim_blanks(cont_lead).empty())
           fail(text_line, where,
                fmt::format("{} numbers for {} (a continuation line starting with 7 blanks)", nm, record),
-               fmt::format("{}, then a new line starting '{}'", done, trim(cont_lead)));
+               fmt::format("{}, then a new line starting '{}'", done, trim_blanks(cont_lead)));
       }
       g.values.insert(g.values.end(), row.begin(), row.end());
     }

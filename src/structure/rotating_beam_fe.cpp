@@ -27,7 +27,7 @@ const model::GaussRule kGauss6 = model::gauss_rule(6);
 
 // Degrees of freedom per element node: w, w', v, v', phi. Element midpoints carry one extra phi each.
 constexpr Index kNodeDofs = 5;
-constexpr Index kW = 0, kWs = 1, kV = 2, kVs = 3, kPhi = 4;
+constexpr Index kDofW = 0, kDofWs = 1, kDofV = 2, kDofVs = 3, kDofPhi = 4;
 constexpr int kElementDofs = 11;  // 4 (w) + 4 (v) + 3 (phi)
 using ElementMatrix = Eigen::Matrix<double, kElementDofs, kElementDofs>;
 using ElementVector = Eigen::Matrix<double, kElementDofs, 1>;
@@ -57,7 +57,7 @@ std::array<Index, kElementDofs> element_map(Index e, Index segments) {
   const Index a = kNodeDofs * e;
   const Index b = kNodeDofs * (e + 1);
   const Index mid_phi = kNodeDofs * (segments + 1) + e;
-  return {a + kW, a + kWs, b + kW, b + kWs, a + kV, a + kVs, b + kV, b + kVs, a + kPhi, mid_phi, b + kPhi};
+  return {a + kDofW, a + kDofWs, b + kDofW, b + kDofWs, a + kDofV, a + kDofVs, b + kDofV, b + kDofVs, a + kDofPhi, mid_phi, b + kDofPhi};
 }
 
 }  // namespace
@@ -189,14 +189,14 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
   // natural condition "moment = k * slope" (and GJ phi' = K_theta phi for pitch).
   std::vector<bool> constrained(static_cast<std::size_t>(ndof), false);
   auto hold = [&constrained](Index dof) { constrained[static_cast<std::size_t>(dof)] = true; };
-  hold(kW);
-  if (root.flap == RootBending::cantilevered) hold(kWs);
-  else K(kWs, kWs) += root.flap_spring;
-  hold(kV);
-  if (root.lag == RootBending::cantilevered) hold(kVs);
-  else K(kVs, kVs) += root.lag_spring;
-  if (std::isinf(root.pitch_spring)) hold(kPhi);
-  else K(kPhi, kPhi) += root.pitch_spring;
+  hold(kDofW);
+  if (root.flap == RootBending::cantilevered) hold(kDofWs);
+  else K(kDofWs, kDofWs) += root.flap_spring;
+  hold(kDofV);
+  if (root.lag == RootBending::cantilevered) hold(kDofVs);
+  else K(kDofVs, kDofVs) += root.lag_spring;
+  if (std::isinf(root.pitch_spring)) hold(kDofPhi);
+  else K(kDofPhi, kDofPhi) += root.pitch_spring;
 
   std::vector<Index> free;
   for (Index d = 0; d < ndof; ++d)
@@ -276,11 +276,11 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
     VectorXd xw = VectorXd::Zero(ndof), xv = VectorXd::Zero(ndof), xp = VectorXd::Zero(ndof);
     for (Index i = 0; i <= n; ++i) {
       const Index a = kNodeDofs * i;
-      xw(a + kW) = x(a + kW);
-      xw(a + kWs) = x(a + kWs);
-      xv(a + kV) = x(a + kV);
-      xv(a + kVs) = x(a + kVs);
-      xp(a + kPhi) = x(a + kPhi);
+      xw(a + kDofW) = x(a + kDofW);
+      xw(a + kDofWs) = x(a + kDofWs);
+      xv(a + kDofV) = x(a + kDofV);
+      xv(a + kDofVs) = x(a + kDofVs);
+      xp(a + kDofPhi) = x(a + kDofPhi);
     }
     for (Index e = 0; e < n; ++e) xp(kNodeDofs * (n + 1) + e) = x(kNodeDofs * (n + 1) + e);
     const double ew = xw.dot(M * xw);
@@ -292,7 +292,7 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
     double peak_signed = 1.0;
     for (Index i = 0; i <= n; ++i) {
       const Index a = kNodeDofs * i;
-      const std::array<double, 3> comp{x(a + kW), x(a + kV), x(a + kPhi) * tip};
+      const std::array<double, 3> comp{x(a + kDofW), x(a + kDofV), x(a + kDofPhi) * tip};
       for (double v : comp)
         if (std::abs(v) > peak) {
           peak = std::abs(v);
@@ -303,9 +303,9 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
     // coarse mesh; it is then left unscaled.)
     for (Index i = 0; i <= n; ++i) {
       const Index a = kNodeDofs * i;
-      mode.flap.push_back(x(a + kW) / peak_signed);
-      mode.lag.push_back(x(a + kV) / peak_signed);
-      mode.pitch.push_back(x(a + kPhi) / peak_signed);
+      mode.flap.push_back(x(a + kDofW) / peak_signed);
+      mode.lag.push_back(x(a + kDofV) / peak_signed);
+      mode.pitch.push_back(x(a + kDofPhi) / peak_signed);
     }
     result.modes.push_back(std::move(mode));
   }

@@ -18,7 +18,7 @@ namespace {
                               std::to_string(found));
 }
 
-void finite(double v, const std::string& what) {
+void check_finite(double v, const std::string& what) {
   if (!std::isfinite(v)) bad(what, "a finite number", v);
 }
 
@@ -44,15 +44,15 @@ double component_velocity(const GustComponent& g, double t, double airspeed) {
 bool component_active(const GustComponent& g) { return g.shape != GustProfile::none && g.amplitude != 0.0; }
 
 void validate_harmonic(const SweptHarmonic& h, const std::string& what) {
-  finite(h.amplitude, what + ".amplitude");
-  finite(h.frequency, what + ".frequency");
-  finite(h.sweep_rate, what + ".sweep_rate");
+  check_finite(h.amplitude, what + ".amplitude");
+  check_finite(h.frequency, what + ".frequency");
+  check_finite(h.sweep_rate, what + ".sweep_rate");
 }
 
 void validate_gust(const GustComponent& g, const std::string& what, double airspeed) {
-  finite(g.amplitude, what + ".amplitude");
-  finite(g.start_time, what + ".start_time");
-  if (g.shape == GustProfile::sinusoidal) finite(g.frequency, what + ".frequency");
+  check_finite(g.amplitude, what + ".amplitude");
+  check_finite(g.start_time, what + ".start_time");
+  if (g.shape == GustProfile::sinusoidal) check_finite(g.frequency, what + ".frequency");
   if (g.shape == GustProfile::one_minus_cosine) {
     if (!(g.length > 0.0) || !std::isfinite(g.length)) bad(what + ".length", "> 0", g.length);
     if (!(airspeed > 0.0)) bad("flight.airspeed", "> 0 for a 1-cosine gust (it lasts length / U)", airspeed);
@@ -234,7 +234,7 @@ void validate_excitation(const FeatherStopModel& model) {
   const Excitation& x = model.excitation;
   validate_gust(x.gust.head_on, "excitation.gust.head_on", model.flight.airspeed);
   validate_gust(x.gust.vertical, "excitation.gust.vertical", model.flight.airspeed);
-  finite(x.cyclic.start_time, "excitation.cyclic.start_time");
+  check_finite(x.cyclic.start_time, "excitation.cyclic.start_time");
   validate_harmonic(x.cyclic.lateral_cos, "excitation.cyclic.lateral_cos");
   validate_harmonic(x.cyclic.lateral_sin, "excitation.cyclic.lateral_sin");
   validate_harmonic(x.cyclic.longitudinal_cos, "excitation.cyclic.longitudinal_cos");
@@ -242,8 +242,8 @@ void validate_excitation(const FeatherStopModel& model) {
   const PylonVane& v = x.vane;
   if (!(v.area >= 0.0) || !std::isfinite(v.area)) bad("excitation.vane.area", ">= 0", v.area);
   if (!(v.lift_slope >= 0.0) || !std::isfinite(v.lift_slope)) bad("excitation.vane.lift_slope", ">= 0", v.lift_slope);
-  finite(v.steady_incidence, "excitation.vane.steady_incidence");
-  finite(v.start_time, "excitation.vane.start_time");
+  check_finite(v.steady_incidence, "excitation.vane.steady_incidence");
+  check_finite(v.start_time, "excitation.vane.start_time");
   validate_harmonic(v.oscillation, "excitation.vane.oscillation");
   if (vane_active(model)) {
     const std::size_t n = model.wing_pylon.modes.size();

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/eigen_solvers.hpp"
+
 namespace ff::identification {
 
 using cd = std::complex<double>;
@@ -19,7 +21,8 @@ Eigen::VectorXcd pencil_poles(const MatrixXd& U, const Eigen::VectorXd& s, const
   const MatrixXd Un = U.leftCols(order), Vn = V.leftCols(order);
   Eigen::VectorXd si = s.head(order).cwiseSqrt().cwiseInverse();
   const MatrixXd A = si.asDiagonal() * (Un.transpose() * H1 * Vn) * si.asDiagonal();
-  Eigen::EigenSolver<MatrixXd> es(A, false);
+  RealEigenSolve es(EigenBackend::eigen);  // instantiated once, in core/eigen_solvers.cpp
+  if (!es.compute(A, false)) throw std::runtime_error("identify: the pencil's eigen-solution did not converge");
   return es.eigenvalues();
 }
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/diagnostics.hpp"
+#include "core/eigen_solvers.hpp"
 #include "core/units.hpp"
 
 namespace ff::stability {
@@ -459,7 +460,8 @@ FloquetResult floquet(const LinearModel& model, int steps) {
     phi.push_back(MatrixXd(om.exp()) * phi.back());
   }
   res.monodromy = phi.back();
-  Eigen::EigenSolver<MatrixXd> es(res.monodromy);
+  RealEigenSolve es(EigenBackend::eigen);  // instantiated once, in core/eigen_solvers.cpp
+  if (!es.compute(res.monodromy, true)) throw std::runtime_error("Floquet: the monodromy matrix's eigen-solution did not converge");
   const Eigen::VectorXcd mu = es.eigenvalues();
   const Eigen::MatrixXcd V = es.eigenvectors();
   // Fixed-frame periodic part of every Floquet mode at the step instants: y_k = S_k^-1 Phi_k V e^{-lambda0 t_k}.
