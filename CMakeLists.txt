@@ -98,10 +98,18 @@ set_property(SOURCE ${PROJECT_SOURCE_DIR}/src/io/report/report.cpp APPEND PROPER
   FEATHERFOLD_REPORT_JS_DIR="${FEATHERFOLD_REPORT_JS_DIR}"
   FEATHERFOLD_REPORT_JS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/featherfold/report-js")
 
+# The command table (app/commands_*.cpp, app/command_runner.cpp), shared by the command line (app/main.cpp)
+# and the Python package (python/).
 file(GLOB FEATHERFOLD_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
-add_executable(featherfold_cli ${FEATHERFOLD_APP_SOURCES})
+list(REMOVE_ITEM FEATHERFOLD_APP_SOURCES ${PROJECT_SOURCE_DIR}/app/main.cpp)
+add_library(featherfold_commands OBJECT ${FEATHERFOLD_APP_SOURCES})
+target_link_libraries(featherfold_commands PUBLIC featherfold CLI11::CLI11 PRIVATE featherfold_warnings)
+add_executable(featherfold_cli ${PROJECT_SOURCE_DIR}/app/main.cpp)
 set_target_properties(featherfold_cli PROPERTIES OUTPUT_NAME featherfold)
-target_link_libraries(featherfold_cli PRIVATE featherfold CLI11::CLI11 featherfold_warnings)
+target_link_libraries(featherfold_cli PRIVATE featherfold_commands featherfold CLI11::CLI11 featherfold_warnings)
+
+# The Python package `featherfold` (option FEATHERFOLD_PYTHON; python/CMakeLists.txt).
+add_subdirectory(python)
 
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

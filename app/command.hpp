@@ -87,6 +87,17 @@ template <class Load, class Run, class Write>
 [[nodiscard]] Command report_command();
 [[nodiscard]] Command study_command();
 
+/// Every command, in the order of `featherfold --help` (app/command_runner.cpp).
+[[nodiscard]] std::vector<Command> command_table();
+
+/// Runs a body and turns what it throws into an exit code (main: the message on stderr) or rethrows it.
+using Guard = std::function<int(const std::function<int()>&)>;
+
+/// A command run as `featherfold` runs it once its command line is parsed: the output folder created and
+/// checked writable (removed again when nothing was written into it), execute, and report.html when asked
+/// (also after a run that stopped early). Shared by main() and the Python package (command_runner.hpp).
+int execute(const Command& c, const Invocation& inv, const Guard& guard);
+
 /// report.html from the results in `out` (or its sub-folders); prints what it wrote; returns 0.
 int write_report(const std::filesystem::path& out);
 

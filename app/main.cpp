@@ -22,15 +22,6 @@ using namespace ff;
 
 namespace {
 
-// Every command, in the order of `featherfold --help`.
-std::vector<app::Command> command_table() {
-  return {
-      app::blade_modes_command(), app::airframe_modes_command(), app::fan_command(),         app::flutter_command(),
-      app::gust_command(),        app::featherstop_command(),    app::stability_command(),   app::identify_command(),
-      app::airfoil_command(),     app::show_command(),        app::report_command(),      app::study_command(),
-  };
-}
-
 // Groups of commands ("modes blade", "modes airframe") and their help.
 const std::map<std::string, std::string> kGroups{
     {"modes", "Normal modes: `modes blade CASE` or `modes airframe CASE`"}};
@@ -93,7 +84,7 @@ int main(int argc, char** argv) {
   CLI::App app{"featherfold: aeroelastic analysis of tilt-rotor and folding-proprotor aircraft\n"
                "(after AFFDL-TR-71-7, Yen, Weber and Gaffey, 1971)"};
   app.require_subcommand(1);
-  const auto commands = command_table();
+  const auto commands = app::command_table();
   std::map<std::string, CLI::App*> groups;
   std::string input;
   app::CommonOptions common;
@@ -121,23 +112,12 @@ int main(int argc, char** argv) {
     if (!c.footer.empty()) cmd->footer(c.footer);
     cmd->callback([&rc, &input, &common, &c] {
       const app::Invocation inv{input, common.out.empty() ? c.default_out(input) : fs::path(common.out), &common};
-      // The output folder is created and checked writable before the analysis runs (a bad --out fails at
-      // once); the folders created here are removed again when the command wrote nothing into them.
-      std::vector<fs::path> created;
-      rc = guarded([&] {
-        if (c.takes_out && !inv.out.empty()) created = prepare_output_folder(inv.out);
-        if (c.interruptible) catch_sigint();
-        return c.execute(inv);
+      rc = app::execute(c, inv, [&c](const std::function<int()>& body) {
+        return guarded([&] {
+          if (c.interruptible) catch_sigint();
+          return body();
+        });
       });
-      for (auto it = created.rbegin(); it != created.rend(); ++it) {
-        std::error_code ec;
-        if (fs::is_directory(*it, ec) && fs::is_empty(*it, ec)) fs::remove(*it, ec);
-      }
-      // its report when --report was given, also for a run that stopped early (what it computed is written)
-      if (c.takes_report && common.report && (rc == 0 || rc == app::kIncompleteRun)) {
-        const int r = guarded([&] { return app::write_report(common.out.empty() ? c.default_out(input) : fs::path(common.out)); });
-        if (r != 0) rc = r;
-      }
     });
   }
 

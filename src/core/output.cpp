@@ -21,18 +21,23 @@ void CsvTable::add_row(std::vector<Cell> cells) {
   rows_.push_back(std::move(cells));
 }
 
+std::string CsvTable::header(std::size_t c, const UnitSystem& units) const {
+  const auto& col = columns_[c];
+  if (col.is_text) return col.name;
+  return fmt::format("{} [{}]", col.name, col.fixed_unit.empty() ? units.label(col.dim) : col.fixed_unit);
+}
+
+double CsvTable::factor(std::size_t c, const UnitSystem& units) const {
+  const auto& col = columns_[c];
+  return col.fixed_unit.empty() ? 1.0 / units.to_si_factor(col.dim) : col.fixed_factor;
+}
+
 std::string CsvTable::to_string(const UnitSystem& units) const {
   std::string out;
-  std::vector<double> factor;
+  std::vector<double> f;
   for (std::size_t c = 0; c < columns_.size(); ++c) {
-    const auto& col = columns_[c];
-    const bool fixed = !col.fixed_unit.empty();
-    const std::string unit = fixed ? col.fixed_unit : units.label(col.dim);
-    factor.push_back(fixed ? col.fixed_factor : 1.0 / units.to_si_factor(col.dim));
-    if (col.is_text)
-      out += fmt::format("{}{}", c == 0 ? "" : ",", col.name);
-    else
-      out += fmt::format("{}{} [{}]", c == 0 ? "" : ",", col.name, unit);
+    out += fmt::format("{}{}", c == 0 ? "" : ",", header(c, units));
+    f.push_back(factor(c, units));
   }
   out += "\n";
   for (const auto& row : rows_) {
@@ -40,14 +45,42 @@ std::string CsvTable::to_string(const UnitSystem& units) const {
       if (const auto* t = std::get_if<std::string>(&row[c]))
         out += fmt::format("{}{}", c == 0 ? "" : ",", *t);
       else
-        out += fmt::format("{}{:.10g}", c == 0 ? "" : ",", std::get<double>(row[c]) * factor[c]);
+        out += fmt::format("{}{:.10g}", c == 0 ? "" : ",", std::get<double>(row[c]) * f[c]);
     }
     out += "\n";
   }
   return out;
 }
 
-void CsvTable::write(const std::filesystem::path& file, const UnitSystem& units) const { write_file(file, to_string(units)); }
+CapturedTable CsvTable::capture(const std::string& file, const UnitSystem& units) const {
+  const std::size_t n = columns_.size();
+  CapturedTable t{file, {}, {}, std::vector<std::vector<double>>(n), std::vector<std::vector<std::string>>(n)};
+  for (std::size_t c = 0; c < n; ++c) {
+    t.headers.push_back(header(c, units));
+    t.is_text.push_back(columns_[c].is_text);
+    const double f = factor(c, units);
+    for (const auto& row : rows_) {
+      if (const auto* s = std::get_if<std::string>(&row[c]))
+        t.texts[c].push_back(*s);
+      else
+        t.numbers[c].push_back(std::get<double>(row[c]) * f);
+    }
+  }
+  return t;
+}
+
+namespace {
+thread_local CapturedOutput* active_capture = nullptr;
+}  // namespace
+
+ScopedOutputCapture::ScopedOutputCapture(CapturedOutput& into) : previous_(active_capture) { active_capture = &into; }
+
+ScopedOutputCapture::~ScopedOutputCapture() { active_capture = previous_; }
+
+void CsvTable::write(const std::filesystem::path& file, const UnitSystem& units) const {
+  write_file(file, to_string(units));
+  if (active_capture != nullptr) active_capture->tables.push_back(capture(file.filename().string(), units));
+}
 
 namespace {
 
@@ -89,7 +122,10 @@ void write_file(const std::filesystem::path& file, std::string_view text) {
   }
 }
 
-void write_json(const std::filesystem::path& file, const nlohmann::json& doc) { write_file(file, doc.dump(2) + "\n"); }
+void write_json(const std::filesystem::path& file, const nlohmann::json& doc) {
+  write_file(file, doc.dump(2) + "\n");
+  if (active_capture != nullptr) active_capture->documents.emplace_back(file.filename().string(), doc);
+}
 
 void ensure_directory(const std::filesystem::path& dir) {
   std::error_code ec;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -32,6 +33,16 @@ struct CsvColumn {
   static CsvColumn text(std::string name) { return {std::move(name), dim::none, "", 1.0, true}; }
 };
 
+/// A table as its CSV file holds it: header cells and, per column, the numbers in the file's units (the
+/// values its cells print to 10 significant digits) or the text.
+struct CapturedTable {
+  std::string file;                              ///< file name ("fan.csv")
+  std::vector<std::string> headers;              ///< "name [unit]", or the name of a text column
+  std::vector<bool> is_text;
+  std::vector<std::vector<double>> numbers;      ///< per column (empty for a text column)
+  std::vector<std::vector<std::string>> texts;   ///< per column (empty for a number column)
+};
+
 /// A table built row by row in SI and written in a unit system; header cells read "name [unit]".
 class CsvTable {
  public:
@@ -44,11 +55,33 @@ class CsvTable {
   [[nodiscard]] std::size_t rows() const { return rows_.size(); }
   [[nodiscard]] const std::vector<CsvColumn>& columns() const { return columns_; }
   [[nodiscard]] std::string to_string(const UnitSystem& units) const;
+  /// The same table before formatting (the numbers to_string prints).
+  [[nodiscard]] CapturedTable capture(const std::string& file, const UnitSystem& units) const;
   void write(const std::filesystem::path& file, const UnitSystem& units) const;
 
  private:
+  [[nodiscard]] std::string header(std::size_t c, const UnitSystem& units) const;
+  [[nodiscard]] double factor(std::size_t c, const UnitSystem& units) const;
   std::vector<CsvColumn> columns_;
   std::vector<std::vector<Cell>> rows_;
+};
+
+/// Every table (CsvTable::write) and JSON document (write_json) written on this thread while a
+/// ScopedOutputCapture is alive, as written (the Python package's results); the files are written as well.
+struct CapturedOutput {
+  std::vector<CapturedTable> tables;
+  std::vector<std::pair<std::string, nlohmann::json>> documents;  ///< file name, document
+};
+
+class ScopedOutputCapture {
+ public:
+  explicit ScopedOutputCapture(CapturedOutput& into);
+  ScopedOutputCapture(const ScopedOutputCapture&) = delete;
+  ScopedOutputCapture& operator=(const ScopedOutputCapture&) = delete;
+  ~ScopedOutputCapture();
+
+ private:
+  CapturedOutput* previous_;
 };
 
 /// A result could not be written (folder not creatable or not writable, disk full, ...); what() names the
