@@ -330,9 +330,9 @@ struct Evaluation {
   std::vector<S> x;        // the state
   std::vector<S> M, Q;     // n x n row-major, n (Q - bias)
   std::vector<S> M_u, f_u; // per blade: nu x nu row-major, nu
-  std::vector<S> ud, uv, zv, zd, Sz, T;  // scratch
-  std::vector<JetT<S>> u;
-  std::array<S, 3 * kMaxLocalCoordinates> J;  // a point's partial velocities, row a: dR_a/du
+  std::vector<S> ud, uv, zv, zd, Sz;  // scratch
+  std::array<S, 3 * kMaxLocalCoordinates> J;  // a point's partial velocities, row a: dR_a/du (rotating)
+  std::array<S, 3 * kMaxLocalCoordinates> sJ;  // per blade: sum m J over its points, column-major
   S kinetic{0.0}, potential{0.0}, p_nc{0.0}, aero_power{0.0}, thrust{0.0}, torque{0.0};
   S spring_torque_psi{0.0}, drive{0.0};
   S psi{0.0}, omega{0.0}, omega_dot{0.0};
@@ -346,6 +346,11 @@ struct Evaluation {
   S inflow{0.0};
   std::vector<S> qdd, udd;
   std::vector<S> x_seed;  // the seeded state of a Jacobian pass
+  struct MapEntry {
+    int local, coord;
+    double weight;
+  };
+  std::vector<std::vector<MapEntry>> map_nonzeros[2];  // of L_k per blade, [unlocked, locked gimbal]
   double prescribed_power = 0, holding_torque = 0;  // of the last double evaluation (for the outputs)
   // Outputs (double evaluations with outputs wanted).
   struct PointState {
@@ -382,12 +387,19 @@ struct Evaluation {
     zv.assign(sz(modes), S(0.0));
     zd.assign(sz(modes), S(0.0));
     Sz.assign(sz(modes), S(0.0));
-    T.assign(sz(nu * n), S(0.0));
-    u.assign(sz(nu), JetT<S>(S(0.0), nu));
     cyclic_pitch_rate.assign(sz(nb), S(0.0));
     qdd.assign(sz(n), S(0.0));
     udd.assign(sz(nu), S(0.0));
     x_seed.assign(sz(state), S(0.0));
+    for (int lock = 0; lock < 2; ++lock) {
+      map_nonzeros[lock].assign(sz(nb), {});
+      for (int k = 0; k < nb; ++k) {
+        const std::vector<double>& Lk = d.local_map_rows_[lock][sz(k)];
+        for (int l = 0; l < nu; ++l)
+          for (int j = 0; j < n; ++j)
+            if (Lk[sz(l * n + j)] != 0.0) map_nonzeros[lock][sz(k)].push_back({l, j, Lk[sz(l * n + j)]});
+      }
+    }
   }
 };
 
@@ -491,6 +503,7 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
   using std::sin;
   using ff::cos;
   using ff::sin;
+  const auto z = [](int i) { return static_cast<std::size_t>(i); };
 
   // Local coordinates and rates: u = L_k q (+ the hub's conversion angle, the blade's azimuth, precone
   // and collective), u_dot = L_k q_dot.
@@ -502,8 +515,8 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
         a += row[j] * q[j];
         b += row[j] * qd[j];
       }
-    e.uv[static_cast<std::size_t>(c)] = a;
-    e.ud[static_cast<std::size_t>(c)] = b;
+    e.uv[z(c)] = a;
+    e.ud[z(c)] = b;
   }
   e.uv[kThetaP] += wp.conversion_angle;
   // The gimbal's flap enters even when locked (held at its value).
@@ -512,24 +525,63 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
   e.uv[kBetaK] = beta;
   e.uv[kPsiK] = e.psi + 2.0 * kPi * k / nb;
   e.uv[kCollective] = S(e.collective);
-  for (int c = 0; c < nu; ++c) {
-    JetT<S>& uc = e.u[static_cast<std::size_t>(c)];
-    uc.v = e.uv[static_cast<std::size_t>(c)];
-    uc.n = nu;
-    for (int j = 0; j < nu; ++j) uc.g[static_cast<std::size_t>(j)] = S(0.0);
-    uc.g[static_cast<std::size_t>(c)] = S(1.0);
-    uc.d1 = e.ud[static_cast<std::size_t>(c)];
-    uc.d2 = S(0.0);
-  }
-  auto& u = e.u;
   // Prescribed inputs along the trajectory.
-  if (L.psi < 0) {
-    u[kPsiK].d1 = e.omega;
-    u[kPsiK].d2 = e.omega_dot;
-  }
-  u[kCollective].d1 = S(e.collective_rate);
+  if (L.psi < 0) e.ud[kPsiK] = e.omega;
+  e.ud[kCollective] = S(e.collective_rate);
+  const S psi_dd = L.psi < 0 ? e.omega_dot : S(0.0);
 
-  const kin::Mat3<JetT<S>> A = kin::rotating_frame(u[kThetaP], u[kPsiP], u[kPsiK]);
+  // A point is R = X0 + A(theta_p, psi_p, psi) b, with b its offset in the rotating frame, a function of
+  // the blade's own coordinates (psi through the cyclic, beta, collective, blade modes). Both factors are
+  // jets on their own few coordinates: A on (theta_p, psi_p, psi) = local 3..5, b on local 5..nu-1. In
+  // rotating components (A' A = I) the partial velocities are A' e_c (translations), W_c b (the hub
+  // angles, W_c = A' dA/du_c) plus db/du_c, the velocity A' X0_dot + (A' A_dot) b + b_dot and the bias
+  // acceleration (A' A_ddot) b + 2 (A' A_dot) b_dot + b_ddot (X0_ddot = 0: the modes are free).
+  std::array<JetT<S>, 3> ang;
+  for (int a = 0; a < 3; ++a) {
+    ang[z(a)] = JetT<S>(e.uv[z(kThetaP + a)], 3);
+    ang[z(a)].g[z(a)] = S(1.0);
+    ang[z(a)].d1 = e.ud[z(kThetaP + a)];
+  }
+  ang[2].d2 = psi_dd;
+  const kin::Mat3<JetT<S>> Aj = kin::rotating_frame(ang[0], ang[1], ang[2]);
+  std::array<S, 9> Av, M1, M2;
+  std::array<std::array<S, 9>, 3> W;
+  for (std::size_t i = 0; i < 9; ++i) Av[i] = Aj[i].v;
+  auto at_times = [&](auto entry) {  // A' X for X(i) = entry(Aj[i]), row-major
+    std::array<S, 9> r;
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j)
+        r[3 * i + j] = Av[i] * entry(Aj[j]) + Av[3 + i] * entry(Aj[3 + j]) + Av[6 + i] * entry(Aj[6 + j]);
+    return r;
+  };
+  M1 = at_times([](const JetT<S>& x) { return x.d1; });
+  M2 = at_times([](const JetT<S>& x) { return x.d2; });
+  for (int c = 0; c < 3; ++c) W[z(c)] = at_times([c](const JetT<S>& x) { return x.grad(c); });
+  const auto mul3 = [](const std::array<S, 9>& Mx, const S* v, S* r) {
+    for (std::size_t i = 0; i < 3; ++i) r[i] = Mx[3 * i] * v[0] + Mx[3 * i + 1] * v[1] + Mx[3 * i + 2] * v[2];
+  };
+  const auto mul3_t = [&Av](const S* v, S* r) {  // A' v
+    for (std::size_t i = 0; i < 3; ++i) r[i] = Av[i] * v[0] + Av[3 + i] * v[1] + Av[6 + i] * v[2];
+  };
+  const auto mul3_a = [&Av](const S* v, S* r) {  // A v
+    for (std::size_t i = 0; i < 3; ++i) r[i] = Av[3 * i] * v[0] + Av[3 * i + 1] * v[1] + Av[3 * i + 2] * v[2];
+  };
+  const S X0v[3] = {e.uv[kX0], e.uv[kY0], e.uv[kZ0]};
+  const S X0d[3] = {e.ud[kX0], e.ud[kY0], e.ud[kZ0]};
+  S X0d_rot[3];
+  mul3_t(X0d, X0d_rot);
+  const S gz[3] = {Av[6], Av[7], Av[8]};  // A' e_Z (gravity along +Z_F)
+
+  // The blade's own coordinates as jets (entry c - kPsiK).
+  const int nbd = nu - kPsiK;
+  auto body = [&](int c) {
+    JetT<S> r(e.uv[z(c)], nbd);
+    r.g[z(c - kPsiK)] = S(1.0);
+    r.d1 = e.ud[z(c)];
+    return r;
+  };
+  JetT<S> psi_b = body(kPsiK), beta_b = body(kBetaK), coll_b = body(kCollective);
+  psi_b.d2 = psi_dd;
   const auto& ctl = rotor.controls;
   // eq. 70 without theta_f: collective - A1 cos psi_k - B1 sin psi_k + twist - (beta_k - a0) tan delta3.
   // With the swept cyclic excitation A_1(t), B_1(t) are jets (eqs. 143-150): the product rule puts their
@@ -540,204 +592,237 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
     a1.d2 = S(e.cyclic.a1_acceleration);
     b1.d1 = S(e.cyclic.b1_rate);
     b1.d2 = S(e.cyclic.b1_acceleration);
-    e.cyclic_pitch_rate[kk] = -e.cyclic.a1_rate * cos(u[kPsiK].v) - e.cyclic.b1_rate * sin(u[kPsiK].v);
+    e.cyclic_pitch_rate[kk] = -e.cyclic.a1_rate * cos(psi_b.v) - e.cyclic.b1_rate * sin(psi_b.v);
   }
-  const JetT<S> pitch_ctrl = u[kCollective] - a1 * cos(u[kPsiK]) - b1 * sin(u[kPsiK]) - tan_delta3_ * (u[kBetaK] - precone_);
+  const JetT<S> pitch_ctrl = coll_b - a1 * cos(psi_b) - b1 * sin(psi_b) - tan_delta3_ * (beta_b - precone_);
 
   S* Mu = e.M_u.data() + static_cast<std::size_t>(k * nu * nu);
   S* fu = e.f_u.data() + static_cast<std::size_t>(k * nu);
   for (int i = 0; i < nu * nu; ++i) Mu[i] = S(0.0);
   for (int i = 0; i < nu; ++i) fu[i] = S(0.0);
+  // Sums for the translations' rows: sum m j_c (rotating components) per column, sum f, sum m.
+  for (auto& v : e.sJ) v = S(0.0);
+  S f_sum[3] = {S(0.0), S(0.0), S(0.0)};
+  double m_sum = 0.0;
 
   kin::Coordinates<JetT<S>> c;
-  c.X0 = u[kX0];
-  c.Y0 = u[kY0];
-  c.Z0 = u[kZ0];
-  c.theta_p = u[kThetaP];
-  c.psi_p = u[kPsiP];
-  c.psi = u[kPsiK];
-  c.beta = u[kBetaK];
+  c.beta = beta_b;
+  const JetT<S> cos_beta = cos(beta_b), sin_beta = sin(beta_b);  // of every station's flap rotation
   // Modal deflections are linear (eta, xi, theta_f) and quadratic (delta, epsilon) in the blade's own
   // zeta, which are never prescribed: their jets are formed directly (gradient only on the zeta entries,
   // d1 from zeta_dot, d2 = zeta_dot' S zeta_dot for the quadratic forms).
   for (int j = 0; j < modes_; ++j) {
-    e.zv[static_cast<std::size_t>(j)] = u[static_cast<std::size_t>(kFirstMode + j)].v;
-    e.zd[static_cast<std::size_t>(j)] = u[static_cast<std::size_t>(kFirstMode + j)].d1;
+    e.zv[z(j)] = e.uv[z(kFirstMode + j)];
+    e.zd[z(j)] = e.ud[z(kFirstMode + j)];
   }
+  constexpr int kFirstModeBody = kFirstMode - kPsiK;
   auto linear = [&](auto shape_of) {
-    JetT<S> r(S(0.0), nu);
+    JetT<S> r(S(0.0), nbd);
     for (int j = 0; j < modes_; ++j) {
-      const double phi = shape_of(bm.modes[static_cast<std::size_t>(j)]);
-      r.v += phi * e.zv[static_cast<std::size_t>(j)];
-      r.d1 += phi * e.zd[static_cast<std::size_t>(j)];
-      r.g[static_cast<std::size_t>(kFirstMode + j)] = S(phi);
+      const double phi = shape_of(bm.modes[z(j)]);
+      r.v += phi * e.zv[z(j)];
+      r.d1 += phi * e.zd[z(j)];
+      r.g[z(kFirstModeBody + j)] = S(phi);
     }
     return r;
   };
   auto quadratic = [&](const MatrixXd& Sm) {
-    JetT<S> r(S(0.0), nu);
+    JetT<S> r(S(0.0), nbd);
     if (modes_ == 0) return r;
     S v(0.0), d1(0.0), d2(0.0);
     for (int j = 0; j < modes_; ++j) {
       S sz(0.0), szd(0.0);
       for (int l = 0; l < modes_; ++l) {
-        sz += Sm(j, l) * e.zv[static_cast<std::size_t>(l)];
-        szd += Sm(j, l) * e.zd[static_cast<std::size_t>(l)];
+        sz += Sm(j, l) * e.zv[z(l)];
+        szd += Sm(j, l) * e.zd[z(l)];
       }
-      v += e.zv[static_cast<std::size_t>(j)] * sz;
-      d1 += e.zd[static_cast<std::size_t>(j)] * sz;
-      d2 += e.zd[static_cast<std::size_t>(j)] * szd;
-      r.g[static_cast<std::size_t>(kFirstMode + j)] = sz;
+      v += e.zv[z(j)] * sz;
+      d1 += e.zd[z(j)] * sz;
+      d2 += e.zd[z(j)] * szd;
+      r.g[z(kFirstModeBody + j)] = sz;
     }
     r.v = 0.5 * v;
     r.d1 = d1;
     r.d2 = d2;
     return r;
   };
-  // Per station: the rotation and offset in the rotating frame, then premultiplied by A, so a point is
-  // R = X0 + A (station offset) + (A F e7) r + (A F e9) y: two products per component.
-  std::size_t cached_station = static_cast<std::size_t>(-1);
-  kin::Vec3<JetT<S>> a_span, a_chord, a_base;
-  auto station_coords = [&](std::size_t i) {
-    if (i == cached_station) return;
-    cached_station = i;
+
+  // One point at station i, chordwise y: b = base + span r + chord y. Fills e.J (rows a, columns
+  // kThetaP..nu-1, rotating components), b's value, the velocity and the bias acceleration (rotating).
+  kin::Vec3<JetT<S>> base, span, chord;
+  struct PointRot {
+    S b[3], v[3], acc[3];
+  };
+  auto point_rot = [&](double radius, double y) {
+    PointRot p;
+    S bd1[3], bd2[3];
+    for (std::size_t a = 0; a < 3; ++a) {
+      const JetT<S> ba = a == 1 ? base[a] + chord[a] * y : base[a] + span[a] * radius + chord[a] * y;
+      p.b[a] = ba.v;
+      bd1[a] = ba.d1;
+      bd2[a] = ba.d2;
+      S* Ja = e.J.data() + a * static_cast<std::size_t>(nu);
+      for (int cc = kPsiK; cc < nu; ++cc) Ja[cc] = ba.grad(cc - kPsiK);
+    }
+    S wb[3];
+    for (int cc = 0; cc < 3; ++cc) {
+      mul3(W[z(cc)], p.b, wb);
+      for (std::size_t a = 0; a < 3; ++a) {
+        S& Jac = e.J[a * static_cast<std::size_t>(nu) + z(kThetaP + cc)];
+        Jac = cc == 2 ? Jac + wb[a] : wb[a];
+      }
+    }
+    S t1[3], t2[3];
+    mul3(M1, p.b, t1);
+    for (std::size_t a = 0; a < 3; ++a) p.v[a] = X0d_rot[a] + t1[a] + bd1[a];
+    mul3(M2, p.b, t1);
+    mul3(M1, bd1, t2);
+    for (std::size_t a = 0; a < 3; ++a) p.acc[a] = t1[a] + 2.0 * t2[a] + bd2[a];
+    return p;
+  };
+
+  const bool aero_on = model_.flight.density > 0.0 && rotor.airfoils != nullptr;
+  kin::Vec3<S> e5{Av[0], Av[3], Av[6]}, e6{Av[1], Av[4], Av[7]}, e3{Av[2], Av[5], Av[8]};
+  const kin::Vec3<S> hub_centre{X0v[0] + e3[0] * rotor.mast_length, X0v[1] + e3[1] * rotor.mast_length,
+                                X0v[2] + e3[2] * rotor.mast_length};
+  std::size_t next_point = 0;
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    const bool has_points = next_point < points_.size() && points_[next_point].station == i;
+    const bool has_strip = aero_on && st[i].width > 0.0;
+    if (!has_points && !has_strip) continue;
+    // Station i: its rotation F = flap(beta) pitch(theta + theta_f) and offset in the rotating frame.
     c.theta_f = linear([&](const BladeMode& m) { return m.torsion[i]; });
     c.eta = linear([&](const BladeMode& m) { return m.flap[i]; });
     c.xi = linear([&](const BladeMode& m) { return m.lag[i]; });
     c.delta = quadratic(s_eta_[i]);
     c.epsilon = quadratic(s_xi_[i]);
     c.theta = pitch_ctrl + st[i].twist;
-    const kin::Mat3<JetT<S>> F = kin::flap_pitch_rotation(c.beta, c.theta + c.theta_f);
-    const kin::Vec3<JetT<S>> off = kin::station_offset(c, hub);
-    const JetT<S>* X[3] = {&c.X0, &c.Y0, &c.Z0};
-    for (std::size_t a = 0; a < 3; ++a) {
-      const JetT<S>&r0 = A[3 * a], &r1 = A[3 * a + 1], &r2 = A[3 * a + 2];  // row a of A
-      a_span[a] = r0 * F[0] + r2 * F[6];           // F[3] = 0: flap_pitch_rotation's structural zero
-      a_chord[a] = r0 * F[1] + r1 * F[4] + r2 * F[7];
-      a_base[a] = *X[a] + (r0 * off[0] + r1 * off[1] + r2 * off[2]);
-    }
-  };
-  auto point_position = [&](std::size_t i, double chordwise) {
-    station_coords(i);
-    kin::Vec3<JetT<S>> R;
-    for (std::size_t a = 0; a < 3; ++a) R[a] = a_base[a] + a_span[a] * st[i].radius + a_chord[a] * chordwise;
-    for (int a = 0; a < 3; ++a)
-      for (int cc = 0; cc < nu; ++cc)
-        e.J[static_cast<std::size_t>(a * nu + cc)] = R[static_cast<std::size_t>(a)].grad(cc);
-    return R;
-  };
+    const JetT<S> pitch = c.theta + c.theta_f;
+    // kin::flap_pitch_rotation(beta, pitch) with the blade's cos/sin beta:
+    // [[cb, -sb st, -sb ct], [0, ct, -st], [sb, cb st, cb ct]].
+    const S sp = sin(pitch.v), cp = cos(pitch.v);
+    const JetT<S> ct = chain(pitch, cp, -sp, -cp), stj = chain(pitch, sp, cp, -sp);
+    const kin::Mat3<JetT<S>> F{cos_beta, -(sin_beta * stj), -(sin_beta * ct), JetT<S>(S(0.0)), ct, -stj,
+                               sin_beta, cos_beta * stj, cos_beta * ct};
+    base = kin::station_offset(c, hub);
+    span = {F[0], F[3], F[6]};  // F[3] = 0: flap_pitch_rotation's structural zero (skipped in point_rot)
+    chord = {F[1], F[4], F[7]};
 
-  // ---- blade inertia
-  for (const Point& p : points_) {
-    const auto R = point_position(p.station, p.chordwise);
-    const S* J = e.J.data();
-    const double m = p.mass;
-    // f = F_gravity - m a_bias, gravity along +Z_F
-    const S f[3] = {-(m * R[0].d2), -(m * R[1].d2), m * g - m * R[2].d2};
-    for (int a = 0; a < 3; ++a) {
-      const S* Ja = J + a * nu;
-      for (int i = 0; i < nu; ++i) {
-        if (is_zero(Ja[i])) continue;  // structural zeros of the partial velocities
-        const S mJ = m * Ja[i];
-        S* row = Mu + i * nu;
-        for (int j = 0; j <= i; ++j) row[j] += mJ * Ja[j];
-        fu[i] += Ja[i] * f[a];
-      }
-    }
-    if constexpr (is_double) {
-      const Vector3d v(R[0].d1, R[1].d1, R[2].d1), pos(R[0].v, R[1].v, R[2].v);
-      e.kinetic += 0.5 * m * v.squaredNorm();
-      e.potential -= m * g * pos(2);
-      if (want_outputs) {
-        auto& ps = e.points[static_cast<std::size_t>(k) * points_.size() + static_cast<std::size_t>(&p - points_.data())];
-        ps.blade = k;
-        ps.mass = m;
-        for (int a = 0; a < 3; ++a)
-          for (int cc = 0; cc < nu; ++cc) ps.J(a, cc) = J[a * nu + cc];
-        ps.R = pos;
-        ps.v = v;
-        ps.bias = Vector3d(R[0].d2, R[1].d2, R[2].d2);
-        ps.force = Vector3d(0.0, 0.0, m * g);
-      }
-    }
-  }
-
-  // ---- blade aero: airloads at the quarter-chord point of each strip (eqs. 63-79), projected on its
-  // partial velocities; the pitching moment on the partial angular velocity of the total pitch.
-  const bool aero_on = model_.flight.density > 0.0 && rotor.airfoils != nullptr;
-  if (aero_on) {
-    const kin::Vec3<S> e5{A[0].v, A[3].v, A[6].v}, e6{A[1].v, A[4].v, A[7].v}, e3{A[2].v, A[5].v, A[8].v};
-    const kin::Vec3<S> hub_centre{c.X0.v + e3[0] * rotor.mast_length, c.Y0.v + e3[1] * rotor.mast_length,
-                                  c.Z0.v + e3[2] * rotor.mast_length};
-    for (std::size_t i = 0; i < st.size(); ++i) {
-      if (!(st[i].width > 0.0)) continue;
-      const auto R = point_position(i, st[i].ac_offset);
+    // ---- blade inertia (Kane's M_u = sum m J'J, f_u = sum J'(F_gravity - m a_bias)) of the station's points
+    for (; next_point < points_.size() && points_[next_point].station == i; ++next_point) {
+      const Point& pt = points_[next_point];
+      const PointRot p = point_rot(st[i].radius, pt.chordwise);
       const S* J = e.J.data();
-      const JetT<S> pitch = c.theta + c.theta_f;
-      // Unit vectors of the flapped blade in fixed components (columns of A * flap(beta)).
-      const S cb = cos(c.beta.v), sb = sin(c.beta.v);
-      BladeStripKinematicsOf<S> bk;
+      const double m = pt.mass;
+      const S f[3] = {m * g * gz[0] - m * p.acc[0], m * g * gz[1] - m * p.acc[1], m * g * gz[2] - m * p.acc[2]};
+      m_sum += m;
       for (int a = 0; a < 3; ++a) {
-        bk.offset_from_ca[a] = R[a].v - (a == 0 ? c.X0.v : a == 1 ? c.Y0.v : c.Z0.v);
-        bk.velocity[a] = R[a].d1;
-        bk.e_span[a] = cb * e5[a] + sb * e3[a];
-        bk.e_lead[a] = e6[a];
-        bk.e_normal[a] = -sb * e5[a] + cb * e3[a];
-        bk.shaft[a] = e3[a];
-      }
-      bk.pitch = pitch.v;
-      bk.pitch_rate = pitch.d1;
-      bk.flap = c.beta.v;
-      bk.gust = e.gust;
-      const BladeStripAirloadOf<S> load = blade_strip_airload_of(model_, st[i], bk, e.inflow);
-      // The force acts at the quarter-chord point, so only the couple of eqs. 73-74 goes on the pitch
-      // (the force's arm about the feathering axis supplies the rest of eq. 79's dQ).
-      for (int cc = 0; cc < nu; ++cc)
-        fu[cc] += J[cc] * load.force[0] + J[nu + cc] * load.force[1] + J[2 * nu + cc] * load.force[2] +
-                  load.couple * pitch.grad(cc);
-      e.aero_power += load.force[0] * bk.velocity[0] + load.force[1] * bk.velocity[1] +
-                      load.force[2] * bk.velocity[2] + load.couple * pitch.d1;
-      const kin::Vec3<S> arm{R[0].v - hub_centre[0], R[1].v - hub_centre[1], R[2].v - hub_centre[2]};
-      e.thrust += dot3(load.force, e3);
-      // opposing rotation about +e3 is negative torque: -(arm x F) . e3
-      const kin::Vec3<S> mom{arm[1] * load.force[2] - arm[2] * load.force[1],
-                             arm[2] * load.force[0] - arm[0] * load.force[2],
-                             arm[0] * load.force[1] - arm[1] * load.force[0]};
-      e.torque -= dot3(mom, e3);
-      if constexpr (is_double)
-        if (want_outputs) {
-          e.aero_loads.emplace_back(Vector3d(R[0].v, R[1].v, R[2].v),
-                                    Vector3d(load.force[0], load.force[1], load.force[2]));
-          e.aero_blade.push_back(k);
+        f_sum[a] += f[a];
+        const S* Ja = J + a * nu;
+        for (int ii = kThetaP; ii < nu; ++ii) {
+          if (is_zero(Ja[ii])) continue;  // structural zeros of the partial velocities
+          const S mJ = m * Ja[ii];
+          e.sJ[z(3 * ii + a)] += mJ;
+          S* row = Mu + ii * nu;
+          for (int j = kThetaP; j <= ii; ++j) row[j] += mJ * Ja[j];
+          fu[ii] += Ja[ii] * f[a];
         }
+      }
+      if constexpr (is_double) {
+        Vector3d v, pos, bias;
+        mul3_a(p.v, v.data());
+        mul3_a(p.b, pos.data());
+        mul3_a(p.acc, bias.data());
+        pos += Vector3d(X0v[0], X0v[1], X0v[2]);
+        e.kinetic += 0.5 * m * (p.v[0] * p.v[0] + p.v[1] * p.v[1] + p.v[2] * p.v[2]);
+        e.potential -= m * g * pos(2);
+        if (want_outputs) {
+          auto& ps = e.points[kk * points_.size() + next_point];
+          ps.blade = k;
+          ps.mass = m;
+          for (int a = 0; a < 3; ++a) {
+            for (int cc = 0; cc < 3; ++cc) ps.J(a, cc) = a == cc ? 1.0 : 0.0;
+            for (int cc = kThetaP; cc < nu; ++cc)
+              ps.J(a, cc) = Av[z(3 * a)] * J[cc] + Av[z(3 * a + 1)] * J[nu + cc] + Av[z(3 * a + 2)] * J[2 * nu + cc];
+          }
+          ps.R = pos;
+          ps.v = v;
+          ps.bias = bias;
+          ps.force = Vector3d(0.0, 0.0, m * g);
+        }
+      }
     }
-  }
 
+    // ---- blade aero: airloads at the quarter-chord point of the strip (eqs. 63-79), projected on its
+    // partial velocities; the pitching moment on the partial angular velocity of the total pitch.
+    if (!has_strip) continue;
+    const PointRot p = point_rot(st[i].radius, st[i].ac_offset);
+    const S* J = e.J.data();
+    // Unit vectors of the flapped blade in fixed components (columns of A * flap(beta)).
+    const S cb = cos_beta.v, sb = sin_beta.v;
+    BladeStripKinematicsOf<S> bk;
+    S off[3], vel[3];
+    mul3_a(p.b, off);
+    mul3_a(p.v, vel);
+    for (std::size_t a = 0; a < 3; ++a) {
+      bk.offset_from_ca[a] = off[a];
+      bk.velocity[a] = vel[a];
+      bk.e_span[a] = cb * e5[a] + sb * e3[a];
+      bk.e_lead[a] = e6[a];
+      bk.e_normal[a] = -sb * e5[a] + cb * e3[a];
+      bk.shaft[a] = e3[a];
+    }
+    bk.pitch = pitch.v;
+    bk.pitch_rate = pitch.d1;
+    bk.flap = c.beta.v;
+    bk.gust = e.gust;
+    const BladeStripAirloadOf<S> load = blade_strip_airload_of(model_, st[i], bk, e.inflow);
+    // The force acts at the quarter-chord point, so only the couple of eqs. 73-74 goes on the pitch
+    // (the force's arm about the feathering axis supplies the rest of eq. 79's dQ).
+    S f_rot[3];
+    mul3_t(load.force.data(), f_rot);
+    for (int a = 0; a < 3; ++a) fu[a] += load.force[z(a)];
+    for (int cc = kThetaP; cc < nu; ++cc)
+      fu[cc] += J[cc] * f_rot[0] + J[nu + cc] * f_rot[1] + J[2 * nu + cc] * f_rot[2];
+    for (int cc = kPsiK; cc < nu; ++cc) fu[cc] += load.couple * pitch.grad(cc - kPsiK);
+    e.aero_power += load.force[0] * bk.velocity[0] + load.force[1] * bk.velocity[1] +
+                    load.force[2] * bk.velocity[2] + load.couple * pitch.d1;
+    const S R[3] = {X0v[0] + off[0], X0v[1] + off[1], X0v[2] + off[2]};
+    const kin::Vec3<S> arm{R[0] - hub_centre[0], R[1] - hub_centre[1], R[2] - hub_centre[2]};
+    e.thrust += dot3(load.force, e3);
+    // opposing rotation about +e3 is negative torque: -(arm x F) . e3
+    const kin::Vec3<S> mom{arm[1] * load.force[2] - arm[2] * load.force[1],
+                           arm[2] * load.force[0] - arm[0] * load.force[2],
+                           arm[0] * load.force[1] - arm[1] * load.force[0]};
+    e.torque -= dot3(mom, e3);
+    if constexpr (is_double)
+      if (want_outputs) {
+        e.aero_loads.emplace_back(Vector3d(R[0], R[1], R[2]), Vector3d(load.force[0], load.force[1], load.force[2]));
+        e.aero_blade.push_back(k);
+      }
+  }
+  // The translations' rows: J_X0 = e_X (fixed), so M_u(X0_a, c) = (A sum m j_c)_a, f_u(X0_a) = (A sum f)_a.
+  for (int a = 0; a < 3; ++a) {
+    Mu[a * nu + a] += m_sum;
+    fu[a] += Av[z(3 * a)] * f_sum[0] + Av[z(3 * a + 1)] * f_sum[1] + Av[z(3 * a + 2)] * f_sum[2];
+    for (int ii = kThetaP; ii < nu; ++ii)
+      Mu[ii * nu + a] += Av[z(3 * a)] * e.sJ[z(3 * ii)] + Av[z(3 * a + 1)] * e.sJ[z(3 * ii + 1)] +
+                         Av[z(3 * a + 2)] * e.sJ[z(3 * ii + 2)];
+  }
   // Symmetrize M_u, then M += L_k' M_u L_k and Q += L_k' f_u.
   for (int i = 0; i < nu; ++i)
     for (int j = i + 1; j < nu; ++j) Mu[i * nu + j] = Mu[j * nu + i];
-  // T = M_u L_k (nu x n)
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < n; ++j) {
-      S sum(0.0);
-      for (int l = 0; l < nu; ++l) {
-        const double lv = Lk[static_cast<std::size_t>(l * n + j)];
-        if (lv != 0.0) sum += Mu[i * nu + l] * lv;
-      }
-      e.T[static_cast<std::size_t>(i * n + j)] = sum;
-    }
-  for (int l = 0; l < nu; ++l) {
-    const double* row = Lk.data() + static_cast<std::size_t>(l * n);
-    for (int i = 0; i < n; ++i) {
-      if (row[i] == 0.0) continue;
-      S* Mi = e.M.data() + static_cast<std::size_t>(i * n);
-      const S* Tl = e.T.data() + static_cast<std::size_t>(l * n);
-      for (int j = 0; j < n; ++j) Mi[j] += row[i] * Tl[j];
-      e.Q[static_cast<std::size_t>(i)] += row[i] * fu[l];
-    }
+  // The nonzeros of L_k (a few per row: the mode data, the multiblade weights), so the products skip
+  // its structural zeros.
+  const auto& nz = e.map_nonzeros[gimbal_locked ? 1 : 0][kk];
+  for (const auto& [l, i, a] : nz) {
+    S* Mi = e.M.data() + static_cast<std::size_t>(i * n);
+    const S* Mul = Mu + l * nu;
+    for (const auto& [m, j, b] : nz) Mi[j] += (a * b) * Mul[m];
+    e.Q[static_cast<std::size_t>(i)] += a * fu[l];
   }
   if constexpr (is_double)
-    if (want_outputs) e.frames.push_back({A[0].v, A[1].v, A[2].v, A[3].v, A[4].v, A[5].v, A[6].v, A[7].v, A[8].v});
+    if (want_outputs) e.frames.push_back(Av);
 }
 
 // Wing-pylon-hub modes (eq. 93): modal mass, stiffness, damping, gravity.
