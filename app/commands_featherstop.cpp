@@ -11,6 +11,8 @@
 #include "command.hpp"
 #include "io/featherstop_input.hpp"
 #include "io/featherstop_output.hpp"
+#include "io/rotor_summary_output.hpp"
+#include "rotor/rotor_summary.hpp"
 
 namespace ff::app {
 
@@ -67,6 +69,10 @@ Command featherstop_command() {
         extra["blade_mode_source"] = in.blade_mode_source;
         extra["wing_mode_source"] = in.wing_mode_source;
         extra["notes"] = in.notes;
+        if (in.parts.rotor)  // at the flight density and the initial rotor speed
+          extra["rotor_summary"] = io::rotor_summary_json(
+              rotor::summarize(*in.parts.rotor, in.model.flight.density, {in.model.rotor.speed.schedule.value(0.0)}),
+              *in.units);
         io::write_featherstop(in.model, in.options, result, inv.out, *in.units, extra);
         const double t_end = result.time.empty() ? 0.0 : result.time.back();
         std::cout << fmt::format("feather-stop: {} samples to t = {:.4f} s, {} integrator steps; status {}\n",

@@ -16,7 +16,9 @@
 #include "core/output.hpp"
 #include "core/units.hpp"
 #include "io/history_csv.hpp"
+#include "io/rotor_summary_output.hpp"
 #include "io/stability_input.hpp"
+#include "rotor/rotor_summary.hpp"
 
 namespace ff::app {
 
@@ -40,6 +42,10 @@ int run_stability(const std::string& case_path, const std::filesystem::path& out
   extra["notes"] = notes;
   extra["velocity_scale"] = c.velocity_scale;
   extra["rotor_speed_scale"] = c.rotor_speed_scale;
+  if (c.featherstop.parts.rotor)  // at the flight density and the rotor speeds of the sweep (scaled)
+    extra["rotor_summary"] = io::rotor_summary_json(
+        rotor::summarize(*c.featherstop.parts.rotor, c.featherstop.model.flight.density, c.options.rotor_speeds),
+        *c.featherstop.units);
   stability::write_stability(result, c.options, out, *c.featherstop.units, extra);
   std::cout << fmt::format("stability: {} rotor speeds x {} airspeeds in {:.2f} s\n", c.options.rotor_speeds.size(),
                            c.options.airspeeds.size(), result.wall_time);

@@ -63,6 +63,9 @@ rotor::RotorModel rotor_model(const model::Aircraft& a) {
   m.flap_hinge_spring = r.hub.flap_hinge_spring;
   m.lag_hinge_spring = r.hub.lag_hinge_spring;
   m.delta3 = r.hub.delta3;
+  m.lift_curve_slope = r.lift_curve_slope;
+  m.design_gross_weight = r.design_gross_weight;
+  m.rotor_count = r.rotor_count;
   m.blade.root.radius = r.root_radius;
   m.blade.root.pitch_spring = r.hub.pitch_control_stiffness;
   m.blade.table = blade_section_table(r);
@@ -204,6 +207,9 @@ void fill_from(model::Aircraft& a, const rotor::RotorModel& m) {
   r.hub.flap_hinge_spring = m.flap_hinge_spring;
   r.hub.lag_hinge_spring = m.lag_hinge_spring;
   r.hub.delta3 = m.delta3;
+  r.lift_curve_slope = m.lift_curve_slope;
+  r.design_gross_weight = m.design_gross_weight;
+  r.rotor_count = m.rotor_count;
   r.hub.pitch_control_stiffness = m.blade.root.pitch_spring;
   r.root_radius = m.blade.root.radius;
   r.radius = m.blade.table.tip_radius;

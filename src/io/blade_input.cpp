@@ -117,6 +117,10 @@ rotor::RotorModel read_rotor(CaseNode& r) {
   m.flap_hinge_spring = r.number_or("flap_hinge_spring", dim::moment, 0.0, Check::non_negative());
   m.lag_hinge_spring = r.number_or("lag_hinge_spring", dim::moment, 0.0, Check::non_negative());
   m.delta3 = r.angle_deg_or("delta3_deg", 0.0, Check::in_range(-75, 75));
+  // rotor summary only: Lock number's lift slope, disc loading's weight and rotor count
+  m.lift_curve_slope = r.number_or("lift_curve_slope", dim::none, 5.7, Check::positive());
+  m.design_gross_weight = r.number_or("design_gross_weight", dim::force, 0.0, Check::positive());
+  m.rotor_count = r.integer_or("rotor_count", 2, 1, 16);
   m.blade.root.pitch_spring = r.number_or("pitch_control_stiffness", dim::moment,
                                           std::numeric_limits<double>::infinity(), Check::positive());
   if (hinged && !(m.blade.root.radius > 0) && m.type == rotor::RotorType::offset_hinge)

@@ -1,4 +1,4 @@
-// The resolved aircraft of a case file as YAML text.
+// The resolved aircraft of a case file as YAML text, with the rotor summary as comments.
 #include "io/case_show.hpp"
 
 #include <algorithm>
@@ -6,8 +6,45 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/input.hpp"
+#include "io/blade_input.hpp"
+#include "io/case_root.hpp"
+#include "io/rotor_summary_output.hpp"
+#include "rotor/rotor_summary.hpp"
 
 namespace ff::io {
+
+namespace {
+// The rotor speeds the case's sections list (blade_modes, fan, stability), for the tip speeds [rad/s].
+std::vector<double> listed_rotor_speeds(const YAML::Node& root) {
+  std::vector<double> v;
+  for (const char* s : {"blade_modes", "fan", "stability"}) {
+    if (!root[s].IsDefined() || !root[s].IsMap()) continue;
+    const YAML::Node n = root[s];
+    if (!n["rotor_speed_rpm"].IsDefined() || !n["rotor_speed_rpm"].IsSequence()) continue;
+    for (const auto& x : n["rotor_speed_rpm"]) {
+      double rpm = 0.0;
+      if (!YAML::convert<double>::decode(x, rpm)) continue;
+      const double w = rpm * kRpmToRadPerSec;
+      if (std::find(v.begin(), v.end(), w) == v.end()) v.push_back(w);
+    }
+  }
+  return v;
+}
+
+// The rotor summary of the case's `rotor:` (read and checked like every command reads it), sea level.
+std::string rotor_summary_text(const std::string& case_path, const YAML::Node& raw) {
+  auto oc = open_case(case_path);
+  rotor::RotorModel rotor;
+  {
+    CaseNode root = oc.root();
+    CaseNode rn = root.child("rotor");
+    rotor = read_rotor(rn);
+    accept_other_sections(root);
+  }
+  oc.diagnostics().throw_if_any();
+  return rotor_summary_comment(rotor::summarize(rotor, 0.0, listed_rotor_speeds(raw)), oc.units());
+}
+}  // namespace
 
 std::string resolved_aircraft_yaml(const std::string& case_path) {
   const auto f = open_case_file(case_path);
@@ -28,6 +65,7 @@ std::string resolved_aircraft_yaml(const std::string& case_path) {
   text += "\n";
   text += out.c_str();
   text += "\n";
+  if (f.root["rotor"].IsDefined()) text += rotor_summary_text(case_path, f.root);
   return text;
 }
 

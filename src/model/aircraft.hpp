@@ -69,7 +69,9 @@ struct Rotor {
   double group_mass = 0;
   double group_diametral_inertia = 0;
   bool gimbal_locked = true;  ///< airframe modes: rotor rigid with the shaft (true) or free to tilt
-  double lift_curve_slope = 5.7;  ///< blade section lift slope of the folding aerodynamics [1/rad]
+  double lift_curve_slope = 5.7;  ///< blade section lift slope: folding aerodynamics, Lock number [1/rad]
+  double design_gross_weight = 0; ///< aircraft design gross weight for the disc loading [N]; 0: not given
+  int rotor_count = 2;            ///< rotors sharing design_gross_weight
 };
 
 /// A concentrated wing mass on the elastic axis.

@@ -23,6 +23,11 @@ struct RotorModel {
   /// the rigid flap (gimbal or hinge) to pitch, a freedom these blade modes do not carry. The feather-stop
   /// model takes it from here.
   double delta3 = 0;
+  /// Blade section lift-curve slope a [1/rad] of the Lock number (rotor summaries only).
+  double lift_curve_slope = 5.7;
+  /// Design gross weight shared by `rotor_count` rotors [N] for the disc loading W / (n pi R^2); 0: not given.
+  double design_gross_weight = 0;
+  int rotor_count = 2;
   /// Blade geometry and properties; blade.root.radius is r_0. The root conditions stored here are
   /// replaced per mode set by blade_for(); the pitch spring is used as given.
   structure::BladeStructure blade;
