@@ -163,6 +163,8 @@ rotor:
   hub_restraint: 2.6402e+06
   pitch_control_stiffness: &pitch_control_stiffness 1.6321e+06
   delta3_deg: -25           # positive pitch-flap coupling (IV.A.1.c, l. 2935); the blade modes do not use it
+  design_gross_weight: 66000  # lbf, shared by two rotors: disc loading 16.8 psf (Table VII l. 3138, l. 3850)
+  rotor_count: 2
   blade:
     interpolation: step
     stations: fraction
