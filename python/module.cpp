@@ -15,12 +15,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "command_runner.hpp"
-#include "core/case_include.hpp"
-#include "core/diagnostics.hpp"
-#include "core/input.hpp"
-#include "core/output.hpp"
-#include "io/case_show.hpp"
+#include "command_runner.hpp"  // app/: the command table run without a command line
+#include "featherfold/cases.hpp"
 
 namespace py = pybind11;
 

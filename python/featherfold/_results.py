@@ -132,7 +132,8 @@ class Result:
 
     @property
     def ok(self) -> bool:
-        return self.exit_code == 0 and self.status == "ok"
+        """Exit code 0 and the summary's status ok (a feather-stop run's: completed)."""
+        return self.exit_code == 0 and self.status in ("ok", "completed")
 
     def __getitem__(self, name: str) -> Table:
         key = name[:-4] if name.endswith(".csv") else name
