@@ -69,10 +69,11 @@ def main():
         print(f"matplotlib not installed: the curves are in {args.out}/figure77.csv")
         return
     fig, ax = plt.subplots(figsize=(6, 4.5))
+    colours = {name: f"C{i}" for i, name in enumerate(base)}  # one colour per boundary, dashed: GJ x2
     for label, curves, style in (("", base, "-"), (", wing GJ x2", stiff, "--")):
         for name, points in curves.items():
             folds = sorted(points)
-            ax.plot(folds, [points[x] for x in folds], style, marker="o", label=name + label)
+            ax.plot(folds, [points[x] for x in folds], style, marker="o", color=colours.get(name), label=name + label)
     ax.set_xlabel("fold angle [deg]")
     ax.set_ylabel("speed [kt]")
     ax.set_title("D270A folding flutter and divergence (report Figure 77)")
