@@ -6,6 +6,7 @@
 #include <string>
 
 #include "airframe/airframe_modes.hpp"
+#include "analysis/featherstop/featherstop_dynamics.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "analysis/flutter/folding_flutter.hpp"
 #include "analysis/modes/blade_modes.hpp"
@@ -64,5 +65,25 @@ void BM_ExampleFeatherstopSlice(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(ff::featherstop::simulate(c.model, c.options));
 }
 BENCHMARK(BM_ExampleFeatherstopSlice)->Arg(0)->Arg(1)->ArgName("d270a")->Unit(benchmark::kMillisecond);
+
+// One right-hand side (arg 0) and one exact Jacobian (arg 1) of the semispan feathering example's model
+// (gimbal, free rotor speed, 2 blade coordinates per blade, 10 strips, interference: 21 states), at
+// t = 0.2 s inside the collective ramp, from the undeflected state with the rotor at its initial speed.
+void BM_ExampleFeatherstopRhs(benchmark::State& state) {
+  auto c = ff::io::load_featherstop_case(example("semispan", "featherstop_feather.yaml"));
+  ff::featherstop::assemble(c);
+  const ff::featherstop::FeatherStopDynamics dyn(c.model);
+  ff::featherstop::DynamicsWorkspace ws(dyn);
+  const int n = dyn.layout().state_size;
+  const Eigen::VectorXd x = dyn.undeflected_state();
+  Eigen::VectorXd xd(n);
+  Eigen::MatrixXd J(n, n);
+  for (auto _ : state) {
+    if (state.range(0) == 0) benchmark::DoNotOptimize(dyn.rhs(0.2, x.data(), false, xd.data(), ws));
+    else benchmark::DoNotOptimize(dyn.jacobian(0.2, x.data(), false, J.data(), ws));
+  }
+  state.counters["states"] = n;
+}
+BENCHMARK(BM_ExampleFeatherstopRhs)->Arg(0)->Arg(1)->ArgName("jacobian")->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -458,7 +458,6 @@ S engine_torque_of(const DriveTrain& d, double t, const S& omega) {
   return q;
 }
 
-bool is_zero(double a) { return a == 0.0; }
 template <int K>
 bool is_zero(const Dual<K>& a) {
   if (a.v != 0.0) return false;
@@ -481,10 +480,14 @@ S dot3(const kin::Vec3<S>& a, const kin::Vec3<S>& b) {
 // on the blade's local coordinates u, then mapped to q with L_k.
 template <class S>
 void FeatherStopDynamics::blade_terms(Evaluation<S>& e) const {
-  for (int k = 0; k < model_.rotor.blade_count; ++k) blade_point_terms(k, e.gimbal_locked, e, e.want_outputs);
+  // The blade's own coordinates' jets sized for the usual few blade modes, or for the most.
+  constexpr int kFew = 8, kMost = kMaxLocalCoordinates - kPsiK;
+  for (int k = 0; k < model_.rotor.blade_count; ++k)
+    if (local_ - kPsiK <= kFew) blade_point_terms<S, kFew>(k, e.gimbal_locked, e, e.want_outputs);
+    else blade_point_terms<S, kMost>(k, e.gimbal_locked, e, e.want_outputs);
 }
 
-template <class S>
+template <class S, int NB>
 void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluation<S>& e, bool want_outputs) const {
   constexpr bool is_double = std::is_same_v<S, double>;
   const CoordinateLayout& L = layout_;
@@ -504,6 +507,8 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
   using ff::cos;
   using ff::sin;
   const auto z = [](int i) { return static_cast<std::size_t>(i); };
+  using AJ = JetT<S, 3>;   // on the hub angles theta_p, psi_p, psi_k
+  using BJ = JetT<S, NB>;  // on the blade's own coordinates psi_k, beta_k, theta_c, zeta_k
 
   // Local coordinates and rates: u = L_k q (+ the hub's conversion angle, the blade's azimuth, precone
   // and collective), u_dot = L_k q_dot.
@@ -536,14 +541,14 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
   // rotating components (A' A = I) the partial velocities are A' e_c (translations), W_c b (the hub
   // angles, W_c = A' dA/du_c) plus db/du_c, the velocity A' X0_dot + (A' A_dot) b + b_dot and the bias
   // acceleration (A' A_ddot) b + 2 (A' A_dot) b_dot + b_ddot (X0_ddot = 0: the modes are free).
-  std::array<JetT<S>, 3> ang;
+  std::array<AJ, 3> ang;
   for (int a = 0; a < 3; ++a) {
-    ang[z(a)] = JetT<S>(e.uv[z(kThetaP + a)], 3);
+    ang[z(a)] = AJ(e.uv[z(kThetaP + a)], 3);
     ang[z(a)].g[z(a)] = S(1.0);
     ang[z(a)].d1 = e.ud[z(kThetaP + a)];
   }
   ang[2].d2 = psi_dd;
-  const kin::Mat3<JetT<S>> Aj = kin::rotating_frame(ang[0], ang[1], ang[2]);
+  const kin::Mat3<AJ> Aj = kin::rotating_frame(ang[0], ang[1], ang[2]);
   std::array<S, 9> Av, M1, M2;
   std::array<std::array<S, 9>, 3> W;
   for (std::size_t i = 0; i < 9; ++i) Av[i] = Aj[i].v;
@@ -554,9 +559,9 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
         r[3 * i + j] = Av[i] * entry(Aj[j]) + Av[3 + i] * entry(Aj[3 + j]) + Av[6 + i] * entry(Aj[6 + j]);
     return r;
   };
-  M1 = at_times([](const JetT<S>& x) { return x.d1; });
-  M2 = at_times([](const JetT<S>& x) { return x.d2; });
-  for (int c = 0; c < 3; ++c) W[z(c)] = at_times([c](const JetT<S>& x) { return x.grad(c); });
+  M1 = at_times([](const AJ& x) { return x.d1; });
+  M2 = at_times([](const AJ& x) { return x.d2; });
+  for (int c = 0; c < 3; ++c) W[z(c)] = at_times([c](const AJ& x) { return x.grad(c); });
   const auto mul3 = [](const std::array<S, 9>& Mx, const S* v, S* r) {
     for (std::size_t i = 0; i < 3; ++i) r[i] = Mx[3 * i] * v[0] + Mx[3 * i + 1] * v[1] + Mx[3 * i + 2] * v[2];
   };
@@ -575,18 +580,18 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
   // The blade's own coordinates as jets (entry c - kPsiK).
   const int nbd = nu - kPsiK;
   auto body = [&](int c) {
-    JetT<S> r(e.uv[z(c)], nbd);
+    BJ r(e.uv[z(c)], nbd);
     r.g[z(c - kPsiK)] = S(1.0);
     r.d1 = e.ud[z(c)];
     return r;
   };
-  JetT<S> psi_b = body(kPsiK), beta_b = body(kBetaK), coll_b = body(kCollective);
+  BJ psi_b = body(kPsiK), beta_b = body(kBetaK), coll_b = body(kCollective);
   psi_b.d2 = psi_dd;
   const auto& ctl = rotor.controls;
   // eq. 70 without theta_f: collective - A1 cos psi_k - B1 sin psi_k + twist - (beta_k - a0) tan delta3.
   // With the swept cyclic excitation A_1(t), B_1(t) are jets (eqs. 143-150): the product rule puts their
   // rates in the pitch rate and their accelerations in the bias (prescribed motion, like the collective).
-  JetT<S> a1(S(e.cyclic_active ? e.cyclic.a1 : ctl.lateral_cyclic)), b1(S(e.cyclic_active ? e.cyclic.b1 : ctl.longitudinal_cyclic));
+  BJ a1(S(e.cyclic_active ? e.cyclic.a1 : ctl.lateral_cyclic)), b1(S(e.cyclic_active ? e.cyclic.b1 : ctl.longitudinal_cyclic));
   if (e.cyclic_active) {
     a1.d1 = S(e.cyclic.a1_rate);
     a1.d2 = S(e.cyclic.a1_acceleration);
@@ -594,7 +599,7 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
     b1.d2 = S(e.cyclic.b1_acceleration);
     e.cyclic_pitch_rate[kk] = -e.cyclic.a1_rate * cos(psi_b.v) - e.cyclic.b1_rate * sin(psi_b.v);
   }
-  const JetT<S> pitch_ctrl = coll_b - a1 * cos(psi_b) - b1 * sin(psi_b) - tan_delta3_ * (beta_b - precone_);
+  const BJ pitch_ctrl = coll_b - a1 * cos(psi_b) - b1 * sin(psi_b) - tan_delta3_ * (beta_b - precone_);
 
   S* Mu = e.M_u.data() + static_cast<std::size_t>(k * nu * nu);
   S* fu = e.f_u.data() + static_cast<std::size_t>(k * nu);
@@ -605,9 +610,9 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
   S f_sum[3] = {S(0.0), S(0.0), S(0.0)};
   double m_sum = 0.0;
 
-  kin::Coordinates<JetT<S>> c;
+  kin::Coordinates<BJ> c;
   c.beta = beta_b;
-  const JetT<S> cos_beta = cos(beta_b), sin_beta = sin(beta_b);  // of every station's flap rotation
+  const BJ cos_beta = cos(beta_b), sin_beta = sin(beta_b);  // of every station's flap rotation
   // Modal deflections are linear (eta, xi, theta_f) and quadratic (delta, epsilon) in the blade's own
   // zeta, which are never prescribed: their jets are formed directly (gradient only on the zeta entries,
   // d1 from zeta_dot, d2 = zeta_dot' S zeta_dot for the quadratic forms).
@@ -617,7 +622,7 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
   }
   constexpr int kFirstModeBody = kFirstMode - kPsiK;
   auto linear = [&](auto shape_of) {
-    JetT<S> r(S(0.0), nbd);
+    BJ r(S(0.0), nbd);
     for (int j = 0; j < modes_; ++j) {
       const double phi = shape_of(bm.modes[z(j)]);
       r.v += phi * e.zv[z(j)];
@@ -627,7 +632,7 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
     return r;
   };
   auto quadratic = [&](const MatrixXd& Sm) {
-    JetT<S> r(S(0.0), nbd);
+    BJ r(S(0.0), nbd);
     if (modes_ == 0) return r;
     S v(0.0), d1(0.0), d2(0.0);
     for (int j = 0; j < modes_; ++j) {
@@ -649,7 +654,7 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
 
   // One point at station i, chordwise y: b = base + span r + chord y. Fills e.J (rows a, columns
   // kThetaP..nu-1, rotating components), b's value, the velocity and the bias acceleration (rotating).
-  kin::Vec3<JetT<S>> base, span, chord;
+  kin::Vec3<BJ> base, span, chord;
   struct PointRot {
     S b[3], v[3], acc[3];
   };
@@ -657,12 +662,18 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
     PointRot p;
     S bd1[3], bd2[3];
     for (std::size_t a = 0; a < 3; ++a) {
-      const JetT<S> ba = a == 1 ? base[a] + chord[a] * y : base[a] + span[a] * radius + chord[a] * y;
-      p.b[a] = ba.v;
-      bd1[a] = ba.d1;
-      bd2[a] = ba.d2;
-      S* Ja = e.J.data() + a * static_cast<std::size_t>(nu);
-      for (int cc = kPsiK; cc < nu; ++cc) Ja[cc] = ba.grad(cc - kPsiK);
+      // b_a = base_a + span_a r + chord_a y entry by entry (span_1 = 0)
+      const BJ&ba = base[a], &sa = span[a], &ca = chord[a];
+      S* Ja = e.J.data() + a * static_cast<std::size_t>(nu) + kPsiK;
+      for (int cc = 0; cc < nbd; ++cc) Ja[cc] = ba.grad(cc) + ca.grad(cc) * y;
+      p.b[a] = ba.v + ca.v * y;
+      bd1[a] = ba.d1 + ca.d1 * y;
+      bd2[a] = ba.d2 + ca.d2 * y;
+      if (a == 1) continue;
+      for (int cc = 0; cc < sa.n; ++cc) Ja[cc] += sa.g[z(cc)] * radius;
+      p.b[a] += sa.v * radius;
+      bd1[a] += sa.d1 * radius;
+      bd2[a] += sa.d2 * radius;
     }
     S wb[3];
     for (int cc = 0; cc < 3; ++cc) {
@@ -697,12 +708,12 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
     c.delta = quadratic(s_eta_[i]);
     c.epsilon = quadratic(s_xi_[i]);
     c.theta = pitch_ctrl + st[i].twist;
-    const JetT<S> pitch = c.theta + c.theta_f;
+    const BJ pitch = c.theta + c.theta_f;
     // kin::flap_pitch_rotation(beta, pitch) with the blade's cos/sin beta:
     // [[cb, -sb st, -sb ct], [0, ct, -st], [sb, cb st, cb ct]].
     const S sp = sin(pitch.v), cp = cos(pitch.v);
-    const JetT<S> ct = chain(pitch, cp, -sp, -cp), stj = chain(pitch, sp, cp, -sp);
-    const kin::Mat3<JetT<S>> F{cos_beta, -(sin_beta * stj), -(sin_beta * ct), JetT<S>(S(0.0)), ct, -stj,
+    const BJ ct = chain(pitch, cp, -sp, -cp), stj = chain(pitch, sp, cp, -sp);
+    const kin::Mat3<BJ> F{cos_beta, -(sin_beta * stj), -(sin_beta * ct), BJ(S(0.0)), ct, -stj,
                                sin_beta, cos_beta * stj, cos_beta * ct};
     base = kin::station_offset(c, hub);
     span = {F[0], F[3], F[6]};  // F[3] = 0: flap_pitch_rotation's structural zero (skipped in point_rot)
@@ -720,7 +731,8 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
         f_sum[a] += f[a];
         const S* Ja = J + a * nu;
         for (int ii = kThetaP; ii < nu; ++ii) {
-          if (is_zero(Ja[ii])) continue;  // structural zeros of the partial velocities
+          if constexpr (!is_double)
+            if (is_zero(Ja[ii])) continue;  // structural zeros of the partial velocities (a dual costs 8)
           const S mJ = m * Ja[ii];
           e.sJ[z(3 * ii + a)] += mJ;
           S* row = Mu + ii * nu;
@@ -1172,22 +1184,31 @@ bool FeatherStopDynamics::rhs(double t, const VectorXd& x, bool gimbal_locked, V
 }
 
 bool FeatherStopDynamics::jacobian(double t, const double* x, bool gimbal_locked, double* J, DynamicsWorkspace& ws) const {
-  const int N = layout_.state_size;
+  const int N = layout_.state_size, work = layout_.work;
+  const auto idx = [N](int col, int row) { return static_cast<std::size_t>(col) * static_cast<std::size_t>(N) + static_cast<std::size_t>(row); };
   auto& w = *ws.impl;
   Evaluation<JacobianDual>& e = w.dual;
   e.collective_offset = ws.collective_offset;
   std::vector<JacobianDual>& xs = e.x_seed;
+  // The work state feeds nothing back (only its own rate is written): its column is zero and not seeded.
+  for (int i = 0; i < N; ++i) J[idx(work, i)] = 0.0;
   bool finite = true;
-  for (int start = 0; start < N; start += kJacobianDirections) {
+  int next = 0;  // the next state to seed
+  while (next < N) {
+    std::array<int, kJacobianDirections> seeded{};
+    int nd = 0;
     for (int i = 0; i < N; ++i) xs[static_cast<std::size_t>(i)] = JacobianDual(x[i]);
-    for (int d = 0; d < kJacobianDirections && start + d < N; ++d)
-      xs[static_cast<std::size_t>(start + d)].d[static_cast<std::size_t>(d)] = 1.0;
+    for (; nd < kJacobianDirections && next < N; ++next)
+      if (next != work) {
+        xs[static_cast<std::size_t>(next)].d[static_cast<std::size_t>(nd)] = 1.0;
+        seeded[static_cast<std::size_t>(nd++)] = next;
+      }
+    if (nd == 0) break;
     evaluate(t, xs.data(), gimbal_locked, e, false, std::nan(""));
     finite = finish(t, xs.data(), gimbal_locked, e, ws, w.x_dot_dual.data()) && finite;
-    for (int d = 0; d < kJacobianDirections && start + d < N; ++d)
+    for (int d = 0; d < nd; ++d)
       for (int i = 0; i < N; ++i)
-        J[static_cast<std::size_t>(start + d) * static_cast<std::size_t>(N) + static_cast<std::size_t>(i)] =
-            w.x_dot_dual[static_cast<std::size_t>(i)].d[static_cast<std::size_t>(d)];
+        J[idx(seeded[static_cast<std::size_t>(d)], i)] = w.x_dot_dual[static_cast<std::size_t>(i)].d[static_cast<std::size_t>(d)];
   }
   return finite;
 }

@@ -180,7 +180,7 @@ class FeatherStopDynamics {
   // The subsystems: one signature, called in a loop by evaluate().
   template <class S>
   void blade_terms(Evaluation<S>& e) const;
-  template <class S>
+  template <class S, int NB>
   void blade_point_terms(int blade, bool gimbal_locked, Evaluation<S>& e, bool want_outputs) const;
   template <class S>
   void wing_mode_terms(Evaluation<S>& e) const;

@@ -7,8 +7,8 @@
 // g[c] = df/du_c at tau = 0; d1 = df/dtau, d2 = d^2 f/dtau^2. For a point position R this gives the partial
 // velocities J = dR/du, the velocity d1 and the velocity-dependent ("bias") acceleration d2 exactly.
 // The entries are of scalar type S: double, or core/dual.hpp's Dual when the Jacobian of the equations
-// with respect to the state is wanted (a jet of duals). The gradient lives on the stack, sized by the
-// largest local coordinate count; only the first n entries are meaningful (nothing is zero-filled), so a
+// with respect to the state is wanted (a jet of duals). The gradient lives on the stack, of capacity N
+// (default: the largest local coordinate count); only the first n entries are meaningful (nothing is zero-filled), so a
 // constant (n = 0) costs three scalars. Only the operations the kinematics need are provided.
 
 #include <array>
@@ -22,16 +22,16 @@ namespace ff::featherstop {
 inline constexpr int kMaxLocalCoordinates = 24;
 
 /// The dual number of the Jacobian passes: state directions carried per pass.
-inline constexpr int kJacobianDirections = 4;
+inline constexpr int kJacobianDirections = 7;
 using JacobianDual = Dual<kJacobianDirections>;
 
-template <class S>
+template <class S, int N = kMaxLocalCoordinates>
 struct JetT {
   S v{0.0};   ///< value
   S d1{0.0};  ///< d/dtau
   S d2{0.0};  ///< d^2/dtau^2
   int n = 0;  ///< gradient entries in use
-  std::array<S, kMaxLocalCoordinates> g;  ///< d/du_c, c < n (entries beyond n are not set)
+  std::array<S, N> g;  ///< d/du_c, c < n <= N (entries beyond n are not set)
 
   JetT() = default;
   explicit JetT(const S& value) : v(value) {}
@@ -45,8 +45,8 @@ using Jet = JetT<double>;
 
 namespace jet_detail {
 // r.g = a.g op b.g over the union of the used entries; op2 for both, op1a / op1b for one side only.
-template <class S, class Both, class OnlyA, class OnlyB>
-void combine(JetT<S>& r, const JetT<S>& a, const JetT<S>& b, Both both, OnlyA only_a, OnlyB only_b) {
+template <class S, int N, class Both, class OnlyA, class OnlyB>
+void combine(JetT<S, N>& r, const JetT<S, N>& a, const JetT<S, N>& b, Both both, OnlyA only_a, OnlyB only_b) {
   const int lo = a.n < b.n ? a.n : b.n;
   r.n = a.n > b.n ? a.n : b.n;
   for (int c = 0; c < lo; ++c) {
@@ -60,9 +60,9 @@ void combine(JetT<S>& r, const JetT<S>& a, const JetT<S>& b, Both both, OnlyA on
 }
 }  // namespace jet_detail
 
-template <class S>
-JetT<S> operator+(const JetT<S>& a, const JetT<S>& b) {
-  JetT<S> r(a.v + b.v);
+template <class S, int N>
+JetT<S, N> operator+(const JetT<S, N>& a, const JetT<S, N>& b) {
+  JetT<S, N> r(a.v + b.v);
   r.d1 = a.d1 + b.d1;
   r.d2 = a.d2 + b.d2;
   jet_detail::combine(
@@ -70,9 +70,9 @@ JetT<S> operator+(const JetT<S>& a, const JetT<S>& b) {
       [](const S& y) { return y; });
   return r;
 }
-template <class S>
-JetT<S> operator-(const JetT<S>& a, const JetT<S>& b) {
-  JetT<S> r(a.v - b.v);
+template <class S, int N>
+JetT<S, N> operator-(const JetT<S, N>& a, const JetT<S, N>& b) {
+  JetT<S, N> r(a.v - b.v);
   r.d1 = a.d1 - b.d1;
   r.d2 = a.d2 - b.d2;
   jet_detail::combine(
@@ -80,18 +80,18 @@ JetT<S> operator-(const JetT<S>& a, const JetT<S>& b) {
       [](const S& y) { return -y; });
   return r;
 }
-template <class S>
-JetT<S> operator-(const JetT<S>& a) {
-  JetT<S> r(-a.v);
+template <class S, int N>
+JetT<S, N> operator-(const JetT<S, N>& a) {
+  JetT<S, N> r(-a.v);
   r.d1 = -a.d1;
   r.d2 = -a.d2;
   r.n = a.n;
   for (int c = 0; c < r.n; ++c) r.g[static_cast<std::size_t>(c)] = -a.g[static_cast<std::size_t>(c)];
   return r;
 }
-template <class S>
-JetT<S> operator*(const JetT<S>& a, const JetT<S>& b) {
-  JetT<S> r(a.v * b.v);
+template <class S, int N>
+JetT<S, N> operator*(const JetT<S, N>& a, const JetT<S, N>& b) {
+  JetT<S, N> r(a.v * b.v);
   r.d1 = a.d1 * b.v + a.v * b.d1;
   r.d2 = a.d2 * b.v + 2.0 * (a.d1 * b.d1) + a.v * b.d2;
   const S av = a.v, bv = b.v;
@@ -100,54 +100,54 @@ JetT<S> operator*(const JetT<S>& a, const JetT<S>& b) {
       [&](const S& y) { return av * y; });
   return r;
 }
-template <class S>
-JetT<S> operator*(double s, const JetT<S>& a) {
-  JetT<S> r(s * a.v);
+template <class S, int N>
+JetT<S, N> operator*(double s, const JetT<S, N>& a) {
+  JetT<S, N> r(s * a.v);
   r.d1 = s * a.d1;
   r.d2 = s * a.d2;
   r.n = a.n;
   for (int c = 0; c < r.n; ++c) r.g[static_cast<std::size_t>(c)] = s * a.g[static_cast<std::size_t>(c)];
   return r;
 }
-template <class S>
-JetT<S> operator*(const JetT<S>& a, double s) {
+template <class S, int N>
+JetT<S, N> operator*(const JetT<S, N>& a, double s) {
   return s * a;
 }
-template <class S>
-JetT<S> operator+(const JetT<S>& a, double s) {
-  JetT<S> r = a;
+template <class S, int N>
+JetT<S, N> operator+(const JetT<S, N>& a, double s) {
+  JetT<S, N> r = a;
   r.v += s;
   return r;
 }
-template <class S>
-JetT<S> operator+(double s, const JetT<S>& a) {
+template <class S, int N>
+JetT<S, N> operator+(double s, const JetT<S, N>& a) {
   return a + s;
 }
-template <class S>
-JetT<S> operator-(const JetT<S>& a, double s) {
+template <class S, int N>
+JetT<S, N> operator-(const JetT<S, N>& a, double s) {
   return a + (-s);
 }
-template <class S>
-JetT<S> operator-(double s, const JetT<S>& a) {
+template <class S, int N>
+JetT<S, N> operator-(double s, const JetT<S, N>& a) {
   return (-a) + s;
 }
-template <class S>
-JetT<S>& operator+=(JetT<S>& a, const JetT<S>& b) {
+template <class S, int N>
+JetT<S, N>& operator+=(JetT<S, N>& a, const JetT<S, N>& b) {
   return a = a + b;
 }
 
 /// f(a) for a scalar function with value f0, first derivative f1 and second derivative f2 at a.v.
-template <class S>
-JetT<S> chain(const JetT<S>& a, const S& f0, const S& f1, const S& f2) {
-  JetT<S> r(f0);
+template <class S, int N>
+JetT<S, N> chain(const JetT<S, N>& a, const S& f0, const S& f1, const S& f2) {
+  JetT<S, N> r(f0);
   r.d1 = f1 * a.d1;
   r.d2 = f1 * a.d2 + f2 * a.d1 * a.d1;
   r.n = a.n;
   for (int c = 0; c < r.n; ++c) r.g[static_cast<std::size_t>(c)] = f1 * a.g[static_cast<std::size_t>(c)];
   return r;
 }
-template <class S>
-JetT<S> sin(const JetT<S>& a) {
+template <class S, int N>
+JetT<S, N> sin(const JetT<S, N>& a) {
   using std::cos;
   using std::sin;
   using ff::cos;
@@ -155,8 +155,8 @@ JetT<S> sin(const JetT<S>& a) {
   const S s = sin(a.v), c = cos(a.v);
   return chain(a, s, c, -s);
 }
-template <class S>
-JetT<S> cos(const JetT<S>& a) {
+template <class S, int N>
+JetT<S, N> cos(const JetT<S, N>& a) {
   using std::cos;
   using std::sin;
   using ff::cos;
@@ -167,8 +167,8 @@ JetT<S> cos(const JetT<S>& a) {
 
 /// The value of a scalar of either type (for branches on the value only).
 using ff::value_of;
-template <class S>
-double value_of(const JetT<S>& a) {
+template <class S, int N>
+double value_of(const JetT<S, N>& a) {
   return value_of(a.v);
 }
 
