@@ -9,7 +9,7 @@
 namespace ff::aero {
 
 namespace {
-void require_positive(double v, const char* what) {
+void require_positive_input(double v, const char* what) {
   if (!std::isfinite(v) || v <= 0.0)
     throw std::invalid_argument(std::string("wing strip: ") + what + " must be finite and > 0, found " +
                                 std::to_string(v));
@@ -17,9 +17,9 @@ void require_positive(double v, const char* what) {
 }  // namespace
 
 WingStripLoads wing_strip_loads(const WingStripSection& s, const WingStripMotion& m) {
-  require_positive(s.chord, "chord");
-  require_positive(s.length, "length");
-  require_positive(m.density, "density");
+  require_positive_input(s.chord, "chord");
+  require_positive_input(s.length, "length");
+  require_positive_input(m.density, "density");
   if (!std::isfinite(m.airspeed) || !std::isfinite(m.wing_alpha) || !std::isfinite(m.beam_rate) ||
       !std::isfinite(m.chord_rate) || !std::isfinite(m.torsion) || !std::isfinite(m.torsion_rate))
     throw std::invalid_argument("wing strip: airspeed, wing angle of attack and wing motion must be finite");

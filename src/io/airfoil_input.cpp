@@ -13,7 +13,7 @@
 namespace ff::io {
 namespace {
 // Range ends written as decimals in the file; ends closer than this join.
-constexpr double kJoinTolerance = 1e-12;
+constexpr double kTableJoinTolerance = 1e-12;
 
 std::string lower_extension(const std::filesystem::path& p) {
   std::string e = p.extension().string();
@@ -109,16 +109,16 @@ aero::AirfoilSet read_airfoil_set(CaseNode& parent, const std::filesystem::path&
     const auto found_range = fmt::format("[{}, {}]", e.section.r_lo, e.section.r_hi);
     const auto expected = fmt::format("a range starting at r/R {}, where '{}' (airfoils[{}]) ends", p.section.r_hi,
                                       p.section.name, p.item);
-    if (e.section.r_lo < p.section.r_hi - kJoinTolerance)
+    if (e.section.r_lo < p.section.r_hi - kTableJoinTolerance)
       items[e.item].problem("r_over_R", expected,
                             fmt::format("{}, overlapping '{}' [{}, {}]", found_range, p.section.name,
                                         p.section.r_lo, p.section.r_hi));
-    else if (e.section.r_lo > p.section.r_hi + kJoinTolerance)
+    else if (e.section.r_lo > p.section.r_hi + kTableJoinTolerance)
       items[e.item].problem("r_over_R", expected,
                             fmt::format("{}, leaving r/R {} to {} without an airfoil", found_range, p.section.r_hi,
                                         e.section.r_lo));
   }
-  if (!entries.empty() && entries.back().section.r_hi < 1.0 - kJoinTolerance)
+  if (!entries.empty() && entries.back().section.r_hi < 1.0 - kTableJoinTolerance)
     items[entries.back().item].problem("r_over_R", "the outermost range to end at the blade tip, r/R = 1",
                                        fmt::format("[{}, {}]", entries.back().section.r_lo,
                                                    entries.back().section.r_hi));

@@ -184,7 +184,7 @@ AirframeOptions read_airframe_options(CaseNode& n) {
 }
 
 namespace {
-AirframeCase read_case(CaseFile f) {
+AirframeCase read_airframe_case(CaseFile f) {
   AirframeCase c;
   c.units = f.context->units;
   {
@@ -202,9 +202,9 @@ AirframeCase read_case(CaseFile f) {
 }
 }  // namespace
 
-AirframeCase load_airframe_case(const std::string& path) { return read_case(open_case_file(path)); }
+AirframeCase load_airframe_case(const std::string& path) { return read_airframe_case(open_case_file(path)); }
 AirframeCase parse_airframe_case(const std::string& text, const std::string& name) {
-  return read_case(parse_case_text(text, name));
+  return read_airframe_case(parse_case_text(text, name));
 }
 
 }  // namespace ff::io

@@ -662,7 +662,7 @@ struct Reader {
   }
 };
 
-FeatherStopCase read_file(CaseFile file, const std::filesystem::path& dir) {
+FeatherStopCase read_featherstop_file(CaseFile file, const std::filesystem::path& dir) {
   FeatherStopCase out;
   {
     CaseNode root(file.root, "", file.context);
@@ -682,11 +682,11 @@ FeatherStopCase read_featherstop(CaseNode& root, const std::filesystem::path& ca
 }
 
 FeatherStopCase load_featherstop_case(const std::string& path) {
-  return read_file(open_case_file(path), std::filesystem::path(path).parent_path());
+  return read_featherstop_file(open_case_file(path), std::filesystem::path(path).parent_path());
 }
 
 FeatherStopCase parse_featherstop_case(const std::string& text, const std::string& name) {
-  return read_file(parse_case_text(text, name), std::filesystem::path("."));
+  return read_featherstop_file(parse_case_text(text, name), std::filesystem::path("."));
 }
 
 }  // namespace ff::io

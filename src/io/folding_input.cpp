@@ -233,7 +233,7 @@ FoldingModel read_folding(CaseNode& f) {
 }
 
 namespace {
-FoldingCase read_case(CaseFile file) {
+FoldingCase read_folding_case(CaseFile file) {
   FoldingCase c;
   c.units = file.context->units;
   {
@@ -255,9 +255,9 @@ FoldingCase read_case(CaseFile file) {
 }
 }  // namespace
 
-FoldingCase load_folding_case(const std::string& path) { return read_case(open_case_file(path)); }
+FoldingCase load_folding_case(const std::string& path) { return read_folding_case(open_case_file(path)); }
 FoldingCase parse_folding_case(const std::string& text, const std::string& name) {
-  return read_case(parse_case_text(text, name));
+  return read_folding_case(parse_case_text(text, name));
 }
 
 }  // namespace ff::io

@@ -13,7 +13,7 @@ namespace ff::io {
 
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
+std::vector<std::string> split_history_row(const std::string& line) {
   std::vector<std::string> out;
   std::string cell;
   std::stringstream ss(line);
@@ -44,7 +44,7 @@ HistoryTable read_history_csv(const std::string& path) {
   int lineno = 0;
   if (!std::getline(in, line)) throw InputError({{path, 1, "", "a header row", "an empty file"}});
   ++lineno;
-  for (const auto& cell : split(line)) {
+  for (const auto& cell : split_history_row(line)) {
     const auto open = cell.rfind(" [");
     if (open != std::string::npos && cell.back() == ']') {
       t.names.push_back(cell.substr(0, open));
@@ -64,7 +64,7 @@ HistoryTable read_history_csv(const std::string& path) {
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty() || line == "\r") continue;
-    const auto cells = split(line);
+    const auto cells = split_history_row(line);
     if (cells.size() != t.names.size())
       throw InputError({{path, lineno, "", fmt::format("{} cells as the header", t.names.size()), fmt::format("{}", cells.size())}});
     for (std::size_t i = 0; i < cells.size(); ++i) {

@@ -83,7 +83,7 @@ void read_stability(CaseNode& s, StabilityCase& out) {
   }
 }
 
-StabilityCase read_file(CaseFile file, const std::filesystem::path& dir) {
+StabilityCase read_stability_file(CaseFile file, const std::filesystem::path& dir) {
   StabilityCase out;
   // A stability case needs no time-domain run: give the feather-stop reader a nominal one.
   if (file.root["featherstop"] && file.root["featherstop"].IsMap() && !file.root["featherstop"]["run"]) {
@@ -108,11 +108,11 @@ StabilityCase read_file(CaseFile file, const std::filesystem::path& dir) {
 }  // namespace
 
 StabilityCase load_stability_case(const std::string& path) {
-  return read_file(open_case_file(path), std::filesystem::path(path).parent_path());
+  return read_stability_file(open_case_file(path), std::filesystem::path(path).parent_path());
 }
 
 StabilityCase parse_stability_case(const std::string& text, const std::string& name) {
-  return read_file(parse_case_text(text, name), std::filesystem::path("."));
+  return read_stability_file(parse_case_text(text, name), std::filesystem::path("."));
 }
 
 }  // namespace ff::io

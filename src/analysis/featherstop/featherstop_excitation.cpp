@@ -13,13 +13,13 @@ namespace ff::featherstop {
 
 namespace {
 
-[[noreturn]] void bad(const std::string& what, const std::string& expected, double found) {
+[[noreturn]] void bad_excitation(const std::string& what, const std::string& expected, double found) {
   throw std::invalid_argument("featherstop model: " + what + ": expected " + expected + ", found " +
                               std::to_string(found));
 }
 
 void check_finite(double v, const std::string& what) {
-  if (!std::isfinite(v)) bad(what, "a finite number", v);
+  if (!std::isfinite(v)) bad_excitation(what, "a finite number", v);
 }
 
 double component_velocity(const GustComponent& g, double t, double airspeed) {
@@ -54,8 +54,8 @@ void validate_gust(const GustComponent& g, const std::string& what, double airsp
   check_finite(g.start_time, what + ".start_time");
   if (g.shape == GustProfile::sinusoidal) check_finite(g.frequency, what + ".frequency");
   if (g.shape == GustProfile::one_minus_cosine) {
-    if (!(g.length > 0.0) || !std::isfinite(g.length)) bad(what + ".length", "> 0", g.length);
-    if (!(airspeed > 0.0)) bad("flight.airspeed", "> 0 for a 1-cosine gust (it lasts length / U)", airspeed);
+    if (!(g.length > 0.0) || !std::isfinite(g.length)) bad_excitation(what + ".length", "> 0", g.length);
+    if (!(airspeed > 0.0)) bad_excitation("flight.airspeed", "> 0 for a 1-cosine gust (it lasts length / U)", airspeed);
   }
 }
 
@@ -240,14 +240,14 @@ void validate_excitation(const FeatherStopModel& model) {
   validate_harmonic(x.cyclic.longitudinal_cos, "excitation.cyclic.longitudinal_cos");
   validate_harmonic(x.cyclic.longitudinal_sin, "excitation.cyclic.longitudinal_sin");
   const PylonVane& v = x.vane;
-  if (!(v.area >= 0.0) || !std::isfinite(v.area)) bad("excitation.vane.area", ">= 0", v.area);
-  if (!(v.lift_slope >= 0.0) || !std::isfinite(v.lift_slope)) bad("excitation.vane.lift_slope", ">= 0", v.lift_slope);
+  if (!(v.area >= 0.0) || !std::isfinite(v.area)) bad_excitation("excitation.vane.area", ">= 0", v.area);
+  if (!(v.lift_slope >= 0.0) || !std::isfinite(v.lift_slope)) bad_excitation("excitation.vane.lift_slope", ">= 0", v.lift_slope);
   check_finite(v.steady_incidence, "excitation.vane.steady_incidence");
   check_finite(v.start_time, "excitation.vane.start_time");
   validate_harmonic(v.oscillation, "excitation.vane.oscillation");
   if (vane_active(model)) {
     const std::size_t n = model.wing_pylon.modes.size();
-    if (n == 0) bad("excitation.vane", "wing-pylon modes (the vane loads them through its mode data)", 0.0);
+    if (n == 0) bad_excitation("excitation.vane", "wing-pylon modes (the vane loads them through its mode data)", 0.0);
     for (const auto* p : {&v.phi_x, &v.phi_y, &v.phi_z})
       if (p->size() != n)
         throw std::invalid_argument("featherstop model: excitation.vane mode data: expected " + std::to_string(n) +

@@ -160,7 +160,7 @@ struct StripNode {
 };
 
 // Everything the builder knows beyond the FoldingStructure fields.
-struct Built {
+struct BuiltFolding {
   FoldingStructure s;
   std::vector<BeamTag> beam_tags;
   std::vector<ReleaseTag> release_tags;
@@ -230,9 +230,9 @@ void validate(const FoldingModel& m) {
 
 std::string fmt_deg(double rad) { return fmt::format("{:g} deg", rad * 180.0 / kPiLocal); }
 
-Built build(const FoldingModel& m, double fold) {
+BuiltFolding build_tagged(const FoldingModel& m, double fold) {
   validate(m);
-  Built out;
+  BuiltFolding out;
   FoldingStructure& S = out.s;
   S.fold_angle = fold;
   Builder b;
@@ -756,7 +756,7 @@ FoldingModes modes_of(const FoldingStructure& s, const std::vector<BeamTag>& bea
 }  // namespace
 
 FoldingStructure build_folding_structure(const FoldingModel& model, double fold_angle) {
-  return build(model, fold_angle).s;
+  return build_tagged(model, fold_angle).s;
 }
 
 FoldingModes folding_normal_modes(const FoldingStructure& s, int count) {

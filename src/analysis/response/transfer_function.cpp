@@ -21,7 +21,7 @@ using cd = std::complex<double>;
 
 // The p-k solver's floor on k (Q_I / k grows like ln k for aperiodic roots); the same value here so that
 // aperiodic roots are those of the same equations.
-constexpr double kMinK = 1e-4;
+constexpr double kSmallestReducedFrequency = 1e-4;
 // A root whose |Im p| is below this fraction of |p| is real (aperiodic); eigen-solutions of real matrices give
 // real roots with imaginary parts of round-off size.
 constexpr double kRealRootTol = 1e-8;
@@ -50,7 +50,7 @@ PkMatrices pk_matrices(const ResponseSystem& s, double k, double omega, const Ei
   const double v = s.speed, br = m.reference_semichord();
   const Eigen::MatrixXcd qa = m.aero_matrix_v2(k, s.density);
   const Eigen::MatrixXd ke = m.stiffness() - v * v * qa.real();
-  const Eigen::MatrixXd ce = m.complex_stiffness().imag() / std::max(omega, kMinK * v / br) - (v * br / k) * qa.imag();
+  const Eigen::MatrixXd ce = m.complex_stiffness().imag() / std::max(omega, kSmallestReducedFrequency * v / br) - (v * br / k) * qa.imag();
   const Eigen::LLT<Eigen::MatrixXd> llt(m.mass());
   PkMatrices r;
   r.a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
@@ -271,7 +271,7 @@ TransferFunction build_transfer_function(const ResponseSystem& s, const Eigen::M
     }
     // residues of the p-k system at each p-k root's own k
     for (const auto& r : roots) {
-      const double k = std::max(r.k, kMinK);
+      const double k = std::max(r.k, kSmallestReducedFrequency);
       const auto pm = pk_matrices(s, k, std::max(r.p.imag(), 0.0), forces);
       const auto eg = eigen_with_left(pm.a, "p-k system");
       const Eigen::Index at = nearest(eg.values, r.p, true);

@@ -13,7 +13,7 @@
 namespace ff::io::report {
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
+std::vector<std::string> split_table_row(const std::string& line) {
   std::vector<std::string> cells;
   std::string cell;
   for (char ch : line) {
@@ -66,7 +66,7 @@ ResultTable ResultTable::parse(const std::string& text, const std::string& name)
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty() || line == "\r") continue;
-    auto cells = split(line);
+    auto cells = split_table_row(line);
     if (t.columns_.empty()) {
       for (const auto& c : cells) t.columns_.push_back(parse_header(c));
       continue;
