@@ -18,7 +18,7 @@ namespace ff::io {
 
 namespace {
 
-int mark_line(const YAML::Node& n) { return n.IsDefined() && n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+int study_line(const YAML::Node& n) { return n.IsDefined() && n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 
 std::string found_text(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
@@ -32,7 +32,7 @@ struct StudyReader {
   std::vector<InputIssue> issues;
 
   void problem(const YAML::Node& n, int fallback_line, const std::string& key, const std::string& expected) {
-    issues.push_back({file, n.IsDefined() ? mark_line(n) : fallback_line, key, expected, found_text(n)});
+    issues.push_back({file, n.IsDefined() ? study_line(n) : fallback_line, key, expected, found_text(n)});
   }
   // Unknown keys of a map are errors.
   void check_keys(const YAML::Node& m, const std::string& path, const std::set<std::string>& known) {
@@ -41,7 +41,7 @@ struct StudyReader {
     for (const auto& kv : m) {
       const auto key = kv.first.Scalar();
       if (!known.count(key))
-        issues.push_back({file, mark_line(kv.first), path.empty() ? key : path + "." + key, "a known key: " + list,
+        issues.push_back({file, study_line(kv.first), path.empty() ? key : path + "." + key, "a known key: " + list,
                           "unknown key '" + key + "'"});
     }
   }
@@ -49,11 +49,11 @@ struct StudyReader {
     const auto n = m[key];
     const auto where = path.empty() ? key : path + "." + key;
     if (!n.IsDefined()) {
-      if (required) issues.push_back({file, mark_line(m), where, "a text", "nothing (required key missing)"});
+      if (required) issues.push_back({file, study_line(m), where, "a text", "nothing (required key missing)"});
       return "";
     }
     if (!n.IsScalar() || n.Scalar().empty()) {
-      problem(n, mark_line(m), where, "a text");
+      problem(n, study_line(m), where, "a text");
       return "";
     }
     return n.Scalar();
@@ -75,12 +75,12 @@ struct StudyReader {
         const auto e = n[i];
         const auto at = fmt::format("{}[{}]", where, i);
         if (!e.IsScalar()) {
-          problem(e, mark_line(n), at, "a single value (a number or a word)");
+          problem(e, study_line(n), at, "a single value (a number or a word)");
           continue;
         }
         auto v = study::Value::of_text(e.Scalar());
         if (sw.mode == study::Mode::scale && !v.number) {
-          problem(e, mark_line(n), at, "a number (a scale factor)");
+          problem(e, study_line(n), at, "a number (a scale factor)");
           continue;
         }
         sw.values.push_back(std::move(v));
@@ -90,7 +90,7 @@ struct StudyReader {
     if (n.IsDefined() && n.IsMap()) {
       check_keys(n, where, {"from", "to", "count", "spacing"});
       study::Range r;
-      r.line = mark_line(n);
+      r.line = study_line(n);
       const auto from = number(n["from"], where + ".from", r.line);
       const auto to = number(n["to"], where + ".to", r.line);
       const auto c = n["count"];
@@ -117,15 +117,15 @@ struct StudyReader {
 
   // An override value of a named case: a single value or {scale: k}.
   std::optional<study::Override> override_value(const std::string& key, const YAML::Node& v, const std::string& where) {
-    if (v.IsScalar()) return study::Override{key, study::Mode::set, study::Value::of_text(v.Scalar()), mark_line(v), where};
+    if (v.IsScalar()) return study::Override{key, study::Mode::set, study::Value::of_text(v.Scalar()), study_line(v), where};
     if (v.IsMap() && v.size() == 1 && v["scale"].IsDefined()) {
-      const auto k = number(v["scale"], where + ".scale", mark_line(v));
+      const auto k = number(v["scale"], where + ".scale", study_line(v));
       if (!k) return std::nullopt;
-      return study::Override{key, study::Mode::scale, study::Value::of_text(v["scale"].Scalar()), mark_line(v), where};
+      return study::Override{key, study::Mode::scale, study::Value::of_text(v["scale"].Scalar()), study_line(v), where};
     }
     if (v.IsSequence() || v.IsMap()) {  // a list or map value, kept as YAML text
       study::Value y{YAML::Dump(v), std::nullopt, true};
-      return study::Override{key, study::Mode::set, y, mark_line(v), where};
+      return study::Override{key, study::Mode::set, y, study_line(v), where};
     }
     problem(v, 0, where, "a value or {scale: k}");
     return std::nullopt;
@@ -175,7 +175,7 @@ study::Spec read(const YAML::Node& root, const std::string& name, const std::fil
   }
   if (root["combine"].IsDefined()) {
     const auto c = root["combine"];
-    spec.combine_line = mark_line(c);
+    spec.combine_line = study_line(c);
     if (c.IsScalar() && c.Scalar() == "zip")
       spec.combine = study::Combine::zip;
     else if (!(c.IsScalar() && c.Scalar() == "product"))
@@ -187,7 +187,7 @@ study::Spec read(const YAML::Node& root, const std::string& name, const std::fil
     for (const auto& kv : common) {
       const auto key = kv.first.Scalar();
       if (auto ov = r.override_value(key, kv.second, "overrides." + key)) {
-        ov->line = mark_line(kv.first);
+        ov->line = study_line(kv.first);
         spec.overrides.push_back(std::move(*ov));
       }
     }
@@ -198,12 +198,12 @@ study::Spec read(const YAML::Node& root, const std::string& name, const std::fil
       const auto s = sweeps[i];
       const auto where = fmt::format("sweeps[{}]", i);
       if (!s.IsMap()) {
-        r.problem(s, mark_line(sweeps), where, "a sweep {key, set | scale, name, unit}");
+        r.problem(s, study_line(sweeps), where, "a sweep {key, set | scale, name, unit}");
         continue;
       }
       r.check_keys(s, where, {"key", "name", "unit", "set", "scale"});
       study::Sweep sw;
-      sw.line = mark_line(s);
+      sw.line = study_line(s);
       sw.key_path = r.text(s, "key", where, true);
       const auto last = sw.key_path.substr(sw.key_path.rfind('.') + 1);
       sw.name = s["name"].IsDefined() ? r.text(s, "name", where, true) : last;
@@ -230,12 +230,12 @@ study::Spec read(const YAML::Node& root, const std::string& name, const std::fil
       const auto c = cases[i];
       const auto where = fmt::format("cases[{}]", i);
       if (!c.IsMap()) {
-        r.problem(c, mark_line(cases), where, "a named case {name, overrides}");
+        r.problem(c, study_line(cases), where, "a named case {name, overrides}");
         continue;
       }
       r.check_keys(c, where, {"name", "overrides"});
       study::NamedCase nc;
-      nc.line = mark_line(c);
+      nc.line = study_line(c);
       nc.name = r.text(c, "name", where, true);
       const auto o = c["overrides"];
       if (o.IsDefined() && !o.IsMap()) r.problem(o, nc.line, where + ".overrides", "a map of KEY.PATH: value | {scale: k}");
@@ -243,7 +243,7 @@ study::Spec read(const YAML::Node& root, const std::string& name, const std::fil
         for (const auto& kv : o) {
           const auto key = kv.first.Scalar();
           if (auto ov = r.override_value(key, kv.second, where + ".overrides." + key)) {
-            ov->line = mark_line(kv.first);
+            ov->line = study_line(kv.first);
             nc.overrides.push_back(std::move(*ov));
           }
         }
@@ -258,11 +258,11 @@ study::Spec read(const YAML::Node& root, const std::string& name, const std::fil
       const auto q = collect[i];
       const auto where = fmt::format("collect[{}]", i);
       if (!q.IsMap()) {
-        r.problem(q, mark_line(collect), where, "a quantity {name, path, unit}");
+        r.problem(q, study_line(collect), where, "a quantity {name, path, unit}");
         continue;
       }
       r.check_keys(q, where, {"name", "path", "unit"});
-      study::Quantity quantity{mark_line(q["path"]), r.text(q, "name", where, true), r.text(q, "path", where, true),
+      study::Quantity quantity{study_line(q["path"]), r.text(q, "name", where, true), r.text(q, "path", where, true),
                                r.text(q, "unit", where, false)};
       spec.collect.push_back(std::move(quantity));
     }
@@ -272,7 +272,7 @@ study::Spec read(const YAML::Node& root, const std::string& name, const std::fil
   const auto base = open_case_file(spec.baseline);
   for (std::size_t i = 0; i < spec.sweeps.size(); ++i)
     if (const auto miss = missing_key(base.root, spec.sweeps[i].key_path); !miss.empty())
-      r.issues.push_back({name, mark_line(sweeps[i]["key"]), fmt::format("sweeps[{}].key", i),
+      r.issues.push_back({name, study_line(sweeps[i]["key"]), fmt::format("sweeps[{}].key", i),
                           "a key path of the baseline " + spec.baseline + " (or its aircraft file)", miss});
   for (const auto& o : spec.overrides)
     if (const auto miss = missing_key(base.root, o.key_path); !miss.empty())

@@ -21,7 +21,7 @@ void require_positive(double v, const std::string& what) {
 void require_finite(double v, const std::string& what) {
   if (!std::isfinite(v)) bad(what, "a finite value", v);
 }
-constexpr double kFoot = 0.3048;  // m, exact
+constexpr double kFootLength = 0.3048;  // m, exact
 }  // namespace
 
 double windmilling_collective(double airspeed, double radius, double rotor_speed, double shaft_angle,
@@ -159,7 +159,7 @@ double flap_damping_coefficient(double lock_number, double airspeed, double roto
 
 double optimum_feather_time(double diameter) {
   require_positive(diameter, "optimum feather time: rotor diameter");
-  return 2.75 * std::sqrt(diameter / (38.5 * kFoot));  // eq. 225
+  return 2.75 * std::sqrt(diameter / (38.5 * kFootLength));  // eq. 225
 }
 
 }  // namespace ff::rotor
