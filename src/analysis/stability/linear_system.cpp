@@ -4,9 +4,13 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "core/diagnostics.hpp"
+#include "analysis/stability/root_bracket.hpp"
 #include "core/units.hpp"
 
 namespace ff::stability {
@@ -42,12 +46,18 @@ double twist_at(const featherstop::Rotor& r, double radius) {
 
 struct InnerTrim {
   VectorXd x;
-  double torque = 0, residual = 0;
+  double torque = 0, residual = 0, initial_residual = 0;
   int iterations = 0;
+  bool converged = false;
+  [[nodiscard]] std::string failure() const {
+    return fmt::format("static equilibrium not converged: |q_ddot| {:.3e} (undeflected {:.3e}) after {} Newton iterations",
+                       residual, initial_residual, iterations);
+  }
 };
 
 // Newton on q_ddot = 0 (and the induced-velocity rate) over the selected coordinates at t = 0.
-InnerTrim solve_coordinates(const FeatherStopModel& m, const TrimSettings& s) {
+// start: a neighbouring equilibrium's state (continuation), else the undeflected state.
+InnerTrim solve_coordinates(const FeatherStopModel& m, const TrimSettings& s, const VectorXd* start = nullptr) {
   FeatherStopModel base = m;
   base.interference.enabled = false;  // axisymmetric equilibrium
   const FeatherStopDynamics dyn(base);
@@ -72,6 +82,12 @@ InnerTrim solve_coordinates(const FeatherStopModel& m, const TrimSettings& s) {
   for (int k = 0; k < nc; ++k) residual_states.push_back(nc + k);
   if (sel.inflow >= 0) residual_states.push_back(sel.inflow);
   VectorXd res = residual(r.x, nullptr);
+  r.initial_residual = res.norm();
+  if (start != nullptr && start->size() == r.x.size()) {
+    r.x = *start;
+    res = residual(r.x, nullptr);
+  }
+  bool step_met = nu == 0;
   for (int it = 0; it < s.max_iterations && nu > 0; ++it) {
     const MatrixXd J = state_jacobian(dyn, sel, 0.0, r.x, locked);
     MatrixXd Jr(nu, nu);
@@ -95,13 +111,17 @@ InnerTrim solve_coordinates(const FeatherStopModel& m, const TrimSettings& s) {
     r.iterations = it + 1;
     double zn = 0;
     for (int k = 0; k < nu; ++k) zn = std::max(zn, std::abs(r.x(sel.states[static_cast<std::size_t>(unknown_states[static_cast<std::size_t>(k)])])));
-    if (step * dz.lpNorm<Eigen::Infinity>() <= s.tolerance * std::max(1.0, zn)) break;
+    if (step * dz.lpNorm<Eigen::Infinity>() <= s.tolerance * std::max(1.0, zn)) {
+      step_met = true;
+      break;
+    }
   }
   featherstop::DynamicsOutputs o;
   res = residual(r.x, &o);
   r.residual = res.norm();
   r.torque = -o.drive_torque;  // torque the rotor absorbs at the held speed (negative: it drives)
   if (!std::isfinite(r.residual)) throw SolverError("stability trim: no static equilibrium (residual not finite)");
+  r.converged = step_met && (r.residual <= s.residual_reduction * r.initial_residual || r.residual <= 1e-10);
   return r;
 }
 
@@ -132,41 +152,58 @@ Equilibrium trim_equilibrium(const FeatherStopModel& model, const TrimSettings& 
   eq.gimbal_locked = gimbal_locked_in(model);
   double c = model.rotor.controls.collective.value(0.0);
   InnerTrim in;
+  const std::string where = fmt::format("{:.2f} rpm, {:.3f} m/s", omega / kRpmToRadPerSec, model.flight.airspeed);
   if (!wind) {
     in = solve_coordinates(model, settings);
+    if (!in.converged) throw SolverError("stability trim at " + where + ": " + in.failure());
   } else {
-    // Secant on the holding torque; first guess: zero angle of attack at 3/4 R (the eq. 134 idea).
+    // Holding torque against collective: bracketed and solved by Illinois steps; first guess zero angle
+    // of attack at 3/4 R (the eq. 134 idea) or the caller's (a neighbouring point's) collective.
     const double r75 = 0.75 * model.rotor.radius;
     if (model.flight.airspeed > 0.0) c = std::atan2(model.flight.airspeed, omega * r75) - twist_at(model.rotor, r75);
-    double c0 = c, c1 = c + 0.5 * kDegToRad;
-    InnerTrim i0 = solve_coordinates(with_collective(model, c0), settings);
-    InnerTrim i1 = solve_coordinates(with_collective(model, c1), settings);
-    bool done = false;
-    for (int it = 0; it < settings.max_iterations; ++it) {
-      const double d = i1.torque - i0.torque;
-      if (d == 0.0) break;
-      const double c2 = c1 - i1.torque * (c1 - c0) / d;
-      c0 = c1;
-      i0 = i1;
-      c1 = c2;
-      i1 = solve_coordinates(with_collective(model, c1), settings);
-      if (std::abs(c1 - c0) <= 1e-11) {
-        done = true;
-        break;
+    if (std::isfinite(settings.initial_collective)) c = settings.initial_collective;
+    // Each collective's coordinates start from the last converged equilibrium (continuation), then,
+    // failing that, from the undeflected state.
+    VectorXd last;
+    auto torque_at = [&](double coll, std::string* why) -> std::optional<double> {
+      InnerTrim t;
+      try {
+        const FeatherStopModel mc = with_collective(model, coll);
+        if (last.size() > 0) t = solve_coordinates(mc, settings, &last);
+        if (!t.converged) t = solve_coordinates(mc, settings);
+      } catch (const SolverError& e) {
+        *why = e.what();
+        return std::nullopt;
       }
-    }
-    if (!done || !std::isfinite(c1))
-      throw SolverError("stability trim: no windmilling collective (zero rotor torque) found at " +
-                        std::to_string(omega / kRpmToRadPerSec) + " rpm, " + std::to_string(model.flight.airspeed) +
-                        " m/s");
-    c = c1;
-    in = i1;
+      if (!t.converged) {
+        *why = t.failure();
+        return std::nullopt;
+      }
+      last = t.x;
+      return t.torque;
+    };
+    BracketSettings bs;
+    bs.step = 0.5 * kDegToRad;
+    bs.lower = c - settings.collective_search;
+    bs.upper = c + settings.collective_search;
+    bs.x_tolerance = 1e-14 * std::max(1.0, std::abs(c));  // ~20 ulp: the torque to round-off
+    bs.max_evaluations = settings.max_torque_evaluations;
+    const BracketResult br = find_root(torque_at, c, bs);
+    eq.torque_evaluations = br.evaluations;
+    if (!br.ok)
+      throw SolverError(fmt::format("stability trim: no windmilling collective (zero rotor torque) at {}: {}", where,
+                                    "rotor torque [N m] against collective [rad]: " + br.reason));
+    c = br.x;
+    in = solve_coordinates(with_collective(model, c), settings);
+    if (!in.converged && last.size() > 0) in = solve_coordinates(with_collective(model, c), settings, &last);
+    if (!in.converged) throw SolverError("stability trim at " + where + ": " + in.failure());
   }
   eq.model = with_collective(model, c);
   eq.collective = c;
   eq.x = in.x;
   eq.torque = in.torque;
   eq.residual = in.residual;
+  eq.initial_residual = in.initial_residual;
   eq.iterations = in.iterations;
   return eq;
 }

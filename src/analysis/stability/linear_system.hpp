@@ -2,6 +2,8 @@
 // transformation to fixed-frame coordinates, periodic residual, Floquet monodromy.
 #pragma once
 
+#include <limits>
+
 // The feather-stop coordinates of the rotor are rotating-frame ones: the gimbal a', b' and the cyclic
 // blade modes (eqs. 41-43, 56-62) weight blade k by cos/sin of its position 2 pi (k-1)/N on the hub,
 // and individual blade coordinates belong to one blade. The multiblade transformation writes them as
@@ -35,14 +37,23 @@ struct Equilibrium {
   double collective = 0;                ///< collective at the equilibrium [rad]
   double torque = 0;                    ///< rotor holding torque at the equilibrium [N m]
   double residual = 0;                  ///< |q_ddot| at the equilibrium [SI]
-  int iterations = 0;
+  double initial_residual = 0;          ///< |q_ddot| of the undeflected start at that collective [SI]
+  int iterations = 0;                   ///< Newton iterations of the coordinates at the trim collective
+  int torque_evaluations = 0;           ///< collectives tried by the windmilling trim (0: not windmilling)
   bool gimbal_locked = false;
 };
 
 struct TrimSettings {
   bool windmilling = true;   ///< collective for zero rotor torque; otherwise the model's collective
   double tolerance = 1e-10;  ///< relative Newton step
-  int max_iterations = 40;
+  int max_iterations = 40;   ///< Newton iterations of the coordinates
+  /// The coordinates' equilibrium is accepted when the Newton step meets the tolerance and |q_ddot| has
+  /// fallen to this fraction of its undeflected-start value (or to zero).
+  double residual_reduction = 1e-8;
+  /// Windmilling: first guess of the collective [rad]; NaN: zero angle of attack at 3/4 R.
+  double initial_collective = std::numeric_limits<double>::quiet_NaN();
+  double collective_search = 20.0 * 0.017453292519943295;  ///< bracket search half-width about the guess [rad]
+  int max_torque_evaluations = 80;
 };
 
 /// The model at a constant rotor speed and airspeed: prescribed speed (the rotor speed is not a degree
@@ -53,7 +64,9 @@ struct TrimSettings {
 
 /// Static equilibrium of every coordinate at t = 0 with rates zero (Newton on q_ddot with the state
 /// Jacobian), the collective for zero holding torque when windmilling (the rotor turning). Interference
-/// is off during trim (axisymmetric equilibrium). Throws SolverError when Newton fails.
+/// is off during trim (axisymmetric equilibrium). The windmilling collective is bracketed by expanding
+/// steps from the guess and found by Illinois steps (root_bracket.hpp). Throws SolverError, with the
+/// reason, when the coordinates' Newton does not converge or no zero-torque collective exists in the search.
 [[nodiscard]] Equilibrium trim_equilibrium(const featherstop::FeatherStopModel& model, const TrimSettings& settings);
 
 /// Which states of the feather-stop first-order state the linear analysis keeps: coordinates except psi

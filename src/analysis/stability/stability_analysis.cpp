@@ -34,6 +34,10 @@ PointResult analyse_point(const featherstop::FeatherStopModel& base, double omeg
   Equilibrium eq = trim_equilibrium(model, o.trim);
   r.collective = eq.collective;
   r.torque = eq.torque;
+  r.trim_residual = eq.residual;
+  r.trim_initial_residual = eq.initial_residual;
+  r.trim_iterations = eq.iterations;
+  r.torque_evaluations = eq.torque_evaluations;
   DerivativeAerodynamics aero = o.derivative_law ? o.derivative_law(omega, airspeed) : o.derivative_aero;
   const LinearModel lm(std::move(eq), std::move(aero));
   const CoordinateInfo info = coordinate_info(lm);
@@ -110,24 +114,37 @@ PointResult safe_point(const featherstop::FeatherStopModel& base, double omega, 
   }
 }
 
+// Windmilling trim first guess from a neighbouring trimmed point: its collective plus the change of the
+// 3/4-radius inflow angle between the two airspeeds (eq. 134's zero angle of attack).
+StabilityOptions warm_started(const StabilityOptions& o, const featherstop::FeatherStopModel& base,
+                              const PointResult* near, double omega, double U) {
+  StabilityOptions w = o;
+  if (near == nullptr || !near->ok || !o.trim.windmilling) return w;
+  const double r75 = 0.75 * base.rotor.radius;
+  w.trim.initial_collective = near->collective + std::atan2(U, omega * r75) - std::atan2(near->airspeed, omega * r75);
+  return w;
+}
+
 struct Crossing {
   double airspeed = 0;
   std::string kind;
   double frequency = 0;
   int evaluations = 0;
+  int failed = 0;
   double bracket = 0;
 };
 
 // Bisection on the tracked mode between a stable lower and an unstable upper airspeed; each trial point is
 // continued by MAC from the stable side's mode.
 Crossing refine(const featherstop::FeatherStopModel& base, double omega, double a, double b, Mode lo, Mode hi,
-                const StabilityOptions& o) {
+                const PointResult& lo_point, const StabilityOptions& o) {
   Crossing c;
   double ga = margin_of(lo, o.damping_threshold), gb = margin_of(hi, o.damping_threshold);
   while (b - a > o.boundary_tolerance && c.evaluations < 60) {
     const double m = 0.5 * (a + b);
-    const PointResult p = safe_point(base, omega, m, o);
+    const PointResult p = safe_point(base, omega, m, warm_started(o, base, &lo_point, omega, m));
     ++c.evaluations;
+    if (!p.ok) ++c.failed;
     const int k = p.ok ? continue_mode(lo, p.modes, o.tracking) : -1;
     if (k < 0) {  // lost the mode: treat the point as the unstable side (conservative)
       b = m;
@@ -175,11 +192,15 @@ Boundary locate_boundary(const featherstop::FeatherStopModel& base, RpmSweep& s,
     }
     bool found = false;
     for (std::size_t t : unstable) {
-      const int k0 = s.tracks[t].index[j - 1], k1 = s.tracks[t].index[j];
+      // The stable side: the last trimmed point below j on which the track exists (failed points stepped over).
+      std::size_t jp = j - 1;
+      while (jp > 0 && (!pts[jp].ok || s.tracks[t].index[jp] < 0)) --jp;
+      const int k0 = s.tracks[t].index[jp], k1 = s.tracks[t].index[j];
       Crossing c;
-      if (k0 >= 0 && pts[j - 1].ok && o.locate_boundary) {
-        c = refine(base, s.rotor_speed, pts[j - 1].airspeed, pts[j].airspeed, pts[j - 1].modes[static_cast<std::size_t>(k0)],
-                   pts[j].modes[static_cast<std::size_t>(k1)], o);
+      if (k0 >= 0 && pts[jp].ok && o.locate_boundary) {
+        c = refine(base, s.rotor_speed, pts[jp].airspeed, pts[j].airspeed, pts[jp].modes[static_cast<std::size_t>(k0)],
+                   pts[j].modes[static_cast<std::size_t>(k1)], pts[jp], o);
+        bd.skipped = static_cast<int>(j - jp - 1);
       } else {  // the track appears unstable, or no refinement: the grid point
         const Mode& m = pts[j].modes[static_cast<std::size_t>(k1)];
         c.airspeed = pts[j].airspeed;
@@ -196,6 +217,7 @@ Boundary locate_boundary(const featherstop::FeatherStopModel& base, RpmSweep& s,
         found = true;
       }
       bd.evaluations += c.evaluations;
+      bd.failed_evaluations += c.failed;
     }
     return bd;
   }
@@ -218,8 +240,10 @@ StabilityResult analyse_stability(const featherstop::FeatherStopModel& base, con
     if (!(omega >= 0.0)) throw std::invalid_argument("stability: rotor speeds must be >= 0");
     RpmSweep s;
     s.rotor_speed = omega;
+    const PointResult* warm = nullptr;  // the last trimmed point of this rotor speed
     for (double U : o.airspeeds) {
-      s.points.push_back(safe_point(base, omega, U, o));
+      s.points.push_back(safe_point(base, omega, U, warm_started(o, base, warm, omega, U)));
+      if (s.points.back().ok) warm = &s.points.back();
       ++done;
       if (o.progress)
         o.progress(fmt::format("stability: {:.1f} rpm, {:.2f} m/s ({} of {}){}", omega / kRpmToRadPerSec, U, done, total,

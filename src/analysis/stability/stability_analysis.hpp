@@ -44,6 +44,10 @@ struct PointResult {
   double rotor_speed = 0, airspeed = 0;
   double collective = 0;           ///< trim collective [rad]
   double torque = 0;               ///< rotor torque at trim [N m]
+  double trim_residual = 0;        ///< |q_ddot| of the coordinates' equilibrium [SI]
+  double trim_initial_residual = 0;  ///< |q_ddot| of the undeflected start [SI]
+  int trim_iterations = 0;         ///< Newton iterations of the coordinates
+  int torque_evaluations = 0;      ///< collectives tried by the windmilling trim
   std::string method;              ///< "multiblade", "floquet", "time_invariant (rotor stopped)"
   std::string reason;              ///< why that method
   double periodic_residual = 0;    ///< of the multiblade matrix over one revolution (0 when stopped)
@@ -61,6 +65,8 @@ struct Boundary {
   std::string mode;           ///< critical track
   double frequency = 0;       ///< of the critical mode at the boundary [rad/s]
   int evaluations = 0;        ///< root-finder operating points
+  int failed_evaluations = 0; ///< of those, points that did not trim (treated as the unstable side)
+  int skipped = 0;            ///< failed grid points stepped over below the crossing
   double bracket = 0;         ///< final bracket width [m/s]
   double margin = 0;          ///< airspeed - limit_factor V_L [m/s] (0 without a limit speed)
   bool margin_met = true;

@@ -62,6 +62,21 @@ CsvTable root_locus_table(const StabilityResult& r) {
   return t;
 }
 
+CsvTable point_table(const StabilityResult& r) {
+  CsvTable t({CsvColumn::rpm("rotor_speed"), CsvColumn::quantity("airspeed", dim::velocity), knots("airspeed"),
+              CsvColumn::text("trimmed"), CsvColumn::fixed("collective", "deg", 1.0 / kDegToRad),
+              CsvColumn::quantity("rotor_torque", dim::moment), CsvColumn::plain("trim_residual"),
+              CsvColumn::plain("trim_initial_residual"), CsvColumn::plain("newton_iterations"),
+              CsvColumn::plain("torque_evaluations"), CsvColumn::text("method"), CsvColumn::text("reason")});
+  for (const auto& s : r.sweeps)
+    for (const auto& p : s.points)
+      t.add_row({p.rotor_speed, p.airspeed, p.airspeed, std::string(p.ok ? "yes" : "no"), p.collective, p.torque,
+                 p.trim_residual, p.trim_initial_residual, static_cast<double>(p.trim_iterations),
+                 static_cast<double>(p.torque_evaluations), p.ok ? p.method : std::string(""),
+                 p.ok ? std::string("") : p.message});
+  return t;
+}
+
 CsvTable boundary_table(const StabilityResult& r) {
   CsvTable t({CsvColumn::rpm("rotor_speed"), CsvColumn::text("kind"), CsvColumn::quantity("airspeed", dim::velocity),
               knots("airspeed"), CsvColumn::text("critical_mode"), CsvColumn::hertz("frequency"),
@@ -109,6 +124,7 @@ nlohmann::json stability_summary(const StabilityResult& r, const StabilityOption
         pj["base_state_acceleration"] = p.base_drift;
         pj["collective_deg"] = p.collective / kDegToRad;
         pj["rotor_torque"] = u.from_si(p.torque, dim::moment);
+        pj["trim_residual"] = p.trim_residual;
         if (p.method == "floquet") pj["min_harmonic_share"] = p.min_harmonic_share;
       }
       pts.push_back(pj);
@@ -122,6 +138,8 @@ nlohmann::json stability_summary(const StabilityResult& r, const StabilityOption
                       {"frequency_hz", b.frequency / (2.0 * kPi)},
                       {"bracket_kt", b.bracket / kMetresPerKnot},
                       {"evaluations", b.evaluations},
+                      {"failed_evaluations", b.failed_evaluations},
+                      {"failed_points_stepped_over", b.skipped},
                       {"margin_kt", b.margin / kMetresPerKnot},
                       {"margin_met", b.margin_met}};
     nlohmann::json tr = nlohmann::json::array();
@@ -130,6 +148,14 @@ nlohmann::json stability_summary(const StabilityResult& r, const StabilityOption
     sweeps.push_back(sj);
   }
   j["methods_used"] = methods;
+  int failed = 0, points = 0;
+  for (const auto& s : r.sweeps)
+    for (const auto& p : s.points) {
+      ++points;
+      if (!p.ok) ++failed;
+    }
+  j["points"] = points;
+  j["points_failed"] = failed;
   j["largest_multiblade_periodic_residual"] = worst_residual;
   j["largest_base_state_acceleration"] = worst_drift;
   j["sweeps"] = sweeps;
@@ -140,6 +166,7 @@ void write_stability(const StabilityResult& r, const StabilityOptions& o, const 
                      const UnitSystem& u, const nlohmann::json& extra) {
   begin_output(dir);
   eigenvalue_table(r).write(dir / "eigenvalues.csv", u);
+  point_table(r).write(dir / "points.csv", u);
   root_locus_table(r).write(dir / "root_loci.csv", u);
   boundary_table(r).write(dir / "boundary.csv", u);
   write_json(dir / "summary.json", stability_summary(r, o, u, extra));

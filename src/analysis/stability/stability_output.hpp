@@ -1,5 +1,5 @@
-// Result files of the stability analysis: eigenvalues.csv, root_loci.csv, boundary.csv (units in the
-// headers) and summary.json.
+// Result files of the stability analysis: eigenvalues.csv, points.csv, root_loci.csv, boundary.csv (units
+// in the headers) and summary.json.
 #pragma once
 
 #include <filesystem>
@@ -16,12 +16,15 @@ namespace ff::stability {
 [[nodiscard]] CsvTable eigenvalue_table(const StabilityResult& result);
 /// One row per track and point (the root locus of each named mode).
 [[nodiscard]] CsvTable root_locus_table(const StabilityResult& result);
+/// One row per operating point: trimmed or not (with the reason), collective, torque, the coordinates'
+/// equilibrium residual and iterations, the method.
+[[nodiscard]] CsvTable point_table(const StabilityResult& result);
 /// Boundary airspeed per rotor speed, critical mode, kind, margin against limit_factor x V_L.
 [[nodiscard]] CsvTable boundary_table(const StabilityResult& result);
 /// Options, methods used and why, periodic residuals, boundaries, status.
 [[nodiscard]] nlohmann::json stability_summary(const StabilityResult& result, const StabilityOptions& options,
                                                const UnitSystem& units, const nlohmann::json& extra = nlohmann::json::object());
-/// Writes the four files into out_dir (whatever was computed).
+/// Writes the five files into out_dir (whatever was computed).
 void write_stability(const StabilityResult& result, const StabilityOptions& options, const std::filesystem::path& out_dir,
                      const UnitSystem& units, const nlohmann::json& extra = nlohmann::json::object());
 

@@ -1,0 +1,118 @@
+// Stability trim robustness: the safeguarded root finder (bracket, Illinois, bisection fallback) on
+// residuals with known roots, a jump without a root, a hole where the residual cannot be evaluated and no
+// sign change; the windmilling trim from a far first guess and its reported coordinate residual.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "analysis/stability/linear_system.hpp"
+#include "analysis/stability/root_bracket.hpp"
+#include "core/units.hpp"
+#include "stability_test_models.hpp"
+
+using namespace ff;
+using namespace ff::stability;
+
+namespace {
+
+BracketSettings wide() {
+  BracketSettings s;
+  s.step = 0.1;
+  s.lower = -10.0;
+  s.upper = 10.0;
+  s.x_tolerance = 1e-13;
+  return s;
+}
+
+}  // namespace
+
+TEST(StabilityTrim, RootFinderSolvesWallisCubic) {
+  // x^3 - 2x - 5 = 0 (Wallis, the classic test of Newton's method): x = 2.0945514815423265...
+  const auto f = [](double x, std::string*) -> std::optional<double> { return x * x * x - 2.0 * x - 5.0; };
+  const BracketResult r = find_root(f, 0.0, wide());
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_NEAR(r.x, 2.0945514815423265, 1e-12);  // bracket 1e-13; bound 1e-12
+  EXPECT_LT(r.evaluations, 40);                    // bracketing ~6, Illinois superlinear
+}
+
+TEST(StabilityTrim, RootFinderStepsOverAJumpToTheRoot) {
+  // f jumps by +0.5 at x = 1 (a stall break) and has its one root at 1.5: the bracket from 0 contains both.
+  const auto f = [](double x, std::string*) -> std::optional<double> { return x - 2.0 + (x > 1.0 ? 0.5 : 0.0); };
+  const BracketResult r = find_root(f, 0.0, wide());
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_NEAR(r.x, 1.5, 1e-12);
+}
+
+TEST(StabilityTrim, RootFinderReportsASignChangeWithoutARoot) {
+  // f < 0 below 1.3 and > 0 above: the bracket shrinks onto the jump, which is reported, not returned.
+  const auto f = [](double x, std::string*) -> std::optional<double> { return x < 1.3 ? x - 2.0 : x + 1.0; };
+  const BracketResult r = find_root(f, 0.0, wide());
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(r.bracketed);
+  EXPECT_NE(r.reason.find("jump"), std::string::npos) << r.reason;
+  EXPECT_LE(r.a, 1.3);
+  EXPECT_GE(r.b, 1.3);
+  EXPECT_LT(r.b - r.a, 1e-12);
+}
+
+TEST(StabilityTrim, RootFinderWalksPastPointsItCannotEvaluate) {
+  // No value in (0.25, 0.75) (an inner solve that fails there); the root 2 lies beyond.
+  const auto f = [](double x, std::string* why) -> std::optional<double> {
+    if (x > 0.25 && x < 0.75) {
+      *why = "no equilibrium";
+      return std::nullopt;
+    }
+    return x - 2.0;
+  };
+  const BracketResult r = find_root(f, 0.0, wide());
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_NEAR(r.x, 2.0, 1e-12);
+}
+
+TEST(StabilityTrim, RootFinderReportsNoSignChange) {
+  const auto f = [](double x, std::string*) -> std::optional<double> { return x * x + 1.0; };
+  const BracketResult r = find_root(f, 0.0, wide());
+  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.bracketed);
+  EXPECT_NE(r.reason.find("no sign change"), std::string::npos) << r.reason;
+  EXPECT_NEAR(r.x, 0.0, 0.1);  // the smallest |f| found: the grid point nearest the minimum
+}
+
+TEST(StabilityTrim, WindmillingTrimFromAFarGuessFindsTheIdealTwistsZeroCollective) {
+  // Twist atan(U / (Omega r)): alpha = 0 at every strip at zero collective, no drag, so zero torque there
+  // (eq. 134 exactly). From a guess 20 deg off the bracket search must still find it, and the
+  // coordinates' equilibrium residual is reported and small.
+  const stability_test::RotorSpec spec;
+  const double omega = 30.0, U = 0.7 * omega * spec.radius;
+  auto m = stability_test::strip_rotor(spec, U, omega);
+  m.rotor.flapping = featherstop::FlappingModel::gimbal;
+  TrimSettings t;
+  t.windmilling = true;
+  t.initial_collective = 20.0 * kDegToRad;
+  const auto eq = trim_equilibrium(operating_model(m, omega, U), t);
+  EXPECT_LT(std::abs(eq.collective), 1e-9);
+  EXPECT_LT(std::abs(eq.torque), 1e-6);
+  EXPECT_GT(eq.torque_evaluations, 2);
+  EXPECT_LE(eq.residual, 1e-8 * eq.initial_residual + 1e-10);
+}
+
+TEST(StabilityTrim, NoWindmillingCollectiveWithDragInStillAirIsReportedWithTheReason) {
+  // At zero airspeed lift is normal to the disc and drag (cd0 0.01) always absorbs torque: no collective
+  // gives zero torque (windmilling needs an axial flow), so the trim fails with the search's reason.
+  const stability_test::RotorSpec spec;
+  const double omega = 30.0;
+  auto m = stability_test::strip_rotor(spec, 0.0, omega);
+  m.rotor.airfoils = stability_test::lift_only_set(0.01);
+  m.rotor.flapping = featherstop::FlappingModel::gimbal;
+  TrimSettings t;
+  t.windmilling = true;
+  t.collective_search = 10.0 * kDegToRad;
+  try {
+    (void)trim_equilibrium(operating_model(m, omega, 0.0), t);
+    FAIL() << "a windmilling collective was found in still air with drag";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("no sign change"), std::string::npos) << e.what();
+  }
+}
