@@ -15,6 +15,16 @@ namespace ff::assembly {
 using featherstop::BladeMode;
 using featherstop::BladeModeKind;
 
+namespace {
+// A shape at the tip R: linear through the two outermost solver stations when they end inboard of R (the
+// Myklestad masses sit at segment centres; the finite-element nodes end at R).
+double at_tip(const std::vector<double>& r, const std::vector<double>& y, double tip) {
+  const std::size_t n = r.size();
+  if (n < 2 || !(tip > r[n - 1])) return interp_linear(r, y, tip);
+  return y[n - 1] + (y[n - 1] - y[n - 2]) * (tip - r[n - 1]) / (r[n - 1] - r[n - 2]);
+}
+}  // namespace
+
 BladeBasis blade_modal_basis(const rotor::RotorModel& rotor, const std::vector<featherstop::BladeStation>& st,
                              const BladeBasisOptions& o) {
   BladeBasis out;
@@ -59,6 +69,8 @@ BladeBasis blade_modal_basis(const rotor::RotorModel& rotor, const std::vector<f
         mode.lag.push_back(-interp_linear(modes.station_radius, sm.lag, s.radius));  // structure: + lead; here + lag
         mode.torsion.push_back(interp_linear(modes.station_radius, sm.pitch, s.radius));
       }
+      out.tip_flap.push_back(at_tip(modes.station_radius, sm.flap, rotor.blade.table.tip_radius));
+      out.tip_lag.push_back(-at_tip(modes.station_radius, sm.lag, rotor.blade.table.tip_radius));
       out.modes.push_back(std::move(mode));
     }
   }

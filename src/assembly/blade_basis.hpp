@@ -30,6 +30,7 @@ struct BladeBasisOptions {
 
 struct BladeBasis {
   std::vector<featherstop::BladeMode> modes;
+  std::vector<double> tip_flap, tip_lag;  ///< each mode's phi_eta, phi_xi at r = R (featherstop::BladeModes)
   std::vector<std::string> notes;  ///< modes left out and why
 };
 

@@ -37,6 +37,8 @@ featherstop::FeatherStopModel featherstop_model(const model::Aircraft& a, const 
                              : std::make_shared<const BladeBasis>(blade_modal_basis(rotor, R.stations, bm));
     R.blade_modes.reference_rotor_speed = bm.rotor_speed;
     R.blade_modes.modes = basis->modes;
+    R.blade_modes.tip_flap = basis->tip_flap;
+    R.blade_modes.tip_lag = basis->tip_lag;
     if (notes) notes->insert(notes->end(), basis->notes.begin(), basis->notes.end());
   }
   R.speed = o.speed;

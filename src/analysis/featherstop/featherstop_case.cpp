@@ -69,6 +69,8 @@ void assemble(FeatherStopCase& c) {
     try {
       auto basis = assembly::blade_modal_basis(*P.rotor, R.stations, opt);
       R.blade_modes.modes = std::move(basis.modes);
+      R.blade_modes.tip_flap = std::move(basis.tip_flap);
+      R.blade_modes.tip_lag = std::move(basis.tip_lag);
       for (auto& n : basis.notes) c.notes.push_back(std::move(n));
     } catch (const std::exception& e) {
       issues.push_back(with(b.at, "blade modes the modal analysis can compute", e.what()));

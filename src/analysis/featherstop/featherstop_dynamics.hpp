@@ -165,6 +165,8 @@ class FeatherStopDynamics {
     double chordwise = 0;
   };
   [[nodiscard]] const std::vector<Point>& points() const { return points_; }
+  /// Blade k's modal coordinates from the generalized coordinates, zeta_k = W_k q (modes x n).
+  [[nodiscard]] const Eigen::MatrixXd& blade_map(std::size_t k) const { return blade_map_[k]; }
   /// Local coordinates per blade point (8 + blade modes).
   [[nodiscard]] int local_coordinates() const { return local_; }
 

@@ -88,6 +88,10 @@ void validate(const FeatherStopModel& model) {
     if (bm.coupling == BladeModeCoupling::multiblade && m.kind == BladeModeKind::cyclic && nb < 3)
       bad("rotor.blade_count", ">= 3 for the cyclic mode " + b + " (eqs. 58-62)", std::to_string(nb));
   }
+  for (const auto* tip : {&bm.tip_flap, &bm.tip_lag}) {
+    const std::string name = tip == &bm.tip_flap ? "rotor.blade_modes.tip_flap" : "rotor.blade_modes.tip_lag";
+    for (std::size_t j = 0; j < tip->size(); ++j) finite((*tip)[j], idx(name, j));
+  }
 
   if (r.flapping == FlappingModel::gimbal) {
     non_negative(r.gimbal.damping, "rotor.gimbal.damping");

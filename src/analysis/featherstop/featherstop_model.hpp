@@ -72,6 +72,10 @@ struct BladeModes {
   BladeModeCoupling coupling = BladeModeCoupling::multiblade;
   double reference_rotor_speed = 0;  ///< rotor speed the mode frequencies were computed at [rad/s]
   std::vector<BladeMode> modes;
+  /// phi_eta and phi_xi of each mode at the tip r = R (as BladeMode's), for the tip deflection outputs only;
+  /// not one per mode (empty, or left from modes since replaced): extrapolated linearly from the two outermost
+  /// stations.
+  std::vector<double> tip_flap, tip_lag;
 };
 
 enum class FlappingModel {

@@ -380,6 +380,7 @@ class Recorder {
     add("potential_energy", kEnergy, false, true);
     add("total_energy", kEnergy, false, true);
     add("nonconservative_work", kEnergy, false);
+    add_tip_channels();
   }
 
   /// Appends one sample of the states (from the integrator's dense output; no evaluation of the
@@ -452,6 +453,7 @@ class Recorder {
     put(o.potential_energy);
     put(o.kinetic_energy + o.potential_energy);
     put(x(L.work));
+    put_tips(x, put);
     return ok;
   }
 
@@ -464,9 +466,58 @@ class Recorder {
     ch.load = load;
     r_.channels.push_back(std::move(ch));
   }
+  // Blade tip deflections in the hub frame (docs/THEORY.md, Blade tip deflections): per blade, out of the
+  // plane of rotation (+ thrust side, e3) R (sin beta_k - sin a_0) + eta_tip cos a_0, and in the plane
+  // (+ lead, e6) -xi_tip; beta_k = a_0 + a' cos psi_k + b' sin psi_k on a gimbal, eta_tip = sum phi_eta(R) zeta_kj.
+  void add_tip_channels() {
+    const auto& m = dyn_.model();
+    const auto& bm = m.rotor.blade_modes;
+    const auto& st = m.rotor.stations;
+    const std::size_t n = st.size();
+    auto at_tip = [&](const std::vector<double>& given, std::size_t j, const std::vector<double>& shape) {
+      if (given.size() == bm.modes.size()) return given[j];  // else stale or absent
+      if (n < 2) return shape.back();
+      return shape[n - 1] + (shape[n - 1] - shape[n - 2]) * (m.rotor.radius - st[n - 1].radius) /
+                                (st[n - 1].radius - st[n - 2].radius);
+    };
+    for (std::size_t j = 0; j < bm.modes.size(); ++j) {
+      tip_flap_.push_back(at_tip(bm.tip_flap, j, bm.modes[j].flap));
+      tip_lag_.push_back(at_tip(bm.tip_lag, j, bm.modes[j].lag));
+    }
+    for (int k = 0; k < m.rotor.blade_count; ++k) {
+      add("blade" + std::to_string(k + 1) + "_tip_out_of_plane", dim::length, false);
+      add("blade" + std::to_string(k + 1) + "_tip_in_plane", dim::length, false);
+    }
+  }
+  template <class Put>
+  void put_tips(const VectorXd& x, Put& put) {
+    const auto& L = dyn_.layout();
+    const auto& m = dyn_.model();
+    const int nb = m.rotor.blade_count;
+    const double a0 = m.rotor.precone, R = m.rotor.radius;
+    const Eigen::Map<const VectorXd> q(x.data(), L.n);
+    for (int k = 0; k < nb; ++k) {
+      double beta = a0;
+      if (L.a_prime >= 0) {
+        const double pk = 2.0 * kPi * k / nb;  // the multiblade azimuth offset of blade k (eqs. 41-43)
+        beta += std::cos(pk) * x(L.a_prime) + std::sin(pk) * x(L.b_prime);
+      }
+      double eta = 0.0, xi = 0.0;
+      if (!tip_flap_.empty()) {
+        const VectorXd zeta = dyn_.blade_map(static_cast<std::size_t>(k)) * q;
+        for (std::size_t j = 0; j < tip_flap_.size(); ++j) {
+          eta += tip_flap_[j] * zeta(static_cast<Eigen::Index>(j));
+          xi += tip_lag_[j] * zeta(static_cast<Eigen::Index>(j));
+        }
+      }
+      put(R * (std::sin(beta) - std::sin(a0)) + eta * std::cos(a0));
+      put(-xi);
+    }
+  }
   const FeatherStopDynamics& dyn_;
   FeatherStopResult& r_;
   VectorXd xd_;
+  std::vector<double> tip_flap_, tip_lag_;  // each blade mode's phi_eta, phi_xi at r = R
 };
 
 struct Start {
