@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/featherstop/featherstop_case.hpp"
+#include "analysis/featherstop/featherstop_harmonics.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "command.hpp"
 #include "io/featherstop_input.hpp"
@@ -73,7 +74,9 @@ Command featherstop_command() {
           extra["rotor_summary"] = io::rotor_summary_json(
               rotor::summarize(*in.parts.rotor, in.model.flight.density, {in.model.rotor.speed.schedule.value(0.0)}),
               *in.units);
-        io::write_featherstop(in.model, in.options, result, inv.out, *in.units, extra);
+        // 1, N and 2N per rev over the steady window (run.harmonics, else the default: docs/THEORY.md)
+        const auto harmonics = featherstop::harmonic_analysis(result, in.model.rotor.blade_count, in.harmonics);
+        io::write_featherstop(in.model, in.options, result, inv.out, *in.units, extra, &harmonics);
         const double t_end = result.time.empty() ? 0.0 : result.time.back();
         std::cout << fmt::format("feather-stop: {} samples to t = {:.4f} s, {} integrator steps; status {}\n",
                                  result.time.size(), t_end, result.statistics.steps, io::status_name(result.summary.status));

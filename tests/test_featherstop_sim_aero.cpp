@@ -10,6 +10,7 @@
 
 #include "aero/airfoil_set.hpp"
 #include "aero/airfoil_table.hpp"
+#include "analysis/featherstop/featherstop_harmonics.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "core/units.hpp"
 #include "rotor/special_provisions.hpp"
@@ -255,5 +256,14 @@ TEST(FeatherStopSimAero, HubLoadsOfARotorInFrontOfAWingHoldOnlyBladePassageHarmo
         EXPECT_LT(mag[static_cast<std::size_t>(k)], kSymmetry * 1e3 + kSymmetry * h3) << name << " harmonic " << k;
       }
     std::printf("%s: 3P %.4g, 6P %.4g, 9P %.4g (1P %.2g)\n", name, mag[3], mag[6], mag[9], mag[1]);
+    // The harmonic analysis (least squares over the same revolution, last sample excluded) is this DFT.
+    const auto h = harmonic_analysis(r, 3, {0.0, (per_rev - 1) / opt.sample_rate});
+    ASSERT_TRUE(h.done) << h.note;
+    for (const auto& c : h.channels)
+      if (c.name == name) {
+        EXPECT_NEAR(c.amplitude[0], mag[1], 1e-9 * h3) << name << " 1P";
+        EXPECT_NEAR(c.amplitude[1], mag[3], 1e-9 * h3) << name << " 3P";
+        EXPECT_NEAR(c.amplitude[2], mag[6], 1e-9 * h3) << name << " 6P";
+      }
   }
 }

@@ -642,6 +642,12 @@ struct Reader {
       O.trim.max_iterations = t->integer_or("max_iterations", 50, 1, 10000);
     }
     O.runaway_angle = r.angle_deg_or("runaway_angle_deg", 1.5, Check::in_range(1, 180));
+    if (auto h = r.optional_child("harmonics")) {  // the steady window of the harmonic analysis [s]
+      c.harmonics.start = h->number_or("start", dim::time, -1.0, Check::non_negative());
+      c.harmonics.end = h->number_or("end", dim::time, -1.0, Check::positive());
+      if (c.harmonics.start >= 0.0 && c.harmonics.end >= 0.0 && !(c.harmonics.end > c.harmonics.start))
+        h->problem("end", "end > start", fmt::format("{} <= {}", c.harmonics.end, c.harmonics.start));
+    }
   }
 
   void read() {

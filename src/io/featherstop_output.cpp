@@ -168,12 +168,73 @@ nlohmann::json featherstop_summary(const FeatherStopModel& m, const RunOptions& 
   return j;
 }
 
+namespace {
+double channel_value(const featherstop::ChannelHarmonics& c, double si, const UnitSystem& u) {
+  Channel ch;
+  ch.name = c.name;
+  ch.dimension = c.dimension;
+  ch.angle = c.angle;
+  return in_column_units(channel_column(ch), si, u);
+}
+std::string channel_unit(const featherstop::ChannelHarmonics& c, const UnitSystem& u) {
+  Channel ch;
+  ch.name = c.name;
+  ch.dimension = c.dimension;
+  ch.angle = c.angle;
+  return column_unit(channel_column(ch), u);
+}
+}  // namespace
+
+CsvTable harmonics_table(const featherstop::HarmonicAnalysis& h, const UnitSystem& u) {
+  std::vector<CsvColumn> cols{CsvColumn::text("channel"), CsvColumn::text("unit"), CsvColumn::plain("mean")};
+  for (int n : h.orders) {
+    cols.push_back(CsvColumn::plain("amplitude_" + std::to_string(n) + "P"));
+    cols.push_back(CsvColumn::fixed("phase_" + std::to_string(n) + "P", "deg", 1.0));
+  }
+  CsvTable t(cols);
+  for (const auto& c : h.channels) {
+    std::vector<CsvTable::Cell> row{c.name, channel_unit(c, u), channel_value(c, c.mean, u)};
+    for (std::size_t k = 0; k < h.orders.size(); ++k) {
+      row.emplace_back(channel_value(c, c.amplitude[k], u));
+      row.emplace_back(c.phase[k] / kDegToRad);
+    }
+    t.add_row(row);
+  }
+  return t;
+}
+
+nlohmann::json harmonics_summary(const featherstop::HarmonicAnalysis& h, const UnitSystem& u) {
+  nlohmann::json j{{"done", h.done}, {"note", h.note}};
+  if (!h.done) return j;
+  j["file"] = "harmonics.csv";
+  j["start"] = h.start;
+  j["end"] = h.end;
+  j["revolutions"] = h.revolutions;
+  j["mean_rotor_speed_rpm"] = h.mean_rotor_speed / kRpmToRadPerSec;
+  j["orders_per_rev"] = h.orders;
+  nlohmann::json ch = nlohmann::json::array();
+  for (const auto& c : h.channels) {
+    if (c.name.rfind("hub_", 0) != 0 && c.name.rfind("blade1_", 0) != 0) continue;
+    nlohmann::json a = nlohmann::json::object();
+    for (std::size_t k = 0; k < h.orders.size(); ++k) a[std::to_string(h.orders[k]) + "P"] = channel_value(c, c.amplitude[k], u);
+    ch.push_back({{"name", c.name}, {"unit", channel_unit(c, u)}, {"amplitude", a}});
+  }
+  j["channels"] = ch;
+  return j;
+}
+
 void write_featherstop(const FeatherStopModel& model, const RunOptions& options, const FeatherStopResult& result,
-                       const std::filesystem::path& out_dir, const UnitSystem& units, const nlohmann::json& extra) {
+                       const std::filesystem::path& out_dir, const UnitSystem& units, const nlohmann::json& extra,
+                       const featherstop::HarmonicAnalysis* harmonics) {
   begin_output(out_dir);
   time_history_table(result).write(out_dir / "time_history.csv", units);
   if (!result.load_time.empty()) loads_history_table(result).write(out_dir / "loads_history.csv", units);
-  write_json(out_dir / "summary.json", featherstop_summary(model, options, result, units, extra));
+  auto summary = featherstop_summary(model, options, result, units, extra);
+  if (harmonics != nullptr) {
+    if (harmonics->done) harmonics_table(*harmonics, units).write(out_dir / "harmonics.csv", units);
+    summary["harmonics"] = harmonics_summary(*harmonics, units);
+  }
+  write_json(out_dir / "summary.json", summary);
 }
 
 }  // namespace ff::io

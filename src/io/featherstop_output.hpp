@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/featherstop/featherstop_harmonics.hpp"
 #include "analysis/featherstop/featherstop_model.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "core/output.hpp"
@@ -38,10 +39,19 @@ using featherstop::RunOptions;
                                                  const FeatherStopResult& result, const UnitSystem& units,
                                                  const nlohmann::json& extra = nlohmann::json::object());
 
-/// Writes out_dir/time_history.csv, out_dir/loads_history.csv (loads below the state rate only) and
-/// out_dir/summary.json (whatever the run computed, also after a blow-up).
+/// harmonics.csv: one row per channel, its unit, mean, then amplitude and phase at each order (1, N, 2N per rev)
+/// in the channel's column units (angles in deg), phases in deg (x = mean + sum A_n cos(n psi - phi_n)).
+[[nodiscard]] CsvTable harmonics_table(const featherstop::HarmonicAnalysis& h, const UnitSystem& units);
+/// The summary's `harmonics`: window, revolutions, mean rotor speed, orders, note, and the amplitudes of the
+/// hub loads and blade 1's channels.
+[[nodiscard]] nlohmann::json harmonics_summary(const featherstop::HarmonicAnalysis& h, const UnitSystem& units);
+
+/// Writes out_dir/time_history.csv, out_dir/loads_history.csv (loads below the state rate only),
+/// out_dir/harmonics.csv (with a harmonic analysis that was done) and out_dir/summary.json (whatever the run
+/// computed, also after a blow-up).
 void write_featherstop(const FeatherStopModel& model, const RunOptions& options, const FeatherStopResult& result,
                        const std::filesystem::path& out_dir, const UnitSystem& units,
-                       const nlohmann::json& extra = nlohmann::json::object());
+                       const nlohmann::json& extra = nlohmann::json::object(),
+                       const featherstop::HarmonicAnalysis* harmonics = nullptr);
 
 }  // namespace ff::io

@@ -10,6 +10,7 @@
 #include "aero/wing_strip.hpp"
 #include "airframe/airframe_model.hpp"
 #include "airframe/airframe_modes.hpp"
+#include "analysis/featherstop/featherstop_harmonics.hpp"
 #include "analysis/featherstop/featherstop_model.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "core/diagnostics.hpp"
@@ -92,6 +93,7 @@ struct FeatherStopCase {
   std::string wing_mode_source;      ///< "computed", "pylon_only", "table" or "none"
   std::vector<std::string> notes;    ///< what the assembly derived (removed rotor mass, eq. 134 collective ...)
   FeatherStopParts parts;
+  HarmonicWindow harmonics;          ///< `run.harmonics`: the window of the harmonic analysis (default: negative)
   bool assembled = false;
 };
 
