@@ -30,6 +30,7 @@ const std::map<std::string, int> kRank{{"core", 0},     {"model", 1},    {"struc
 const std::set<std::string> kAnalysisDataHeaders{
     "analysis/airfoil/airfoil_report.hpp",            // AirfoilReport
     "analysis/featherstop/featherstop_case.hpp",      // FeatherStopCase, FeatherStopParts (what io reads into)
+    "analysis/featherstop/featherstop_harmonics.hpp",  // HarmonicWindow (read), HarmonicAnalysis (written)
     "analysis/featherstop/featherstop_model.hpp",     // FeatherStopModel (read by io, summarised by the writer)
     "analysis/featherstop/featherstop_simulation.hpp",  // RunOptions, FeatherStopResult
     "analysis/flutter/divergence.hpp",                // DivergenceResult
