@@ -82,7 +82,7 @@ TEST(StabilityTrim, RootFinderReportsNoSignChange) {
 
 TEST(StabilityTrim, WindmillingTrimFromAFarGuessFindsTheIdealTwistsZeroCollective) {
   // Twist atan(U / (Omega r)): alpha = 0 at every strip at zero collective, no drag, so zero torque there
-  // (eq. 134 exactly). From a guess 20 deg off the bracket search must still find it, and the
+  // (eq. 134 exactly). From a guess 15 deg off the bracket search must still find it, and the
   // coordinates' equilibrium residual is reported and small.
   const stability_test::RotorSpec spec;
   const double omega = 30.0, U = 0.7 * omega * spec.radius;
@@ -90,7 +90,7 @@ TEST(StabilityTrim, WindmillingTrimFromAFarGuessFindsTheIdealTwistsZeroCollectiv
   m.rotor.flapping = featherstop::FlappingModel::gimbal;
   TrimSettings t;
   t.windmilling = true;
-  t.initial_collective = 20.0 * kDegToRad;
+  t.initial_collective = 15.0 * kDegToRad;  // inside the +-20 deg search
   const auto eq = trim_equilibrium(operating_model(m, omega, U), t);
   EXPECT_LT(std::abs(eq.collective), 1e-9);
   EXPECT_LT(std::abs(eq.torque), 1e-6);
