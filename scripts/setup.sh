@@ -35,4 +35,6 @@ if [ ! -f "$here/web/node_modules/.package-lock.json" ] ||
 fi
 
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-cmake --build "$build" -j"$(nproc)"
+# FEATHERFOLD_BUILD_TARGETS: only these targets (scripts/test.sh's sanitizer pass); default: all.
+read -r -a targets <<< "${FEATHERFOLD_BUILD_TARGETS:-}"
+cmake --build "$build" -j"$(nproc)" ${targets[@]:+--target "${targets[@]}"}

@@ -10,16 +10,32 @@ jobs=$(nproc)
 # Chromium renders the HTML report in tests (only here: the run-example command does not need it).
 export FEATHERFOLD_EXTRA_PACKAGES="chromium fonts-dejavu-core"
 phase() { echo "test.sh: $1 done at $((SECONDS / 60)) min $((SECONDS % 60)) s" >&2; }
+sanitizers=1
+[ "${FEATHERFOLD_SKIP_SANITIZERS:-0}" != "1" ] || sanitizers=0
 "$here/scripts/setup.sh" "$here/build" -DFEATHERFOLD_WERROR=ON -DBUILD_TESTING=ON -DFEATHERFOLD_BUILD_BENCHMARKS=ON
 phase "set-up and build"
+asan_log="$here/build-asan.log"
+if [ "$sanitizers" = 1 ]; then
+  # The sanitizer build runs beside the normal tests, which leave about half of the two cores idle (serial
+  # example chains, Chromium, file output). -O1 (the sanitizers' recommended level): about half the compile
+  # time of -O3 on this code. -Wmaybe-uninitialized is off in this pass only: at -O1 GCC 12's weaker flow
+  # analysis reports it inside Eigen's headers; the -O3 pass keeps it. Only what the pass runs is built.
+  FEATHERFOLD_BUILD_TARGETS="featherfold_tests featherfold_cli featherfold_answers" \
+    "$here/scripts/setup.sh" "$here/build-asan" -DFEATHERFOLD_WERROR=ON -DFEATHERFOLD_SANITIZE=ON \
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG -Wno-maybe-uninitialized" \
+    -DFEATHERFOLD_BUILD_BENCHMARKS=OFF -DFEATHERFOLD_PYTHON=OFF -DBUILD_TESTING=ON > "$asan_log" 2>&1 &
+  asan_build=$!
+  trap 'kill "$asan_build" 2>/dev/null || true' EXIT
+fi
 ctest --test-dir "$here/build" --output-on-failure -j"$jobs" -LE example_quick
 phase "tests"
-if [ "${FEATHERFOLD_SKIP_SANITIZERS:-0}" != "1" ]; then
-  # -O1 (the sanitizers' recommended level): about half the compile time of -O3 on this code (Eigen
-  # templates), which is most of this pass's time on 2 cores. -Wmaybe-uninitialized is off in this pass only:
-  # at -O1 GCC 12's weaker flow analysis reports it inside Eigen's headers; the -O3 pass above keeps it.
-  "$here/scripts/setup.sh" "$here/build-asan" -DFEATHERFOLD_WERROR=ON -DFEATHERFOLD_SANITIZE=ON \
-    -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG -Wno-maybe-uninitialized" -DFEATHERFOLD_BUILD_BENCHMARKS=OFF -DFEATHERFOLD_PYTHON=OFF -DBUILD_TESTING=ON
+if [ "$sanitizers" = 1 ]; then
+  if ! wait "$asan_build"; then
+    tail -n 60 "$asan_log" >&2
+    echo "test.sh: the sanitizer build failed (whole log: $asan_log)" >&2
+    exit 1
+  fi
+  trap - EXIT
   phase "sanitizer build"
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir "$here/build-asan" --output-on-failure -j"$jobs" -L 'unit|example_quick'
