@@ -50,11 +50,12 @@ def test_ctrl_c_stops_a_featherstop_run_as_sigint_stops_the_cli(tmp_path):
     import signal
     import threading
 
-    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    # 30 simulated seconds (several CPU seconds): still running when the signal comes 0.5 s after the start
+    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
-            ff.run(example("semispan", "featherstop_feather.yaml"), "featherstop", out=tmp_path / "out")
+            ff.run(example("semispan", "featherstop_feather.yaml"), "featherstop", out=tmp_path / "out", end_time=30)
     finally:
         timer.cancel()
     # what it computed is written, as by the command line on SIGINT (status interrupted, before the end time)
