@@ -42,21 +42,6 @@ const Command& command_named(const std::string& name) {
   return table.at(name);
 }
 
-// A copy of a YAML value with no marks (problems in it are then reported at the study file's line).
-YAML::Node unmarked(const YAML::Node& n) {
-  if (n.IsSequence()) {
-    YAML::Node out(YAML::NodeType::Sequence);
-    for (const auto& e : n) out.push_back(unmarked(e));
-    return out;
-  }
-  if (n.IsMap()) {
-    YAML::Node out(YAML::NodeType::Map);
-    for (const auto& kv : n) out[kv.first.Scalar()] = unmarked(kv.second);
-    return out;
-  }
-  if (n.IsScalar()) return YAML::Node(n.Scalar());
-  return YAML::Node();
-}
 
 // A case's overrides as the include machinery takes them (fresh nodes: each case on its own thread).
 std::vector<PathOverride> path_overrides(const study::Spec& spec, const study::Case& c) {
@@ -67,7 +52,7 @@ std::vector<PathOverride> path_overrides(const study::Spec& spec, const study::C
       v = YAML::Node(YAML::NodeType::Map);
       v["scale"] = o.value.text;
     } else if (o.value.yaml) {
-      v = unmarked(YAML::Load(o.value.text));
+      v = ff::unmarked_copy(YAML::Load(o.value.text));
     } else {
       v = YAML::Node(o.value.text);
     }

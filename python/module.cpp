@@ -80,21 +80,6 @@ class Redirect {
   std::streambuf* err_ = nullptr;
 };
 
-// A copy of a YAML value with no marks: problems in it are reported at the override's own file and line.
-YAML::Node unmarked(const YAML::Node& n) {
-  if (n.IsSequence()) {
-    YAML::Node out(YAML::NodeType::Sequence);
-    for (const auto& e : n) out.push_back(unmarked(e));
-    return out;
-  }
-  if (n.IsMap()) {
-    YAML::Node out(YAML::NodeType::Map);
-    for (const auto& kv : n) out[kv.first.Scalar()] = unmarked(kv.second);
-    return out;
-  }
-  if (n.IsScalar()) return YAML::Node(n.Scalar());
-  return YAML::Node();
-}
 
 // Overrides from Python: (key_path, kind, text, file, line, where); kind "value" (a scalar as typed),
 // "yaml" (a list or map as YAML/JSON text) or "scale" ({scale: text}).
@@ -111,7 +96,7 @@ std::vector<ff::PathOverride> overrides_from(const py::list& list) {
       v["scale"] = text;
     } else if (kind == "yaml") {
       try {
-        v = unmarked(YAML::Load(text));
+        v = ff::unmarked_copy(YAML::Load(text));
       } catch (const YAML::Exception& e) {
         throw ff::InputError({{t[3].cast<std::string>(), t[4].cast<int>(), t[5].cast<std::string>(), "a YAML value", e.what()}});
       }

@@ -226,4 +226,19 @@ void resolve_case_includes(CaseFile& file, const std::string& case_path) {
   file.aircraft_sections = in.sections;
 }
 
+YAML::Node unmarked_copy(const YAML::Node& n) {
+  if (n.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (const auto& e : n) out.push_back(unmarked_copy(e));
+    return out;
+  }
+  if (n.IsMap()) {
+    YAML::Node out(YAML::NodeType::Map);
+    for (const auto& kv : n) out[kv.first.Scalar()] = unmarked_copy(kv.second);
+    return out;
+  }
+  if (n.IsScalar()) return YAML::Node(n.Scalar());
+  return YAML::Node();
+}
+
 }  // namespace ff

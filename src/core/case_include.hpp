@@ -23,6 +23,10 @@ namespace ff {
 /// override's value at the case file's line. Throws InputError listing every include problem.
 void resolve_case_includes(CaseFile& file, const std::string& case_path);
 
+/// A copy of a YAML value without its marks (file lines): an override's value parsed from text carries the
+/// override's own file and line instead (studies, the Python package).
+[[nodiscard]] YAML::Node unmarked_copy(const YAML::Node& n);
+
 /// One override given from outside the case file (a study case): the key path, its value (a plain value or
 /// `{scale: k}`, as in `overrides:`), and where it was typed (for messages).
 struct PathOverride {
