@@ -22,6 +22,18 @@
 using namespace ff;
 
 namespace {
+
+/// A cheap p-k request: unfolded, two airspeeds at sea-level density, four in-vacuo modes.
+analysis::FoldingFlutterRequest small_flutter_request() {
+  analysis::FoldingFlutterRequest fr;
+  fr.fold_angles = {0.0};
+  fr.k_method = false;
+  fr.airspeeds = {20.0, 40.0};
+  fr.density = 1.225;
+  fr.in_vacuo_modes = 4;
+  return fr;
+}
+
 constexpr double kRoundoff = 1e-12;
 
 /// A small uniform aircraft: 3 hingeless blades of 1 m, a 2-m cantilever wing, a pylon 0.3 m mast.
@@ -231,12 +243,7 @@ TEST(AssemblySmallAircraft, EveryAnalysisRunsWithoutACaseFile) {
   const auto am = airframe::airframe_modes(assembly::airframe_model(a), ao);
   ASSERT_FALSE(am.empty());
   ASSERT_EQ(am.front().modes.size(), 3u);
-  analysis::FoldingFlutterRequest fr;
-  fr.fold_angles = {0.0};
-  fr.k_method = false;
-  fr.airspeeds = {20.0, 40.0};
-  fr.density = 1.225;
-  fr.in_vacuo_modes = 4;
+  const analysis::FoldingFlutterRequest fr = small_flutter_request();
   const auto fl = analysis::run_folding_flutter(assembly::folding_model(a, {}), fr, nullptr);
   ASSERT_EQ(fl.points.size(), 1u);
   EXPECT_FALSE(fl.points.front().in_vacuo.modes.empty());
@@ -351,12 +358,7 @@ TEST(AssemblySmallAircraft, Delta3ReachesEveryAnalysisOrItsSummarySaysWhyNot) {
   const auto sb = analysis::build_folding_structure(gb, 0.0);
   EXPECT_TRUE(sa.mass == sb.mass);
   EXPECT_TRUE(sa.stiffness == sb.stiffness);
-  analysis::FoldingFlutterRequest fr;
-  fr.fold_angles = {0.0};
-  fr.k_method = false;
-  fr.airspeeds = {20.0, 40.0};
-  fr.density = 1.225;
-  fr.in_vacuo_modes = 4;
+  const analysis::FoldingFlutterRequest fr = small_flutter_request();
   const auto fla = analysis::run_folding_flutter(ga, fr, nullptr);
   const auto flb = analysis::run_folding_flutter(gb, fr, nullptr);
   ASSERT_EQ(fla.points.front().in_vacuo.modes.size(), flb.points.front().in_vacuo.modes.size());
