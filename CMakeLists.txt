@@ -33,6 +33,15 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode arkode nvecserial sunmatrixdense sunlinsoldense)
 find_package(Threads REQUIRED)
+# MPI for `mpirun -n N featherfold study` (Open MPI from Debian). On by default where found: the same binary then
+# serves one machine and a cluster, and it costs nothing otherwise (MPI is initialised only in a study started
+# by mpirun; the library and the Python package never link it). Off, or not found: studies run on threads only.
+set(MPI_CXX_SKIP_MPICXX ON)  # MPI's C functions only (no deprecated C++ bindings)
+find_package(MPI COMPONENTS CXX QUIET)
+option(FEATHERFOLD_MPI "Build the study command's MPI cluster (mpirun -n N featherfold study)" ${MPI_CXX_FOUND})
+if(FEATHERFOLD_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "FEATHERFOLD_MPI=ON but no MPI found (Debian: libopenmpi-dev openmpi-bin)")
+endif()
 if(FEATHERFOLD_LAPACK)
   find_path(LAPACKE_INCLUDE_DIR lapacke.h REQUIRED)  # Debian: /usr/include, on the default path
   find_library(LAPACKE_LIBRARY lapacke REQUIRED)
@@ -111,13 +120,18 @@ set_property(SOURCE ${PROJECT_SOURCE_DIR}/src/io/report/report.cpp APPEND PROPER
 # The command table (app/commands_*.cpp, app/command_runner.cpp), shared by the command line (app/main.cpp)
 # and the Python package (python/).
 file(GLOB FEATHERFOLD_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
-list(REMOVE_ITEM FEATHERFOLD_APP_SOURCES ${PROJECT_SOURCE_DIR}/app/main.cpp)
+list(REMOVE_ITEM FEATHERFOLD_APP_SOURCES ${PROJECT_SOURCE_DIR}/app/main.cpp ${PROJECT_SOURCE_DIR}/app/study_mpi.cpp)
 add_library(featherfold_commands OBJECT ${FEATHERFOLD_APP_SOURCES})
 target_link_libraries(featherfold_commands PUBLIC featherfold CLI11::CLI11 PRIVATE featherfold_warnings)
 set_target_properties(featherfold_commands PROPERTIES UNITY_BUILD ${FEATHERFOLD_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 12)
 add_executable(featherfold_cli ${PROJECT_SOURCE_DIR}/app/main.cpp)
 set_target_properties(featherfold_cli PROPERTIES OUTPUT_NAME featherfold)
 target_link_libraries(featherfold_cli PRIVATE featherfold_commands featherfold CLI11::CLI11 featherfold_warnings)
+if(FEATHERFOLD_MPI)
+  # the one file that sees mpi.h; it registers itself with the study command (app/study_cluster.hpp)
+  target_sources(featherfold_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/study_mpi.cpp)
+  target_link_libraries(featherfold_cli PRIVATE MPI::MPI_CXX)
+endif()
 
 # The Python package `featherfold` (option FEATHERFOLD_PYTHON; python/CMakeLists.txt).
 add_subdirectory(python)

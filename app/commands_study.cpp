@@ -1,13 +1,11 @@
 // Command `study`: a baseline case run under each case's overrides (sweeps, named cases), collected in one table.
 #include <fmt/format.h>
 
-#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <streambuf>
@@ -23,6 +21,7 @@
 #include "io/study_input.hpp"
 #include "study/manifest.hpp"
 #include "study/study.hpp"
+#include "study_cluster.hpp"
 
 namespace fs = std::filesystem;
 
@@ -95,14 +94,15 @@ struct Outcome {
   std::size_t ran = 0, reused = 0, failed = 0;
 };
 
-Loaded load(const Invocation& inv) {
+Loaded load(const Invocation& inv, const StudyCluster& cluster) {
   Loaded l;
   l.spec = io::load_study(inv.input);
   l.cases = study::expand(l.spec);
+  if (cluster.rank() != 0) return l;  // the manifest (and so the hashes) is rank 0's
   l.hashes.resize(l.cases.size());
   // Each case's resolved inputs (baseline, aircraft and every override): its manifest key. Problems with an
   // override (a scale of a non-number, a path through a non-map) stop the study here, before any case runs.
-  parallel_for(l.cases.size(), inv.common->jobs, [&](std::size_t i) {
+  parallel_for(l.cases.size(), cluster.size() > 1 ? 1 : inv.common->jobs, [&](std::size_t i) {
     const ScopedCaseOverrides scope(l.spec.baseline, path_overrides(l.spec, l.cases[i]));
     const auto file = open_case_file(l.spec.baseline);
     YAML::Emitter e;
@@ -113,92 +113,103 @@ Loaded load(const Invocation& inv) {
   return l;
 }
 
-Outcome run(const Loaded& l, const Invocation& inv) {
+// Runs one case into its folder; its result as the text sent to rank 0: {status, message, values}.
+std::string run_case(const study::Spec& spec, const study::Case& c, const fs::path& folder, const Command& command,
+                     const CommonOptions& inner) {
+  std::error_code ec;
+  fs::remove_all(folder, ec);  // outputs of an earlier, different or unfinished, run of this case
+  std::string kind;
+  std::string message;
+  int rc = 0;
+  try {
+    const ScopedCaseOverrides scope(spec.baseline, path_overrides(spec, c));
+    const Invocation case_inv{spec.baseline, folder, &inner};
+    rc = command.execute(case_inv);
+  } catch (const OutputError& e) {
+    kind = "output_error";
+    message = e.what();
+  } catch (const InputError& e) {
+    kind = "input_error";
+    message = e.what();
+  } catch (const std::invalid_argument& e) {
+    kind = "invalid_model";
+    message = e.what();
+  } catch (const SolverError& e) {
+    kind = "solver_error";
+    message = e.what();
+  } catch (const std::exception& e) {
+    kind = "error";
+    message = e.what();
+  }
+  ensure_directory(folder);
+  const auto summary = read_summary(folder / "summary.json");
+  if (kind.empty()) {
+    kind = summary.is_object() && summary.contains("status") && summary["status"].is_string()
+               ? summary["status"].get<std::string>()
+           : rc == 0 ? "ok"
+                     : "incomplete";
+    if (summary.is_object() && summary.contains("message") && summary["message"].is_string())
+      message = summary["message"].get<std::string>();
+  }
+  nlohmann::json r;
+  r["status"] = kind;
+  r["message"] = one_line(message);
+  r["values"] = study::collect(spec, summary);
+  return r.dump();  // numbers printed in their shortest exact form: read back to the same doubles
+}
+
+Outcome run(const Loaded& l, const Invocation& inv, StudyCluster& cluster) {
   const auto& spec = l.spec;
   const std::size_t n = l.cases.size();
   const fs::path manifest = inv.out / "manifest";
   ensure_directory(inv.out);
   Outcome o;
-  o.rows.resize(n);
-  std::vector<char> finished(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto r = study::read_record(manifest, l.hashes[i]);
-    finished[i] = r && r->name == l.cases[i].name && fs::is_directory(inv.out / l.cases[i].name);
-    if (finished[i]) {
-      o.rows[i] = {r->status, r->message, {}, true};
-      ++o.reused;
+  std::vector<std::size_t> todo;
+  if (cluster.rank() == 0) {
+    o.rows.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto r = study::read_record(manifest, l.hashes[i]);
+      const fs::path folder = inv.out / l.cases[i].name;
+      if (r && r->name == l.cases[i].name && fs::is_directory(folder)) {
+        o.rows[i] = {r->status, r->message, study::collect(spec, read_summary(folder / "summary.json")), true};
+        ++o.reused;
+      } else {
+        todo.push_back(i);
+      }
     }
+    std::cerr << fmt::format("study: {} cases, {} finished before (manifest), {} to run on {}\n", n, o.reused,
+                             todo.size(), cluster.describe(todo.size()));
   }
-  const std::size_t to_run = n - o.reused;
-  std::cerr << fmt::format("study: {} cases, {} finished before (manifest), {} to run on {} thread(s)\n", n, o.reused,
-                           to_run, std::min<std::size_t>(static_cast<std::size_t>(inv.common->jobs), std::max<std::size_t>(to_run, 1)));
   CommonOptions inner;
   inner.jobs = 1;
   const Command& command = command_named(spec.command);
-  std::mutex progress;
-  std::size_t done = 0;
   const auto start = std::chrono::steady_clock::now();
   NullBuffer null;
   std::streambuf* const cout_buffer = std::cout.rdbuf(&null);
   try {
-    parallel_for(n, inv.common->jobs, [&](std::size_t i) {
-      const auto& c = l.cases[i];
-      const fs::path folder = inv.out / c.name;
-      auto& row = o.rows[i];
-      if (!finished[i]) {
-        std::error_code ec;
-        fs::remove_all(folder, ec);  // outputs of an earlier, different or unfinished, run of this case
-        std::string kind;
-        std::string message;
-        int rc = 0;
-        try {
-          const ScopedCaseOverrides scope(spec.baseline, path_overrides(spec, c));
-          const Invocation case_inv{spec.baseline, folder, &inner};
-          rc = command.execute(case_inv);
-        } catch (const OutputError& e) {
-          kind = "output_error";
-          message = e.what();
-        } catch (const InputError& e) {
-          kind = "input_error";
-          message = e.what();
-        } catch (const std::invalid_argument& e) {
-          kind = "invalid_model";
-          message = e.what();
-        } catch (const SolverError& e) {
-          kind = "solver_error";
-          message = e.what();
-        } catch (const std::exception& e) {
-          kind = "error";
-          message = e.what();
-        }
-        ensure_directory(folder);
-        if (kind.empty()) {
-          const auto s = read_summary(folder / "summary.json");
-          kind = s.is_object() && s.contains("status") && s["status"].is_string() ? s["status"].get<std::string>()
-                 : rc == 0                                                     ? "ok"
-                                                                               : "incomplete";
-          if (s.is_object() && s.contains("message") && s["message"].is_string()) message = s["message"].get<std::string>();
-        }
-        row.status = kind;
-        row.message = one_line(message);
-        study::write_record(manifest, {l.hashes[i], c.name, row.status, row.message});
-      }
-      row.values = study::collect(spec, read_summary(folder / "summary.json"));
-      if (finished[i]) return;
-      const std::lock_guard<std::mutex> guard(progress);
-      ++done;
-      if (row.status != "ok") ++o.failed;
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const double left = elapsed / static_cast<double>(done) * static_cast<double>(to_run - done);
-      std::cerr << fmt::format("study: {}/{} run ({} failed), {:.1f} s, about {:.0f} s left: {} {}\n", done, to_run,
-                               o.failed, elapsed, left, c.name, row.status);
-    });
+    cluster.farm(
+        todo, [&](std::size_t i) { return run_case(spec, l.cases[i], inv.out / l.cases[i].name, command, inner); },
+        [&](std::size_t i, const std::string& text, int rank) {  // rank 0: the record, the row, the progress line
+          const auto r = nlohmann::json::parse(text);
+          auto& row = o.rows[i];
+          row.status = r.at("status").get<std::string>();
+          row.message = r.at("message").get<std::string>();
+          row.values = r.at("values").get<std::vector<nlohmann::json>>();
+          study::write_record(manifest, {l.hashes[i], l.cases[i].name, row.status, row.message});
+          ++o.ran;
+          if (row.status != "ok") ++o.failed;
+          const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          const double left =
+              elapsed / static_cast<double>(o.ran) * static_cast<double>(todo.size() - o.ran);
+          std::cerr << fmt::format("study: {}/{} run ({} failed), {:.1f} s, about {:.0f} s left: {} {}{}\n", o.ran,
+                                   todo.size(), o.failed, elapsed, left, l.cases[i].name, row.status,
+                                   cluster.size() > 1 ? fmt::format(" (rank {})", rank) : std::string());
+        });
   } catch (...) {
     std::cout.rdbuf(cout_buffer);
     throw;
   }
   std::cout.rdbuf(cout_buffer);
-  o.ran = done;
   o.failed = 0;
   for (const auto& r : o.rows) o.failed += r.status != "ok";
   return o;
@@ -231,13 +242,21 @@ Command study_command() {
            "product or zipped; named cases), each writing its full outputs into OUT/<case>/ (named from its "
            "parameter values). Collects the listed summary.json quantities into OUT/study.csv and study.json (one "
            "row per case, with status and message; a failed case keeps its row). Finished cases are recorded in "
-           "OUT/manifest/ by the hash of their resolved inputs: rerunning skips them. Exit code 7 when a case is "
-           "not ok.";
+           "OUT/manifest/ by the hash of their resolved inputs: rerunning skips them. Cases run on --jobs "
+           "threads, or, started as `mpirun -n N featherfold study ...` (a build with MPI), on N ranks, one case at "
+           "a time each, handed out by rank 0 as ranks ask, which alone writes the records and the table (the same "
+           "bytes either way). Exit code 7 when a case is not ok.";
   c.footer = "Study file: baseline, command, combine: product | zip, sweeps: [{key, set | scale, name, unit}],\n"
              "  cases: [{name, overrides}], collect: [{name, path, unit}] (docs/CASE_FILES.md, Studies)";
   c.default_out = [](const std::string& input) { return fs::path("out") / fs::path(input).stem(); };
   c.default_out_help = "out/<study>";
-  c.execute = stages(load, run, write);
+  c.execute = [](const Invocation& inv) {
+    // MPI_Init here, under mpirun; MPI_Finalize when the study is written (or failed the same way on every rank)
+    const auto cluster = make_study_cluster(inv.common->jobs);
+    const auto loaded = load(inv, *cluster);
+    const auto outcome = run(loaded, inv, *cluster);
+    return cluster->rank() == 0 ? write(loaded, outcome, inv) : 0;  // rank 0 alone writes the table
+  };
   return c;
 }
 

@@ -9,6 +9,7 @@ shift || true
 packages=(build-essential cmake libeigen3-dev libyaml-cpp-dev libfmt-dev nlohmann-json3-dev libcli11-dev
           libsundials-dev libgtest-dev libgmock-dev libbenchmark-dev
           liblapacke-dev libopenblas-dev
+          libopenmpi-dev openmpi-bin  # mpirun -n N featherfold study (FEATHERFOLD_MPI)
           pybind11-dev python3-dev python3-numpy python3-pytest)  # the Python package (python/) and its tests
 # Extra Debian packages a caller needs (scripts/test.sh: chromium, to render the HTML report in tests).
 read -r -a extra <<< "${FEATHERFOLD_EXTRA_PACKAGES:-}"

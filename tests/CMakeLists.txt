@@ -82,6 +82,26 @@ add_test(NAME study.cli
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/study_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/study_cli.cmake)
 set_tests_properties(study.cli PROPERTIES LABELS unit)
 
+# The same study on threads and under mpirun with 2 and 3 ranks: identical tables (tests/study_mpi.cmake). A few
+# seconds of mpirun start-ups: normal pass only; skipped with a message in a build without MPI.
+if(FEATHERFOLD_MPI)
+  set(study_mpiexec ${MPIEXEC_EXECUTABLE})
+else()
+  set(study_mpiexec "")
+endif()
+add_test(NAME study.mpi
+         COMMAND ${CMAKE_COMMAND} -DFEATHERFOLD=$<TARGET_FILE:featherfold_cli> -DMPIEXEC=${study_mpiexec}
+                 -DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/examples/semispan -DWORK=${CMAKE_CURRENT_BINARY_DIR}/study_mpi
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/study_mpi.cmake)
+set_tests_properties(study.mpi PROPERTIES LABELS example SKIP_REGULAR_EXPRESSION "study-mpi: skipped" TIMEOUT 300)
+
+# A study killed with SIGKILL after its first records, rerun to the uninterrupted run's table (tests/study_kill.sh).
+# About 10 s of blade-modes cases: normal pass only.
+add_test(NAME study.kill_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_kill.sh $<TARGET_FILE:featherfold_cli> ${PROJECT_SOURCE_DIR}/examples
+                 ${CMAKE_CURRENT_BINARY_DIR}/study_kill)
+set_tests_properties(study.kill_resume PROPERTIES LABELS example TIMEOUT 300)
+
 # The example study (semispan wing GJ) with the square-root law of the divergence speed (tests/study_example.cmake).
 add_test(NAME example.semispan_study
          COMMAND ${CMAKE_COMMAND} -DFEATHERFOLD=$<TARGET_FILE:featherfold_cli> -DANSWERS_TOOL=$<TARGET_FILE:featherfold_answers>
