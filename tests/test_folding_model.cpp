@@ -6,7 +6,7 @@
 #include <functional>
 #include <string>
 
-#include "analysis/flutter/folding_model.hpp"
+#include "analysis/flutter/folding_structure.hpp"
 #include "core/diagnostics.hpp"
 #include "io/folding_input.hpp"
 

@@ -1,6 +1,7 @@
 // Layering of the sources: includes go one way (core <- model <- structure, aero <- rotor, airframe <- assembly
-// <- analysis <- study <- io), src/io includes no assembly header, from analysis only the option and result
-// types it reads and writes (from study only study/spec.hpp), and calls no analysis or assembly function.
+// <- analysis <- study <- io), src/io includes from assembly only the plain-data model headers, from analysis
+// only the option and result types it reads and writes (from study only study/spec.hpp), and calls no analysis
+// or assembly function.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -31,25 +32,20 @@ const std::set<std::string> kAnalysisDataHeaders{
     "analysis/airfoil/airfoil_report.hpp",            // AirfoilReport
     "analysis/featherstop/featherstop_case.hpp",      // FeatherStopCase, FeatherStopParts (what io reads into)
     "analysis/featherstop/featherstop_harmonics.hpp",  // HarmonicWindow (read), HarmonicAnalysis (written)
-    "analysis/featherstop/featherstop_model.hpp",     // FeatherStopModel (read by io, summarised by the writer)
     "analysis/featherstop/featherstop_simulation.hpp",  // RunOptions, FeatherStopResult
     "analysis/flutter/divergence.hpp",                // DivergenceResult
     "analysis/flutter/flutter_result.hpp",            // FlutterResult
     "analysis/flutter/folding_flutter.hpp",           // FoldingFlutterRequest, FoldingFlutterResult
-    "analysis/flutter/folding_model.hpp",             // FoldingModel (becomes Aircraft + assembly)
     "analysis/modes/blade_modes.hpp",                 // BladeModesRequest, FanRequest, BladeModesResult
     "analysis/response/folding_response.hpp",         // FoldingGustRequest, FoldingGustResult
     "analysis/stability/stability_case.hpp",          // StabilityCase, DerivativeEntries
 };
 
-// Includes that still cross the layers, each to go when its type moves down (the list only shrinks: an
-// entry that no longer holds fails). The feather-stop and folding model types live in src/analysis and are
-// built by src/assembly.
-const std::set<std::pair<std::string, std::string>> kPendingIncludes{
-    {"assembly/aircraft_models.hpp", "analysis/flutter/folding_model.hpp"},
-    {"assembly/blade_basis.hpp", "analysis/featherstop/featherstop_model.hpp"},
-    {"assembly/blade_strips.hpp", "analysis/featherstop/featherstop_model.hpp"},
-    {"assembly/featherstop_assembly.hpp", "analysis/featherstop/featherstop_model.hpp"},
+// Headers under src/assembly that hold only the plain data of a derived model: what io reads into and the
+// writers summarise.
+const std::set<std::string> kAssemblyDataHeaders{
+    "assembly/featherstop_model.hpp",  // FeatherStopModel (read by io, summarised by the writer)
+    "assembly/folding_model.hpp",      // FoldingModel (read by io)
 };
 
 // Analysis and assembly entry points io must not call.
@@ -96,7 +92,6 @@ std::string layer_of(const std::string& include) { return include.substr(0, incl
 TEST(Layers, IncludesGoOneWay) {
   ASSERT_TRUE(fs::is_directory(kSrc / "io")) << kSrc;
   int checked = 0;
-  std::set<std::pair<std::string, std::string>> pending_found;
   for (const auto& f : sources(kSrc)) {
     const std::string layer = fs::relative(f, kSrc).begin()->string();
     const std::string rel = fs::relative(f, kSrc).generic_string();
@@ -105,25 +100,21 @@ TEST(Layers, IncludesGoOneWay) {
       const auto t = layer_of(inc);
       if (!kRank.count(t) || t == layer) continue;
       ++checked;
-      if (kPendingIncludes.count({rel, inc})) {
-        pending_found.insert({rel, inc});
-        continue;
-      }
       EXPECT_LT(kRank.at(t), kRank.at(layer)) << rel << " includes " << inc << ": " << t << " is not below " << layer;
     }
   }
   EXPECT_GT(checked, 50);  // the scan found the project's includes
-  for (const auto& p : kPendingIncludes)
-    EXPECT_TRUE(pending_found.count(p)) << p.first << " no longer includes " << p.second << ": drop it from the list";
 }
 
-TEST(Layers, IoIncludesNoAssemblyAndOnlyAnalysisData) {
+TEST(Layers, IoIncludesOnlyDataFromAssemblyAndAnalysis) {
   std::set<std::string> used;
   for (const auto& f : sources(kSrc / "io"))
     for (const auto& inc : includes(f)) {
       const auto t = layer_of(inc);
-      if (kPendingIncludes.count({fs::relative(f, kSrc).generic_string(), inc})) continue;
-      EXPECT_NE(t, "assembly") << f << " includes " << inc;
+      if (t == "assembly") {
+        used.insert(inc);
+        EXPECT_TRUE(kAssemblyDataHeaders.count(inc)) << f << " includes " << inc << ", not an assembly data header";
+      }
       // from study only the study file's data types (io reads a study file into them)
       if (t == "study") {
         EXPECT_EQ(inc, "study/spec.hpp") << f << " includes " << inc << ", not the study data header";
@@ -133,6 +124,7 @@ TEST(Layers, IoIncludesNoAssemblyAndOnlyAnalysisData) {
       EXPECT_TRUE(kAnalysisDataHeaders.count(inc)) << f << " includes " << inc << ", not an analysis data header";
     }
   for (const auto& h : kAnalysisDataHeaders) EXPECT_TRUE(used.count(h)) << h << " is no longer used by io: drop it";
+  for (const auto& h : kAssemblyDataHeaders) EXPECT_TRUE(used.count(h)) << h << " is no longer used by io: drop it";
 }
 
 TEST(Layers, IoCallsNoAnalysis) {

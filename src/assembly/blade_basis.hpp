@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/featherstop/featherstop_model.hpp"
+#include "assembly/featherstop_model.hpp"
 #include "rotor/rotor_model.hpp"
 
 namespace ff::assembly {

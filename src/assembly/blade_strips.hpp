@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "analysis/featherstop/featherstop_model.hpp"
+#include "assembly/featherstop_model.hpp"
 #include "structure/blade_structure.hpp"
 
 namespace ff::assembly {

@@ -87,7 +87,6 @@ featherstop::FeatherStopModel featherstop_model(const model::Aircraft& a, const 
     I.placement.sweep = -a.wing.sweep;  // eq. 132: positive forward
     I.placement.angle_of_attack = flight.wing_angle_of_attack;
   }
-  featherstop::validate(m);
   return m;
 }
 

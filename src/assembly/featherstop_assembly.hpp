@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "analysis/featherstop/featherstop_model.hpp"
 #include "assembly/airframe_basis.hpp"
 #include "assembly/blade_basis.hpp"
 #include "assembly/cache.hpp"
+#include "assembly/featherstop_model.hpp"
 #include "model/aircraft.hpp"
 #include "model/flight.hpp"
 
@@ -40,9 +40,10 @@ struct FeatherStopAssembly {
 /// The model: blade strips and modes from aircraft.rotor, mast length, delta-3 and hub restraint from
 /// aircraft.rotor.hub, wing-pylon modes with eq. 94 gravity from the airframe, interference geometry from
 /// aircraft.wing (its sweep converted once from positive-aft to eq. 132's positive-forward) and pylon.
-/// Throws std::invalid_argument (with the issue) for an aircraft validate() rejects, or what the modal
-/// analyses throw. With a cache, modal bases computed before from the same inputs are reused (a sweep
-/// over the flight condition computes the modes once).
+/// Throws std::invalid_argument (with the issue) for an aircraft model::validate() rejects, or what the modal
+/// analyses throw; the analysis checks the model it is given (featherstop::validate). With a cache, modal
+/// bases computed before from the same inputs are reused (a sweep over the flight condition computes the
+/// modes once).
 [[nodiscard]] featherstop::FeatherStopModel featherstop_model(const model::Aircraft& aircraft,
                                                               const model::FlightCondition& flight,
                                                               const FeatherStopAssembly& options,

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/featherstop/featherstop_harmonics.hpp"
-#include "analysis/featherstop/featherstop_model.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
+#include "assembly/featherstop_model.hpp"
 #include "core/output.hpp"
 #include "core/units.hpp"
 

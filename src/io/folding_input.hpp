@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/flutter/folding_model.hpp"
+#include "assembly/folding_model.hpp"
 #include "core/input.hpp"
 #include "core/units.hpp"
 

@@ -9,9 +9,9 @@
 #include <Eigen/Dense>
 #include <array>
 
-#include "analysis/featherstop/featherstop_model.hpp"
-#include "analysis/featherstop/featherstop_jet.hpp"
 #include "aero/airloads_generic.hpp"
+#include "analysis/featherstop/featherstop_jet.hpp"
+#include "assembly/featherstop_model.hpp"
 #include "core/dual.hpp"
 
 namespace ff::featherstop {

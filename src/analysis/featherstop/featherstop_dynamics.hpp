@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/featherstop/featherstop_model.hpp"
+#include "analysis/featherstop/featherstop_validate.hpp"  // validate, FeatherStopModel
 #include "core/summary.hpp"
 
 namespace ff::featherstop {

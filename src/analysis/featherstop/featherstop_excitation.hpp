@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "analysis/featherstop/featherstop_model.hpp"
+#include "assembly/featherstop_model.hpp"
 
 namespace ff::featherstop {
 

@@ -10,7 +10,7 @@
 #include "analysis/flutter/divergence.hpp"
 #include "analysis/flutter/flutter_model.hpp"
 #include "analysis/flutter/flutter_result.hpp"
-#include "analysis/flutter/folding_model.hpp"
+#include "analysis/flutter/folding_structure.hpp"
 #include "core/summary.hpp"
 #include "core/units.hpp"
 

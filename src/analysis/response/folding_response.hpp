@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/flutter/folding_model.hpp"
+#include "analysis/flutter/folding_structure.hpp"
 #include "analysis/response/response_system.hpp"
 #include "analysis/response/state_space.hpp"
 #include "analysis/response/transfer_function.hpp"

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "analysis/featherstop/featherstop_dynamics.hpp"
-#include "analysis/featherstop/featherstop_model.hpp"
+#include "assembly/featherstop_model.hpp"
 
 namespace ff::stability {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/featherstop/featherstop_model.hpp"
 #include "analysis/stability/linear_system.hpp"
+#include "assembly/featherstop_model.hpp"
 
 namespace ff::stability {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "analysis/featherstop/featherstop_model.hpp"
 #include "analysis/stability/linear_system.hpp"
 #include "analysis/stability/modes.hpp"
+#include "assembly/featherstop_model.hpp"
 
 namespace ff::stability {
 

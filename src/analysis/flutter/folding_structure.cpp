@@ -1,5 +1,5 @@
 // DFAL17 folding structure: frame assembly with fold angle, strip axes, condensation, dumbbell forms.
-#include "analysis/flutter/folding_model.hpp"
+#include "analysis/flutter/folding_structure.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,5 @@
-#include "analysis/featherstop/featherstop_model.hpp"
+// Consistency checks of a feather-stop model (featherstop_validate.hpp).
+#include "analysis/featherstop/featherstop_validate.hpp"
 
 #include <cmath>
 #include <stdexcept>

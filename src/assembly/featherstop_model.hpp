@@ -1,10 +1,12 @@
-// Immutable model of the feather-stop analysis (report section II.A, ARAP06): proprotor, wing-pylon-hub
-// modes, aerodynamics, special provisions, and the options of a time-domain run.
+// Plain data of the feather-stop analysis (report section II.A, ARAP06), as src/assembly builds it: proprotor,
+// wing-pylon-hub modes, aerodynamics, special provisions, excitation.
 #pragma once
 
 // Axes and kinematics are those of rotor/blade_kinematics.hpp (report Figures 4-6). Internal units SI,
-// angles rad. The model is plain data: an analysis (featherstop_simulation.hpp) takes it by const
-// reference together with run options and returns results; nothing here changes during a run.
+// angles rad. The model is plain data: the assembly builds it (featherstop_assembly.hpp, or a case file's
+// parts), the analysis (analysis/featherstop/featherstop_simulation.hpp) checks it (featherstop_validate.hpp)
+// and takes it by const reference together with run options; nothing here changes during a run. The types
+// keep the namespace of the analysis they feed (ff::featherstop).
 //
 // Table II of the report maps onto the enums below:
 //   rigid rotor          flapping = rigid_hub, no blade modes (or blade modes for a hingeless rotor);
@@ -303,9 +305,5 @@ struct FeatherStopModel {
   Interference interference;
   Excitation excitation;  ///< gusts, cyclic pitch and vane excitation (eqs. 142-152); default: none
 };
-
-/// Throws std::invalid_argument naming the quantity when the model is inconsistent
-/// (sizes of mode data, ordering of stations, N < 3 with a gimbal, non-positive inertias ...).
-void validate(const FeatherStopModel& model);
 
 }  // namespace ff::featherstop
