@@ -11,6 +11,28 @@
 
 namespace ff::assembly {
 
+void set_blade_modes(featherstop::BladeModes& modes, const BladeBasis& basis, std::vector<std::string>* notes) {
+  modes.modes = basis.modes;
+  modes.tip_flap = basis.tip_flap;
+  modes.tip_lag = basis.tip_lag;
+  if (notes) notes->insert(notes->end(), basis.notes.begin(), basis.notes.end());
+}
+
+void set_wing_pylon_modes(featherstop::WingPylon& wing_pylon, const AirframeBasis& basis) {
+  wing_pylon.modes = basis.modes;
+  wing_pylon.gravity_generalized_force = basis.gravity_generalized_force;
+}
+
+featherstop::ResponsePoint conversion_axis_point(const std::vector<airframe::AirframeMode>& modes) {
+  featherstop::ResponsePoint ca{"conversion_axis", {}, {}, {}};
+  for (const auto& m : modes) {
+    ca.phi_x.push_back(m.ca.phi_x);
+    ca.phi_y.push_back(m.ca.phi_y);
+    ca.phi_z.push_back(m.ca.phi_z);
+  }
+  return ca;
+}
+
 featherstop::FeatherStopModel featherstop_model(const model::Aircraft& a, const model::FlightCondition& flight,
                                                 const FeatherStopAssembly& o, std::vector<std::string>* notes,
                                                 DerivedModelCache* cache) {
@@ -36,10 +58,7 @@ featherstop::FeatherStopModel featherstop_model(const model::Aircraft& a, const 
     const auto basis = cache ? cache->blade_basis(rotor, R.stations, bm)
                              : std::make_shared<const BladeBasis>(blade_modal_basis(rotor, R.stations, bm));
     R.blade_modes.reference_rotor_speed = bm.rotor_speed;
-    R.blade_modes.modes = basis->modes;
-    R.blade_modes.tip_flap = basis->tip_flap;
-    R.blade_modes.tip_lag = basis->tip_lag;
-    if (notes) notes->insert(notes->end(), basis->notes.begin(), basis->notes.end());
+    set_blade_modes(R.blade_modes, *basis, notes);
   }
   R.speed = o.speed;
   R.speed.drive.shaft_inertia = a.drive.shaft_inertia;
@@ -65,16 +84,9 @@ featherstop::FeatherStopModel featherstop_model(const model::Aircraft& a, const 
                                                      w.conversion_angle, notes)
                              : std::make_shared<const AirframeBasis>(airframe_modal_basis(
                                    airframe_model(a), blade_mass, w.blades_in, opt, w.conversion_angle, notes));
-    WP.modes = basis->modes;
+    set_wing_pylon_modes(WP, *basis);
     WP.damping_ratio.assign(WP.modes.size(), w.damping_ratio);
-    WP.gravity_generalized_force = basis->gravity_generalized_force;
-    featherstop::ResponsePoint ca{"conversion_axis", {}, {}, {}};
-    for (const auto& md : WP.modes) {
-      ca.phi_x.push_back(md.ca.phi_x);
-      ca.phi_y.push_back(md.ca.phi_y);
-      ca.phi_z.push_back(md.ca.phi_z);
-    }
-    WP.response_points.push_back(ca);
+    WP.response_points.push_back(conversion_axis_point(WP.modes));
   }
   if (o.interference) {
     auto& I = m.interference;

@@ -44,6 +44,14 @@ struct FeatherStopAssembly {
 /// analyses throw; the analysis checks the model it is given (featherstop::validate). With a cache, modal
 /// bases computed before from the same inputs are reused (a sweep over the flight condition computes the
 /// modes once).
+/// The steps of featherstop_model that the case-file assembly (featherstop::assemble) runs as well, so both
+/// fill these parts of the model with the same code: the blade modes from a blade modal basis (its notes
+/// appended to `notes`), the wing-pylon modes with their eq. 94 gravity forces from an airframe modal basis,
+/// and the conversion axis as a response point of the modes.
+void set_blade_modes(featherstop::BladeModes& modes, const BladeBasis& basis, std::vector<std::string>* notes);
+void set_wing_pylon_modes(featherstop::WingPylon& wing_pylon, const AirframeBasis& basis);
+[[nodiscard]] featherstop::ResponsePoint conversion_axis_point(const std::vector<airframe::AirframeMode>& modes);
+
 [[nodiscard]] featherstop::FeatherStopModel featherstop_model(const model::Aircraft& aircraft,
                                                               const model::FlightCondition& flight,
                                                               const FeatherStopAssembly& options,

@@ -9,6 +9,7 @@
 #include "assembly/airframe_basis.hpp"
 #include "assembly/blade_basis.hpp"
 #include "assembly/blade_strips.hpp"
+#include "assembly/featherstop_assembly.hpp"
 #include "core/interpolation.hpp"
 
 namespace ff::featherstop {
@@ -67,11 +68,7 @@ void assemble(FeatherStopCase& c) {
     opt.damping_ratio = b.damping_ratio;
     opt.gimbal = R.flapping == FlappingModel::gimbal;
     try {
-      auto basis = assembly::blade_modal_basis(*P.rotor, R.stations, opt);
-      R.blade_modes.modes = std::move(basis.modes);
-      R.blade_modes.tip_flap = std::move(basis.tip_flap);
-      R.blade_modes.tip_lag = std::move(basis.tip_lag);
-      for (auto& n : basis.notes) c.notes.push_back(std::move(n));
+      assembly::set_blade_modes(R.blade_modes, assembly::blade_modal_basis(*P.rotor, R.stations, opt), &c.notes);
     } catch (const std::exception& e) {
       issues.push_back(with(b.at, "blade modes the modal analysis can compute", e.what()));
     }
@@ -109,12 +106,11 @@ void assemble(FeatherStopCase& c) {
   }
   fail_if_any();
   if (basis) {
-    WP.modes = basis->modes;
+    assembly::set_wing_pylon_modes(WP, *basis);
     span = basis->strip_span;
     mass = basis->strip_mass;
     cg = basis->strip_cg_offset;
     length = basis->strip_length;
-    WP.gravity_generalized_force = basis->gravity_generalized_force;
   }
   const std::size_t n = WP.modes.size();
   {
@@ -142,13 +138,7 @@ void assemble(FeatherStopCase& c) {
   }
 
   // response points: the conversion axis always, then the case's
-  ResponsePoint ca{"conversion_axis", {}, {}, {}};
-  for (const auto& m : WP.modes) {
-    ca.phi_x.push_back(m.ca.phi_x);
-    ca.phi_y.push_back(m.ca.phi_y);
-    ca.phi_z.push_back(m.ca.phi_z);
-  }
-  if (c.wing_mode_source != "none") WP.response_points.push_back(ca);
+  if (c.wing_mode_source != "none") WP.response_points.push_back(assembly::conversion_axis_point(WP.modes));
   using On = FeatherStopParts::ResponsePointRequest::On;
   for (const auto& p : P.response_points) {
     ResponsePoint rp;
