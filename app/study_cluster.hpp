@@ -28,7 +28,8 @@ class StudyCluster {
 
 /// A cluster for this run: the MPI job when the program was built with MPI and started by mpirun (one case at
 /// a time on each rank), otherwise this process with `jobs` threads. Throws std::runtime_error when started
-/// by mpirun with several ranks but built without MPI (each rank would run the whole study).
+/// by mpirun with several ranks without the MPI cluster (the Python package, a build without MPI: each rank
+/// would run the whole study).
 [[nodiscard]] std::unique_ptr<StudyCluster> make_study_cluster(int jobs);
 
 /// The MPI implementation's entry: nullptr when not started by mpirun.
