@@ -60,6 +60,9 @@ std::vector<PathOverride> path_overrides(const study::Spec& spec, const study::C
   return out;
 }
 
+// A case that ran to its end: "ok", or "completed" (the feather-stop and stability summaries' word for it).
+bool finished_ok(const std::string& status) { return status == "ok" || status == "completed"; }
+
 // One line for a table cell.
 std::string one_line(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
@@ -197,7 +200,7 @@ Outcome run(const Loaded& l, const Invocation& inv, StudyCluster& cluster) {
           row.values = r.at("values").get<std::vector<nlohmann::json>>();
           study::write_record(manifest, {l.hashes[i], l.cases[i].name, row.status, row.message});
           ++o.ran;
-          if (row.status != "ok") ++o.failed;
+          if (!finished_ok(row.status)) ++o.failed;
           const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           const double left =
               elapsed / static_cast<double>(o.ran) * static_cast<double>(todo.size() - o.ran);
@@ -211,7 +214,7 @@ Outcome run(const Loaded& l, const Invocation& inv, StudyCluster& cluster) {
   }
   std::cout.rdbuf(cout_buffer);
   o.failed = 0;
-  for (const auto& r : o.rows) o.failed += r.status != "ok";
+  for (const auto& r : o.rows) o.failed += !finished_ok(r.status);
   return o;
 }
 
@@ -245,7 +248,7 @@ Command study_command() {
            "OUT/manifest/ by the hash of their resolved inputs: rerunning skips them. Cases run on --jobs "
            "threads, or, started as `mpirun -n N featherfold study ...` (a build with MPI), on N ranks, one case at "
            "a time each, handed out by rank 0 as ranks ask, which alone writes the records and the table (the same "
-           "bytes either way). Exit code 7 when a case is not ok.";
+           "bytes either way). Exit code 7 when a case is neither ok nor completed.";
   c.footer = "Study file: baseline, command, combine: product | zip, sweeps: [{key, set | scale, name, unit}],\n"
              "  cases: [{name, overrides}], collect: [{name, path, unit}] (docs/CASE_FILES.md, Studies)";
   c.default_out = [](const std::string& input) { return fs::path("out") / fs::path(input).stem(); };
