@@ -9,8 +9,29 @@ target_link_libraries(featherfold_tests PRIVATE featherfold GTest::gtest GTest::
 target_compile_definitions(featherfold_tests PRIVATE
   FEATHERFOLD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FEATHERFOLD_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+# Unity batches of 8 test files (FEATHERFOLD_UNITY_BUILD): gtest, Eigen and fmt code compiled once per batch. Each
+# file keeps its names to itself inside `namespace { namespace FEATHERFOLD_TEST_FILE {`, a name unique per file in a
+# unity batch (UNITY_BUILD_UNIQUE_ID) and a plain name otherwise. The allocation counter interposes malloc: alone.
+if(FEATHERFOLD_UNITY_BUILD)
+  set_target_properties(featherfold_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8
+                        UNITY_BUILD_UNIQUE_ID FEATHERFOLD_TEST_FILE)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_allocation_counter.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+else()
+  target_compile_definitions(featherfold_tests PRIVATE FEATHERFOLD_TEST_FILE=this_test_file)
+endif()
 include(GoogleTest)
-gtest_discover_tests(featherfold_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+if(NOT FEATHERFOLD_SANITIZE)
+  gtest_discover_tests(featherfold_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+else()
+  # Under the sanitizers a process costs about 0.3 s to start and end (shadow memory, the leak check): the cases
+  # run in 8 gtest shards, one process each, instead of one process per case. A failure names its case in the
+  # shard's output.
+  foreach(shard RANGE 7)
+    add_test(NAME unit_shard.${shard} COMMAND featherfold_tests)
+    set_tests_properties(unit_shard.${shard} PROPERTIES LABELS unit
+                         ENVIRONMENT "GTEST_TOTAL_SHARDS=8;GTEST_SHARD_INDEX=${shard}")
+  endforeach()
+endif()
 
 # Regression answers of the examples: compares an output folder with the stored answers (per-channel
 # tolerances) and regenerates them (scripts/update_answers.sh).

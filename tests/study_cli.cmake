@@ -6,6 +6,15 @@ cmake_policy(SET CMP0007 NEW)  # keep empty CSV cells as list elements
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/case)
 file(COPY ${EXAMPLE_DIR}/blade.yaml ${EXAMPLE_DIR}/aircraft.yaml DESTINATION ${WORK}/case)
+# One solver and one collective per case: the study machinery is under test, not the modes (and the sanitizer
+# pass runs this test: 18 cases are run in all).
+file(READ ${WORK}/case/blade.yaml text)
+string(REPLACE "solver: both" "solver: myklestad" text "${text}")
+string(REPLACE "collective_deg: [0, 30, 60]\n  mode_sets" "collective_deg: [0]\n  mode_sets" text "${text}")
+if(NOT text MATCHES "solver: myklestad" OR NOT text MATCHES "collective_deg: \\[0\\]\n  mode_sets")
+  message(FATAL_ERROR "blade.yaml: no 'solver: both' or blade_modes 'collective_deg: [0, 30, 60]' to reduce")
+endif()
+file(WRITE ${WORK}/case/blade.yaml "${text}")
 file(WRITE ${WORK}/case/study.yaml "baseline: blade.yaml
 command: modes blade
 sweeps:

@@ -8,6 +8,10 @@
 #include "core/diagnostics.hpp"
 #include "core/units.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::aero;
 
@@ -181,3 +185,6 @@ TEST(C81, MissingFile) {
         << e.what();
   }
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -7,6 +7,10 @@
 #include "aero/airfoil_set.hpp"
 #include "core/units.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::aero;
 
@@ -139,3 +143,6 @@ TEST(Fig11, CompletedTableHasNoJumpsOutsideTheData) {
   // No moment table in Figure 11: CM = 0 about the quarter chord everywhere.
   EXPECT_EQ(done->coefficients(0.3, 0.5).cm, 0.0);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -15,6 +15,10 @@
 #include "core/units.hpp"
 #include "io/airfoil_input.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::aero;
 
@@ -229,3 +233,6 @@ TEST(AirfoilInput, ReportsProblemsWithLines) {
       c.dir);
   EXPECT_NE(msg.find("broken.csv:2: cd: expected a number in column 'cd', found 'x'"), std::string::npos) << msg;
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -7,6 +7,10 @@
 #include "core/diagnostics.hpp"
 #include "core/units.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::aero;
 
@@ -136,3 +140,6 @@ TEST(ThinAirfoilTable, FlatPlateBeyondStall) {
     prev = c;
   }
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

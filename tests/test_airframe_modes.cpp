@@ -16,6 +16,10 @@
 #include "io/airframe_output.hpp"
 #include "structure/beam_element.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::airframe;
 
@@ -386,3 +390,6 @@ TEST(AirframeInput, FreePylonPitchIsAMechanismNamedInTheError) {
     EXPECT_NE(msg.find("pylon.pitch_spring"), std::string::npos) << msg;
   }
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -19,6 +19,10 @@
 #include "model/validate.hpp"
 #include "structure/myklestad.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 
 namespace {
@@ -414,3 +418,6 @@ TEST(AssemblyCache, AnAirspeedSweepComputesTheModesOnce) {
   (void)assembly::featherstop_model(a, flight, fo, nullptr, &cache);
   EXPECT_EQ(cache.computed(), 3);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -7,6 +7,10 @@
 #include "core/units.hpp"
 #include "structure/beam_element.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::structure;
 
@@ -216,3 +220,6 @@ TEST(BeamElement, StaticCondensationReproducesTipStiffness) {
   const double expected = 3 * kSection.ei_y / std::pow(kLength, 3);
   EXPECT_NEAR(c.reduced(0, 0), expected, 1e-8 * expected);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

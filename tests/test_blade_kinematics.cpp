@@ -12,6 +12,10 @@
 #include "core/units.hpp"
 #include "rotor/blade_kinematics.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::rotor;
 using Eigen::Vector3d;
@@ -364,3 +368,6 @@ TEST(Foreshortening, BadStationsAreReported) {
   EXPECT_NE(message([] { (void)foreshortening_from_deflections({0.0}, {0.0}); }).find("at least 2 stations"),
             std::string::npos);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -11,6 +11,10 @@
 #include "io/blade_input.hpp"
 #include "io/case_root.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using structure::BladeModes;
 
@@ -162,3 +166,6 @@ TEST(BladeModesAnalysis, SemispanZeroRpmFrequenciesAgainstTableI7) {
   }
   std::printf("gimbal flapping on the hub spring (not in Table I-VII): %.2f Hz\n", yf[0]);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

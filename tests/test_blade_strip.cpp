@@ -12,6 +12,10 @@
 #include "core/units.hpp"
 #include "rotor/blade_kinematics.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::aero;
 
@@ -201,3 +205,6 @@ TEST(BladeStrip, BadInputIsReported) {
   f.speed_of_sound = 0.0;
   EXPECT_NE(error_of(section(), f).find("speed of sound"), std::string::npos);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -13,6 +13,10 @@
 #include "io/featherstop_input.hpp"
 #include "test_support.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 namespace fs = std::filesystem;
 
@@ -120,3 +124,6 @@ TEST(CaseInclude, Delta3OfTheAircraftReachesTheFeatherStopModel) {
   const auto changed = featherstop::assembled(io::parse_featherstop_case(t, d270a));
   EXPECT_NEAR(changed.model.rotor.controls.delta3, -15.0 * kDegToRad, 1e-15);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

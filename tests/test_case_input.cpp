@@ -6,6 +6,10 @@
 #include "io/blade_input.hpp"
 #include "io/case_root.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 
 namespace {
@@ -160,3 +164,6 @@ TEST(CaseInput, YamlSyntaxErrorHasLine) {
   EXPECT_NE(msg.find("case.yaml:"), std::string::npos) << msg;
   EXPECT_NE(msg.find("expected valid YAML"), std::string::npos) << msg;
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -9,6 +9,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -68,3 +72,6 @@ TEST(ExamplesTypedOnce, TheCheckFindsACopyAndAcceptsAnAlias) {
   EXPECT_EQ(typed_twice(dir).size(), 2u);  // b's table against a's table node (reached twice through the alias)
   fs::remove_all(dir);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

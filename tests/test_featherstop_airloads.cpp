@@ -16,6 +16,10 @@
 #include "core/units.hpp"
 #include "rotor/blade_kinematics.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::featherstop;
 
@@ -269,3 +273,6 @@ TEST(FeatherStopAirloads, InflowApparentMassIsPittPeters) {
   m.rotor.inflow = InflowModel::none;
   EXPECT_EQ(induced_velocity_rate(m, 1.0, 5000.0, 0.0), 0.0);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

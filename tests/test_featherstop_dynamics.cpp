@@ -11,6 +11,10 @@
 #include "analysis/featherstop/featherstop_kinematics.hpp"
 #include "rotor/blade_kinematics.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::featherstop;
 
@@ -302,3 +306,6 @@ TEST(FeatherStopModelValidation, NamesTheOffendingQuantity) {
         << e.what();
   }
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -14,6 +14,10 @@
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "core/units.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::featherstop;
 
@@ -374,3 +378,6 @@ TEST(FeatherStopExcitation, BadExcitationIsRejectedWithItsName) {
     EXPECT_NE(std::string(e.what()).find("excitation.vane mode data"), std::string::npos) << e.what();
   }
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -8,6 +8,10 @@
 #include "core/units.hpp"
 #include "io/featherstop_input.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::featherstop;
 
@@ -133,3 +137,6 @@ TEST(FeatherStopExcitationInput, ErrorsNameTheKey) {
 )"));
   EXPECT_NE(e5.find("featherstop.excitation.cyclic.lateral_sin.amplitud_deg"), std::string::npos) << e5;
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -7,6 +7,10 @@
 #include "analysis/featherstop/featherstop_harmonics.hpp"
 #include "core/units.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::featherstop;
 
@@ -79,3 +83,6 @@ TEST(FeatherStopHarmonics, DefaultWindowEndsBeforeTheCollectiveMoves) {
   EXPECT_FALSE(short_run.done);
   EXPECT_NE(short_run.note.find("revolutions"), std::string::npos);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

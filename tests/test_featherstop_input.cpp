@@ -11,6 +11,10 @@
 #include "io/featherstop_input.hpp"
 #include "rotor/special_provisions.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::featherstop;
 
@@ -217,3 +221,6 @@ TEST(FeatherStopInput, ErrorsNameFileLineKeyExpectedFound) {
   EXPECT_NE(e6.find("featherstop.flight.altitude: expected an altitude"), std::string::npos) << e6;
   EXPECT_NE(e6.find("found 30000 m"), std::string::npos) << e6;
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

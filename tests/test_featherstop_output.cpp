@@ -12,6 +12,10 @@
 #include "core/units.hpp"
 #include "test_support.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::featherstop;
 using namespace ff::io;
@@ -98,3 +102,6 @@ TEST(FeatherStopOutput, SummaryHasPeaksStatusAndFinalState) {
   EXPECT_NEAR(ch[2]["peak_abs"].get<double>(), 500.0 / kNewtonsPerPoundForce, 1e-9);
   EXPECT_NEAR(ch[2]["time_of_peak"].get<double>(), 1.0, 1e-12);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -16,6 +16,10 @@
 #include "core/units.hpp"
 #include "io/featherstop_input.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::featherstop;
 
@@ -214,3 +218,6 @@ TEST(FeatherStopScenarios, FasterFeatheringIncreasesFlappingAndLockoutRemovesIt)
   EXPECT_LT(locked, kClamped);
   EXPECT_GT(fast, 0.0);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -18,6 +18,10 @@
 #include "rotor/blade_kinematics.hpp"
 #include "structure/rotating_beam_fe.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::featherstop;
 
@@ -879,3 +883,6 @@ TEST(FeatherStopSim, DriveTrainEngineGovernorClutchAndBrake) {
   ASSERT_EQ(rg.summary.status, ff::Status::ok) << rg.summary.message;
   EXPECT_NEAR(channel(rg, "rotor_speed").values.back(), 12.0 - 2.0 * std::exp(-2.0), kDrive * 12.0);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

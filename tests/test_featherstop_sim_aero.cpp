@@ -15,6 +15,10 @@
 #include "core/units.hpp"
 #include "rotor/special_provisions.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::featherstop;
 
@@ -267,3 +271,6 @@ TEST(FeatherStopSimAero, HubLoadsOfARotorInFrontOfAWingHoldOnlyBladePassageHarmo
       }
   }
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

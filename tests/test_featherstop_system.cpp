@@ -12,7 +12,14 @@
 #include "featherstop_test_models.hpp"
 #include "test_allocation_counter.hpp"
 
-namespace ff::featherstop {
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
+using namespace ff;
+using namespace ff::featherstop;
+namespace test_models = ff::featherstop::testing;
+
 namespace {
 
 // A state away from equilibrium: every coordinate and rate nonzero (so no term is at a special value).
@@ -61,15 +68,15 @@ void expect_jacobian_matches_differences(const FeatherStopModel& m, double t, bo
 }
 
 TEST(FeatherStopJacobian, PrescribedSpeedGimbalAirloadsInflowEqualsCentralDifferences) {
-  expect_jacobian_matches_differences(testing::semispan_like(false, false), 0.45, false);
+  expect_jacobian_matches_differences(test_models::semispan_like(false, false), 0.45, false);
 }
 
 TEST(FeatherStopJacobian, FreeSpeedWingStripsEqualsCentralDifferences) {
-  expect_jacobian_matches_differences(testing::semispan_like(true, true), 0.45, false);
+  expect_jacobian_matches_differences(test_models::semispan_like(true, true), 0.45, false);
 }
 
 TEST(FeatherStopJacobian, WingInterferenceEqualsCentralDifferences) {
-  FeatherStopModel m = testing::semispan_like(false, false);
+  FeatherStopModel m = test_models::semispan_like(false, false);
   m.interference.enabled = true;
   m.interference.section = {1.5, 0.15};
   m.interference.placement.le_to_conversion_axis = -1.0;  // the disk 1.9 m ahead of the leading edge
@@ -78,11 +85,11 @@ TEST(FeatherStopJacobian, WingInterferenceEqualsCentralDifferences) {
 }
 
 TEST(FeatherStopJacobian, LockedGimbalEqualsCentralDifferences) {
-  expect_jacobian_matches_differences(testing::semispan_like(true, false), 0.3, true);
+  expect_jacobian_matches_differences(test_models::semispan_like(true, false), 0.3, true);
 }
 
 TEST(FeatherStopJacobian, LinearizeIsTheJacobianOnTheRetainedStates) {
-  const FeatherStopModel m = testing::semispan_like(false, false);
+  const FeatherStopModel m = test_models::semispan_like(false, false);
   const Linearization lin = linearize(m, RunOptions{}, 0.1);
   const FeatherStopDynamics d(m);
   const Eigen::MatrixXd J = d.jacobian(0.1, d.undeflected_state(), false);
@@ -96,7 +103,7 @@ TEST(FeatherStopJacobian, LinearizeIsTheJacobianOnTheRetainedStates) {
 
 TEST(FeatherStopWorkspace, RightHandSideAndJacobianAllocateNothingPerCall) {
   if (!test_alloc::counting_available()) GTEST_SKIP() << "allocation counting is off under sanitizers";
-  const FeatherStopDynamics d(testing::semispan_like(true, true));
+  const FeatherStopDynamics d(test_models::semispan_like(true, true));
   DynamicsWorkspace ws(d);
   const Eigen::VectorXd x = busy_state(d);
   const int N = d.layout().state_size;
@@ -117,7 +124,7 @@ TEST(FeatherStopWorkspace, RightHandSideAndJacobianAllocateNothingPerCall) {
 }
 
 TEST(FeatherStopSampling, LoadsAtTheirOwnRateEqualTheLoadsOfTheFullRun) {
-  FeatherStopModel m = testing::semispan_like(false, false);
+  FeatherStopModel m = test_models::semispan_like(false, false);
   // The benchmark's configuration (the test model's delta-3, cyclic, gravity and anisotropic restraint
   // let the gimbal diverge within 0.2 s).
   m.rotor.controls.delta3 = 0.0;
@@ -159,7 +166,7 @@ TEST(FeatherStopSampling, LoadsAtTheirOwnRateEqualTheLoadsOfTheFullRun) {
 TEST(FeatherStopExcitation, RotorAtRestMeetsAGustWithoutACaseStepLimit) {
   // The rotor held at 0 rpm (no blade airloads: the gust acts on the wing strips); the 1-cosine gust
   // lasts L_g / U = 0.1 s. The step limit from the gust's own duration resolves it without run.max_step.
-  FeatherStopModel m = testing::semispan_like(false, true);
+  FeatherStopModel m = test_models::semispan_like(false, true);
   m.rotor.speed.schedule = rotor::CollectiveSchedule::constant(0.0);
   m.rotor.airfoils = nullptr;
   m.rotor.inflow = InflowModel::none;
@@ -194,4 +201,6 @@ TEST(FeatherStopExcitation, RotorAtRestMeetsAGustWithoutACaseStepLimit) {
 }
 
 }  // namespace
-}  // namespace ff::featherstop
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -13,6 +13,10 @@
 #include "core/units.hpp"
 #include "rotor/rotor_model.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::featherstop;
 
@@ -132,3 +136,6 @@ TEST(FeatherStopTip, GimbalTiltMovesTheTipsByTheGeometryOfTheTiltedBlade) {
     EXPECT_EQ(first(r, b + "_tip_in_plane"), 0.0) << b;
   }
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -11,6 +11,10 @@
 #include "core/units.hpp"
 #include "flutter_test_models.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 namespace {
 
 using namespace ff::analysis;
@@ -126,4 +130,7 @@ TEST(FlutterGoland, CantileverDivergenceClosedForm) {
   EXPECT_GT(r.dynamic_pressure, q_d);  // a displacement-based FE model is too stiff
 }
 
+}  // namespace
+
+}  // namespace FEATHERFOLD_TEST_FILE
 }  // namespace

@@ -12,6 +12,10 @@
 #include "analysis/flutter/folding_flutter.hpp"
 #include "core/units.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::analysis;
 
@@ -210,3 +214,6 @@ TEST(FlutterSwept, ForwardSweptBendingDivergence) {
   const auto plain = model_divergence(w, sweep, false);
   EXPECT_FALSE(plain.found);  // without the term the swept wing cannot diverge
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

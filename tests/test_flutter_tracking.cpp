@@ -8,6 +8,10 @@
 #include "analysis/flutter/k_method.hpp"
 #include "core/units.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 namespace {
 
 using namespace ff::analysis;
@@ -105,4 +109,7 @@ TEST(FlutterTracking, MacAndAssignment) {
   EXPECT_EQ(track_by_mac(prev, cur), (std::vector<int>{1, 0}));
 }
 
+}  // namespace
+
+}  // namespace FEATHERFOLD_TEST_FILE
 }  // namespace

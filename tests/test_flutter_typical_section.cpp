@@ -17,6 +17,10 @@
 #include "flutter_test_models.hpp"
 #include "io/flutter_output.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 namespace {
 
 using namespace ff::analysis;
@@ -286,4 +290,7 @@ TEST(FlutterTypicalSection, StructuralDampingShiftsTheCrossing) {
   EXPECT_NEAR((modal.complex_stiffness() - damped.complex_stiffness()).norm(), 0.0, kRoundOffTol * damped.stiffness().norm());
 }
 
+}  // namespace
+
+}  // namespace FEATHERFOLD_TEST_FILE
 }  // namespace

@@ -7,6 +7,10 @@
 #include "analysis/flutter/folding_flutter.hpp"
 #include "io/flutter_input.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::analysis;
 
@@ -118,3 +122,6 @@ flutter:
     EXPECT_NE(msg.find("flutter.density: expected a value in kg/m^3 > 0 (and <= 1e18), found nothing"), std::string::npos) << msg;
   }
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

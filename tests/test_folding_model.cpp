@@ -10,6 +10,10 @@
 #include "core/diagnostics.hpp"
 #include "io/folding_input.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::analysis;
 
@@ -499,3 +503,6 @@ TEST(FoldingModel, SingularPivotInEq180NamesTheCoordinate) {
     EXPECT_NE(std::string(e.what()).find("zero pivot at node 'free hinge' rotation"), std::string::npos) << e.what();
   }
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

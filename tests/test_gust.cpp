@@ -8,6 +8,10 @@
 #include <stdexcept>
 #include <string>
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 namespace {
 
 using namespace ff::analysis;
@@ -78,4 +82,7 @@ TEST(Gust, BadInputMessages) {
   }
 }
 
+}  // namespace
+
+}  // namespace FEATHERFOLD_TEST_FILE
 }  // namespace

@@ -13,6 +13,10 @@
 #include "analysis/stability/stability_analysis.hpp"
 #include "stability_test_models.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::identification;
 
@@ -160,3 +164,6 @@ TEST(Identification, LinearEigenvaluesAgreeWithTheNonlinearTimeHistory) {
     }
   }
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

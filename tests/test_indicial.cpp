@@ -8,6 +8,10 @@
 #include <stdexcept>
 #include <vector>
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 namespace {
 
 using ff::aero::evaluate;
@@ -119,4 +123,7 @@ TEST(LagStates, BadInput) {
   EXPECT_THROW((void)lag_response(ss, t, u), std::invalid_argument);
 }
 
+}  // namespace
+
+}  // namespace FEATHERFOLD_TEST_FILE
 }  // namespace

@@ -7,6 +7,10 @@
 #include <stdexcept>
 #include <string>
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 namespace {
 
 using namespace ff::analysis;
@@ -127,4 +131,7 @@ TEST(InternalLoads, BadInput) {
   EXPECT_THROW((void)element_section_resultants(Vector12::Zero(), 2), std::invalid_argument);
 }
 
+}  // namespace
+
+}  // namespace FEATHERFOLD_TEST_FILE
 }  // namespace

@@ -12,6 +12,10 @@
 #include <string>
 #include <vector>
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -153,3 +157,6 @@ TEST(Layers, IoCallsNoAnalysis) {
     EXPECT_TRUE(kPendingCalls.count(fc)) << "src/io/" << fc.first << " calls " << fc.second;
   for (const auto& p : kPendingCalls) EXPECT_TRUE(found.count(p)) << p.first << " no longer calls " << p.second << ": drop it";
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

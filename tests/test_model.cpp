@@ -8,6 +8,10 @@
 #include "model/spanwise_table.hpp"
 #include "model/validate.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::model;
 
@@ -121,3 +125,6 @@ TEST(ValidateAircraft, ReportsEveryIssueAtOnce) {
   EXPECT_TRUE(has("pylon.mass"));
   EXPECT_NE(r.format().find("pylon.mass = -3, expected >= 0"), std::string::npos) << r.format();
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

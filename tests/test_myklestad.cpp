@@ -14,6 +14,10 @@
 #include "core/units.hpp"
 #include "structure/rotating_beam_fe.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 namespace {
 
 using ff::structure::BladeModalOptions;
@@ -666,4 +670,7 @@ TEST(Myklestad, PropellerMomentDivergenceReportedAsNegativeFrequency) {
   EXPECT_GT(modes.modes[1].frequency, 0.0);  // the bending modes, ~1400 rad/s
 }
 
+}  // namespace
+
+}  // namespace FEATHERFOLD_TEST_FILE
 }  // namespace

@@ -14,6 +14,10 @@
 #include "core/thread_pool.hpp"
 #include "flutter_test_models.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 namespace {
 
 TEST(ThreadPool, EveryIndexOnceAndProgressInOrder) {
@@ -138,4 +142,7 @@ TEST(FlutterJobs, KMethodAndPkIdenticalForOneAndTwoJobs) {
   expect_same(ff::analysis::solve_pk_method(model, p1), ff::analysis::solve_pk_method(model, p2));
 }
 
+}  // namespace
+
+}  // namespace FEATHERFOLD_TEST_FILE
 }  // namespace

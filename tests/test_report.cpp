@@ -11,6 +11,10 @@
 #include "io/report/report_document.hpp"
 #include "io/report/result_table.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 namespace fs = std::filesystem;
 using namespace ff::io::report;
 
@@ -202,3 +206,6 @@ TEST_F(ReportTest, StabilityFolderGivesRootLociAndBoundary) {
   const auto html = read(r.file);
   EXPECT_NE(html.find("airspeed [kt]"), std::string::npos);  // knots preferred on the axes
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

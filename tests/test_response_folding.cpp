@@ -12,6 +12,10 @@
 #include "core/diagnostics.hpp"
 #include "io/gust_input.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 namespace {
 
 using namespace ff::analysis;
@@ -139,4 +143,7 @@ TEST(ResponseFolding, AirspeedsWithEqualFileNameTagsAreAnInputError) {
   EXPECT_EQ(c.request.airspeeds.size(), 2u);
 }
 
+}  // namespace
+
+}  // namespace FEATHERFOLD_TEST_FILE
 }  // namespace

@@ -12,6 +12,10 @@
 #include "analysis/response/folding_response.hpp"
 #include "io/gust_input.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 namespace {
 
 using namespace ff::analysis;
@@ -120,4 +124,7 @@ TEST(ResponseGustConsistency, UniformGustIsTheAircraftPlungingAtMinusTheGust) {
   }
 }
 
+}  // namespace
+
+}  // namespace FEATHERFOLD_TEST_FILE
 }  // namespace

@@ -10,6 +10,10 @@
 #include "analysis/response/state_space.hpp"
 #include "analysis/response/transfer_function.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 namespace {
 
 using namespace ff::analysis;
@@ -261,4 +265,7 @@ TEST(ResponseMethods, Eq210IsTheTrapezoidalRuleOfTheOscillator) {
   for (Eigen::Index k = 3; k < u.size(); ++k) EXPECT_NEAR((zd(k) * zd(k) + w * w * z(k) * z(k)) / e2, 1.0, 1e-10);
 }
 
+}  // namespace
+
+}  // namespace FEATHERFOLD_TEST_FILE
 }  // namespace

@@ -14,6 +14,10 @@
 #include "analysis/response/transfer_function.hpp"
 #include "flutter_test_models.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 namespace {
 
 using namespace ff::analysis;
@@ -210,4 +214,7 @@ TEST(ResponseTypicalSection, MethodsCompareOnSharpEdgedAndOneMinusCosineGusts) {
   }
 }
 
+}  // namespace
+
+}  // namespace FEATHERFOLD_TEST_FILE
 }  // namespace

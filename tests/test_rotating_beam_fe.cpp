@@ -14,6 +14,10 @@
 
 #include "structure/rotating_beam_fe.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff::structure;
 
 namespace {
@@ -540,3 +544,6 @@ TEST(RotatingBeamFe, PreconedBladeOnAnInPlanePinAtTheShaftRotatesFreely) {
   EXPECT_LT(std::abs(modes.modes[0].frequency), kZeroModeBound);
   EXPECT_GT(modes.modes[1].frequency, 1.0);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

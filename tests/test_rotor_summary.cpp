@@ -8,6 +8,10 @@
 #include "io/blade_input.hpp"
 #include "rotor/rotor_summary.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 
 namespace {
@@ -77,3 +81,6 @@ TEST(RotorSummary, D270AExampleLockNumberAndDiscLoading) {
   EXPECT_NEAR(s.solidity, 3.0 * 40.0 / (kPi * 300.0) * (1.0 - std::pow(34.25 / 300.0, 3)), 1e-6);
   EXPECT_NEAR(s.tip_speeds[0] / 0.3048, 589.05, 0.01);  // 225 rpm x 25 ft
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

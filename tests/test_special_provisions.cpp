@@ -12,6 +12,10 @@
 #include "rotor/blade_kinematics.hpp"
 #include "rotor/special_provisions.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::rotor;
 
@@ -183,3 +187,6 @@ TEST(FeatheringRelations, Equations222To225) {
   EXPECT_NEAR(inflow_angle_three_quarter(150.0, 30.0, 5.0), kPi / 4.0, kRoundoff);
   EXPECT_THROW((void)feather_rate_deg_per_s(0.0), std::invalid_argument);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

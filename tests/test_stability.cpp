@@ -17,6 +17,10 @@
 #include "analysis/stability/stability_analysis.hpp"
 #include "stability_test_models.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::stability;
 using ff::stability_test::RotorSpec;
@@ -216,3 +220,6 @@ TEST(Stability, TrackingFollowsEachModeThroughAFrequencyCrossing) {
     }
   }
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -12,6 +12,10 @@
 #include "core/units.hpp"
 #include "stability_test_models.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::stability;
 
@@ -116,3 +120,6 @@ TEST(StabilityTrim, NoWindmillingCollectiveWithDragInStillAirIsReportedWithTheRe
     EXPECT_NE(std::string(e.what()).find("no sign change"), std::string::npos) << e.what();
   }
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -14,6 +14,10 @@
 #include "study/study.hpp"
 #include "test_support.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 namespace fs = std::filesystem;
 
@@ -292,3 +296,6 @@ TEST(StudyInput, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(issue.line, 4);
   EXPECT_EQ(issue.key_path, "collect[0].path");
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

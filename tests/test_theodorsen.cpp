@@ -9,6 +9,10 @@
 
 #include "core/units.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 namespace {
 
 using ff::kPi;
@@ -135,4 +139,7 @@ TEST(Theodorsen, SlopeRatioScalesOnlyCirculatoryTerms) {
   EXPECT_NEAR(std::abs(r(1, 1) - (0.375 * k * k - i * k)), 0.0, kRoundOffTol);
 }
 
+}  // namespace
+
+}  // namespace FEATHERFOLD_TEST_FILE
 }  // namespace

@@ -3,6 +3,10 @@
 
 #include "core/units.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 
 TEST(Units, InchPoundSecondFactors) {
@@ -33,3 +37,6 @@ TEST(Units, LabelsCarryDimensions) {
   EXPECT_EQ(u->label(dim::linear_spring), "lbf/in");
   EXPECT_EQ(find_unit_system("furlongs"), nullptr);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -11,6 +11,10 @@
 #include "aero/wing_interference.hpp"
 #include "core/units.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::aero;
 using cd = std::complex<double>;
@@ -313,3 +317,6 @@ TEST(WingInterference, BladeElementLocationByLeadingEdgeLine) {
   EXPECT_NEAR(fixed.dot(e_eta), d.normal, kGeometry * 100);
   EXPECT_NEAR(fixed.y(), 0.0, kGeometry);
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace

@@ -8,6 +8,10 @@
 #include "aero/wing_strip.hpp"
 #include "core/units.hpp"
 
+// File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
+namespace {
+namespace FEATHERFOLD_TEST_FILE {
+
 using namespace ff;
 using namespace ff::aero;
 
@@ -86,3 +90,6 @@ TEST(WingStrip, BadInputIsReported) {
     EXPECT_NE(std::string(e.what()).find("wing strip: chord must be finite and > 0, found -2"), std::string::npos);
   }
 }
+
+}  // namespace FEATHERFOLD_TEST_FILE
+}  // namespace
