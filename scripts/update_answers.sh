@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the stored regression answers of every example (examples/<name>/answers) from a full run of
-# the example checks in a Release build (default: build/). Review rule: commit the new answers only with a
+# the example checks in a Release build (default: build/); a stored value the run matches within its tolerance is
+# kept as stored, so the diff lists only values that moved beyond their tolerances. Review rule: commit the new answers only with a
 # message that explains every difference (`git diff --stat examples/*/answers` lists them); tolerances live
 # in examples/<name>/answers/tolerances.txt. Usage: scripts/update_answers.sh [build-dir]
 set -euo pipefail

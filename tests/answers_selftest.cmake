@@ -33,3 +33,19 @@ expect_rc("${changed}" 1 "first frequency moved beyond its tolerance")
 string(REGEX REPLACE "^(\n[^,]*,[^,]*,)([0-9.]+)" "\\1nan" nanrow "${row1}")
 string(REPLACE "${row1}" "${nanrow}" withnan "${text}")
 expect_rc("${withnan}" 1 "first frequency NaN")
+
+# update keeps every stored value the run matches within its tolerance (a regeneration's diff shows only the
+# values that moved), and writes those that moved beyond it.
+function(expect_update body same what)
+  file(WRITE ${WORK}/out/${rel} "${body}")
+  execute_process(COMMAND ${ANSWERS_TOOL} update ${WORK}/out ${WORK}/ans RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/ans/${rel} ${EXAMPLE_DIR}/answers/${rel}
+                  RESULT_VARIABLE differs)
+  if(NOT rc EQUAL 0 OR (same AND differs) OR (NOT same AND NOT differs))
+    message(FATAL_ERROR "update, ${what}: exit ${rc}, stored file differs from the old answer: ${differs}\n${out}")
+  endif()
+  message(STATUS "update, ${what}: ${out}")
+endfunction()
+expect_update("${nudged}" TRUE "first frequency moved by ~1e-10: answer file unchanged")
+expect_update("${changed}" FALSE "first frequency moved beyond its tolerance: written")
+expect_rc("${changed}" 0 "the written answer passes against its run")

@@ -1,7 +1,8 @@
 // Regression answers of the bundled examples: compares an output folder with stored answers, channel by channel.
 //
 //   featherfold_answers compare OUT_DIR ANSWER_DIR   exit 0 when every stored value is within its tolerance
-//   featherfold_answers update  OUT_DIR ANSWER_DIR   writes the answers from a run (keeps tolerances.txt)
+//   featherfold_answers update  OUT_DIR ANSWER_DIR   writes the answers from a run (keeps tolerances.txt, and every
+//                                                     stored value the run matches within its tolerance)
 //   featherfold_answers excursion CSV COLUMN          prints max |x(t) - x(0)| of a column (example checks)
 //   featherfold_answers ratio A B                     prints A / B (CMake has no floating-point arithmetic)
 //
@@ -19,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -201,8 +203,9 @@ bool same_text(const std::string& a, const std::string& b) {
 struct Report {
   std::string file;
   int differences = 0;
+  bool quiet = false;  ///< count only (update: is a new value within the tolerance of the stored one?)
   void add(const std::string& what) {
-    if (differences < kMaxReported) std::cout << "  " << file << ": " << what << "\n";
+    if (!quiet && differences < kMaxReported) std::cout << "  " << file << ": " << what << "\n";
     ++differences;
   }
 };
@@ -365,23 +368,88 @@ int compare(const fs::path& out, const fs::path& ans) {
   return failed == 0 ? 0 : 1;
 }
 
+// True when `got` would pass against the stored `want` of that channel (the rule of compare).
+bool within_tolerance(const std::vector<Rule>& rules, const std::string& file, const std::string& channel,
+                      const std::string& got, const std::string& want, double peak) {
+  Report rep{file, 0, true};
+  compare_value(rep, rules, channel, "", got, want, peak);
+  return rep.differences == 0;
+}
+
+// The new JSON document with every number or text that passes against the stored one (within tolerance, or an
+// ignored channel) replaced by the stored one.
+nlohmann::json keep_close_json(const std::vector<Rule>& rules, const std::string& file, const nlohmann::json& got,
+                               const nlohmann::json& old, const std::string& path, int& kept) {
+  if (got.is_object() && old.is_object()) {
+    nlohmann::json out = got;
+    for (auto& [k, v] : out.items())
+      if (old.contains(k)) v = keep_close_json(rules, file, v, old[k], path.empty() ? k : path + "." + k, kept);
+    return out;
+  }
+  if (got.is_array() && old.is_array() && got.size() == old.size()) {
+    nlohmann::json out = got;
+    for (std::size_t i = 0; i < got.size(); ++i)
+      out[i] = keep_close_json(rules, file, got[i], old[i], fmt::format("{}[{}]", path, i), kept);
+    return out;
+  }
+  if (got == old) return got;
+  const bool numbers = got.is_number() && old.is_number();
+  if ((numbers && within_tolerance(rules, file, path, fmt::format("{}", got.get<double>()),
+                                   fmt::format("{}", old.get<double>()), std::abs(old.get<double>()))) ||
+      (got.is_string() && old.is_string() &&
+       within_tolerance(rules, file, path, got.get<std::string>(), old.get<std::string>(), 0.0))) {
+    ++kept;
+    return old;
+  }
+  return got;
+}
+
+// Writes the answers from a run. A stored value that the new one matches within its tolerance is kept as it was,
+// so that the diff of a regeneration shows only the values that moved beyond their tolerances.
 int update(const fs::path& out, const fs::path& ans) {
   const auto rules = read_rules(ans / "tolerances.txt");
   auto ignored = [&](const std::string& file, const std::string& channel) {
     const Rule* r = rule_for(rules, file, channel);
     return r != nullptr && r->ignore;
   };
-  // keep tolerances.txt and README.md; replace everything else
+  // the stored answers, read before they are replaced (tolerances.txt and README.md stay)
+  std::map<fs::path, std::vector<Row>> old_csv;
+  std::map<fs::path, nlohmann::json> old_json;
   if (fs::exists(ans))
-    for (const auto& rel : files_under(ans)) fs::remove(ans / rel);
-  int bad = 0;
+    for (const auto& rel : files_under(ans)) {
+      if (rel.extension() == ".csv") old_csv[rel] = read_csv(ans / rel);
+      if (rel.extension() == ".json") {
+        std::ifstream in(ans / rel);
+        old_json[rel] = nlohmann::json::parse(in, nullptr, false);
+      }
+      fs::remove(ans / rel);
+    }
+  int bad = 0, kept = 0;
   for (const auto& rel : files_under(out)) {
+    const std::string name = rel.generic_string();
     fs::create_directories((ans / rel).parent_path());
     if (rel.extension() == ".csv") {
       const auto rows = read_csv(out / rel);
       if (rows.empty()) continue;
       const std::size_t n = rows.size() - 1;
       const std::size_t stride = std::max<std::size_t>(1, (n + kMaxRows - 1) / kMaxRows);
+      // the old answer's rows by row number, when it has the same header and the same number of rows
+      std::vector<const Row*> old_row(n, nullptr);
+      std::vector<double> peak(rows[0].size() + 1, 0.0);
+      if (const auto it = old_csv.find(rel); it != old_csv.end()) {
+        const auto& old_rows = it->second;
+        const bool same_table = old_rows.size() > 1 && old_rows[0].size() == rows[0].size() + 1 &&
+                                std::equal(rows[0].begin(), rows[0].end(), old_rows[0].begin() + 1) &&
+                                number(old_rows.back()[0]) == static_cast<double>(n - 1);
+        if (same_table)
+          for (std::size_t r = 1; r < old_rows.size(); ++r) {
+            const auto i = number(old_rows[r][0]);
+            if (i && *i >= 0 && *i < static_cast<double>(n) && old_rows[r].size() == old_rows[0].size())
+              old_row[static_cast<std::size_t>(*i)] = &old_rows[r];
+            for (std::size_t c = 1; c < old_rows[r].size() && c < peak.size(); ++c)
+              if (const auto v = number(old_rows[r][c]); v && std::isfinite(*v)) peak[c] = std::max(peak[c], std::abs(*v));
+          }
+      }
       std::ofstream o(ans / rel);
       o << "row";
       for (const auto& h : rows[0]) o << "," << csv_cell(h);
@@ -389,23 +457,34 @@ int update(const fs::path& out, const fs::path& ans) {
       for (std::size_t r = 0; r < n; ++r) {
         if (r % stride != 0 && r + 1 != n) continue;
         o << r;
-        for (const auto& c : rows[r + 1]) {
-          const auto v = number(c);
-          if (v && std::isinf(*v) && !ignored(rel.generic_string(), rows[0][static_cast<std::size_t>(&c - rows[r + 1].data())])) {
-            std::cerr << rel.generic_string() << " row " << r << ": infinite value " << c << "\n";
+        for (std::size_t c = 0; c < rows[r + 1].size(); ++c) {
+          const std::string& cell = rows[r + 1][c];
+          const std::string channel = c < rows[0].size() ? rows[0][c] : "";
+          const auto v = number(cell);
+          if (v && std::isinf(*v) && !ignored(name, channel)) {
+            std::cerr << name << " row " << r << ": infinite value " << cell << "\n";
             ++bad;
           }
-          o << "," << csv_cell(c);
+          const Row* old = old_row[r];
+          if (old != nullptr && c + 1 < old->size() && (*old)[c + 1] != cell &&
+              within_tolerance(rules, name, channel, cell, (*old)[c + 1], peak[c + 1])) {
+            o << "," << csv_cell((*old)[c + 1]);
+            ++kept;
+          } else {
+            o << "," << csv_cell(cell);
+          }
         }
         o << "\n";
       }
     } else if (rel.extension() == ".json") {
       std::ifstream in(out / rel);
-      const auto j = nlohmann::json::parse(in);
+      auto j = nlohmann::json::parse(in);
       if (!json_finite(j)) {
-        std::cerr << rel.generic_string() << ": non-finite value\n";
+        std::cerr << name << ": non-finite value\n";
         ++bad;
       }
+      if (const auto it = old_json.find(rel); it != old_json.end() && !it->second.is_discarded())
+        j = keep_close_json(rules, name, j, it->second, "", kept);
       std::ofstream(ans / rel) << j.dump(1) << "\n";
     }
   }
@@ -413,7 +492,7 @@ int update(const fs::path& out, const fs::path& ans) {
     std::cerr << "update: " << bad << " non-finite values: an answer must be finite\n";
     return 1;
   }
-  std::cout << "answers written to " << ans.string() << "\n";
+  std::cout << fmt::format("answers written to {} ({} values within their tolerances kept as stored)\n", ans.string(), kept);
   return 0;
 }
 
