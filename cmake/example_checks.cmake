@@ -51,8 +51,12 @@ function(ff_check_mode_summary file)
 endfunction()
 
 # ff_check_repeatable(<subdir> <args...>): the command of OUT_DIR/<subdir>, run again with the same arguments
-# (without --out), writes byte-identical files (determinism).
+# (without --out), writes byte-identical files (determinism). Full pass only: the quick (sanitizer) pass
+# would check the same code's determinism again at several times the cost.
 function(ff_check_repeatable subdir)
+  if(QUICK)
+    return()
+  endif()
   ff_run(${ARGN} --out ${OUT_DIR}.repeat/${subdir})
   file(GLOB_RECURSE files RELATIVE ${OUT_DIR}/${subdir} ${OUT_DIR}/${subdir}/*)
   file(GLOB_RECURSE again RELATIVE ${OUT_DIR}.repeat/${subdir} ${OUT_DIR}.repeat/${subdir}/*)

@@ -23,7 +23,7 @@ include(GoogleTest)
 if(NOT FEATHERFOLD_SANITIZE)
   gtest_discover_tests(featherfold_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 else()
-  # Under the sanitizers a process costs about 0.3 s to start and end (shadow memory, the leak check): the cases
+  # Under the sanitizers a process costs about 0.15 s of CPU to start and end (shadow memory, the leak check): the cases
   # run in 8 gtest shards, one process each, instead of one process per case. A failure names its case in the
   # shard's output.
   foreach(shard RANGE 7)
@@ -57,7 +57,8 @@ foreach(check ${FEATHERFOLD_EXAMPLE_CHECKS})
            COMMAND ${CMAKE_COMMAND} -DFEATHERFOLD=$<TARGET_FILE:featherfold_cli>
                    -DANSWERS_TOOL=$<TARGET_FILE:featherfold_answers> -DEXAMPLE_DIR=${dir}
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/example_quick_out/${name} -DQUICK=ON -P ${check})
-  set_tests_properties(example_quick.${name} PROPERTIES LABELS example_quick)
+  # started first: each is one serial chain of commands, the longest test of the sanitizer pass
+  set_tests_properties(example_quick.${name} PROPERTIES LABELS example_quick COST 1000)
   # Its report renders in headless Chromium (skipped with a message where Chromium is absent).
   set_tests_properties(example.${name} PROPERTIES FIXTURES_SETUP example_out_${name})
   add_test(NAME report_render.${name}

@@ -15,18 +15,14 @@ ff_check_featherstop(featherstop_unfeather 0.05)
 # the identification is checked in the unit tests).
 ff_run(identify ${OUT_DIR}/featherstop_feather/time_history.csv --channels q1,q2 --out ${OUT_DIR}/identify)
 ff_check_files(${OUT_DIR}/identify summary.json modes.csv)
-# Determinism: one case of every command run twice gives byte-identical files.
+# Determinism (full pass): one case of every command run twice gives byte-identical files.
 ff_check_repeatable(modes_blade modes blade ${EXAMPLE_DIR}/blade.yaml)
 ff_check_repeatable(fan fan ${EXAMPLE_DIR}/blade.yaml)
 ff_check_repeatable(modes_airframe modes airframe ${EXAMPLE_DIR}/airframe.yaml)
 ff_check_repeatable(identify identify ${OUT_DIR}/featherstop_feather/time_history.csv --channels q1,q2)
-if(QUICK)
-  ff_check_repeatable(featherstop_feather featherstop ${EXAMPLE_DIR}/featherstop_feather.yaml --end-time 0.05)
-else()
-  ff_check_repeatable(featherstop_feather featherstop ${EXAMPLE_DIR}/featherstop_feather.yaml)
-  ff_check_repeatable(flutter flutter ${EXAMPLE_DIR}/folding.yaml)
-  ff_check_repeatable(gust gust ${EXAMPLE_DIR}/gust.yaml)
-endif()
+ff_check_repeatable(featherstop_feather featherstop ${EXAMPLE_DIR}/featherstop_feather.yaml)
+ff_check_repeatable(flutter flutter ${EXAMPLE_DIR}/folding.yaml)
+ff_check_repeatable(gust gust ${EXAMPLE_DIR}/gust.yaml)
 if(NOT QUICK)
   # The feathered rotor stops (l. 2498): below 1 % of the initial 817 rpm (85.56 rad/s) after 1 s.
   ff_channel(${OUT_DIR}/featherstop_feather/summary.json rotor_speed final w)
