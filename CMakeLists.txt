@@ -25,6 +25,9 @@ option(FEATHERFOLD_LAPACK "Use LAPACKE with OpenBLAS for the larger dense eigenp
 # the library, measured in CPU seconds). Off: every file compiled alone.
 option(FEATHERFOLD_UNITY_BUILD "Compile the library, CLI and benchmarks in unity batches" ON)
 option(FEATHERFOLD_NATIVE "Compile for this machine's vector instructions (-march=native)" OFF)
+# libFuzzer targets of the input readers (fuzz/; clang only, a build folder of its own: scripts/fuzz.sh). Off: the
+# same targets build as replay executables of the kept regression inputs (tests).
+option(FEATHERFOLD_FUZZ "Build the fuzz targets with clang's libFuzzer, AddressSanitizer and UBSan" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -66,6 +69,17 @@ if(FEATHERFOLD_SANITIZE)
   set(FEATHERFOLD_SANITIZERS -fsanitize=address,undefined -fno-sanitize=alignment,null,vptr,object-size,pointer-overflow)
   add_compile_options(${FEATHERFOLD_SANITIZERS} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(${FEATHERFOLD_SANITIZERS})
+endif()
+
+if(FEATHERFOLD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FEATHERFOLD_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # every file with coverage instrumentation for libFuzzer; the sanitizer checks as in FEATHERFOLD_SANITIZE
+  set(FEATHERFOLD_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined
+      -fno-sanitize=alignment,null,vptr,object-size,pointer-overflow -fno-sanitize-recover=all)
+  add_compile_options(${FEATHERFOLD_FUZZ_FLAGS} -fno-omit-frame-pointer -gline-tables-only)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # The library: every source below src/, grouped by physical subsystem and analysis.
@@ -139,6 +153,9 @@ add_subdirectory(python)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(BUILD_TESTING OR FEATHERFOLD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(FEATHERFOLD_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -42,24 +42,6 @@ const Command& command_named(const std::string& name) {
 }
 
 
-// A case's overrides as the include machinery takes them (fresh nodes: each case on its own thread).
-std::vector<PathOverride> path_overrides(const study::Spec& spec, const study::Case& c) {
-  std::vector<PathOverride> out;
-  for (const auto& o : c.overrides) {
-    YAML::Node v;
-    if (o.mode == study::Mode::scale) {
-      v = YAML::Node(YAML::NodeType::Map);
-      v["scale"] = o.value.text;
-    } else if (o.value.yaml) {
-      v = ff::unmarked_copy(YAML::Load(o.value.text));
-    } else {
-      v = YAML::Node(o.value.text);
-    }
-    out.push_back({o.key_path, v, spec.file, o.line, o.where});
-  }
-  return out;
-}
-
 // A case that ran to its end: "ok", or "completed" (the feather-stop and stability summaries' word for it).
 bool finished_ok(const std::string& status) { return status == "ok" || status == "completed"; }
 
@@ -106,7 +88,7 @@ Loaded load(const Invocation& inv, const StudyCluster& cluster) {
   // Each case's resolved inputs (baseline, aircraft and every override): its manifest key. Problems with an
   // override (a scale of a non-number, a path through a non-map) stop the study here, before any case runs.
   parallel_for(l.cases.size(), cluster.size() > 1 ? 1 : inv.common->jobs, [&](std::size_t i) {
-    const ScopedCaseOverrides scope(l.spec.baseline, path_overrides(l.spec, l.cases[i]));
+    const ScopedCaseOverrides scope(l.spec.baseline, study::path_overrides(l.spec, l.cases[i]));
     const auto file = open_case_file(l.spec.baseline);
     YAML::Emitter e;
     e << file.root;
@@ -125,7 +107,7 @@ std::string run_case(const study::Spec& spec, const study::Case& c, const fs::pa
   std::string message;
   int rc = 0;
   try {
-    const ScopedCaseOverrides scope(spec.baseline, path_overrides(spec, c));
+    const ScopedCaseOverrides scope(spec.baseline, study::path_overrides(spec, c));
     const Invocation case_inv{spec.baseline, folder, &inner};
     rc = command.execute(case_inv);
   } catch (const OutputError& e) {

@@ -22,7 +22,7 @@ if [ "$sanitizers" = 1 ]; then
   # analysis reports it inside Eigen's headers; the -O3 pass keeps it. Only what the pass runs is built.
   # Without MPI: its test (label example) runs in the normal pass only, and the pass then covers the build
   # without it.
-  FEATHERFOLD_BUILD_TARGETS="featherfold_tests featherfold_cli featherfold_answers" \
+  FEATHERFOLD_BUILD_TARGETS="featherfold_tests featherfold_cli featherfold_answers featherfold_fuzz" \
     "$here/scripts/setup.sh" "$here/build-asan" -DFEATHERFOLD_WERROR=ON -DFEATHERFOLD_SANITIZE=ON \
     -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG -Wno-maybe-uninitialized" \
     -DFEATHERFOLD_BUILD_BENCHMARKS=OFF -DFEATHERFOLD_PYTHON=OFF -DFEATHERFOLD_MPI=OFF -DBUILD_TESTING=ON > "$asan_log" 2>&1 &

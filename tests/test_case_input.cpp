@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "io/airframe_input.hpp"
 #include "io/blade_input.hpp"
 #include "io/case_root.hpp"
 
@@ -165,5 +166,39 @@ TEST(CaseInput, YamlSyntaxErrorHasLine) {
   EXPECT_NE(msg.find("expected valid YAML"), std::string::npos) << msg;
 }
 
+// A list or map used as a key was skipped by every reader (exit 0): an error at its line (found by fuzzing).
+TEST(CaseInput, KeyThatIsNotANameIsAnError) {
+  const auto msg = error_of(replace(kGoodBlade, "  precone_deg: 3\n", "  precone_deg: 3\n  ? [a, b]\n  : 1\n"));
+  EXPECT_NE(msg.find("case.yaml:7: rotor.(key): expected a plain key (a name), found a list of 2 items"),
+            std::string::npos)
+      << msg;
+}
+
+// An alias inside its own anchor makes a document without end; its walk overflowed the stack (found by fuzzing).
+TEST(CaseInput, AliasInsideItsOwnAnchorIsAnError) {
+  const auto msg = error_of(std::string(kGoodBlade) + "loop: &a [1, *a]\n");
+  EXPECT_NE(msg.find("loop"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("expected at most 64 levels of nested lists and maps"), std::string::npos) << msg;
+}
+
+// A table without a required column escaped as std::out_of_range (map::at) from a reader that indexed it
+// (found by fuzzing the airframe reader); the column now reads as zeros after its error.
+TEST(CaseInput, MissingRequiredColumnIsAnInputError) {
+  const std::string text = R"(units: SI
+airframe:
+  wing:
+    length: 1
+    sections: {columns: [span, weight_per_length], rows: [[0, 1], [1, 1]]}
+)";
+  std::string msg = "no error";
+  try {
+    (void)io::parse_airframe_case(text, "case.yaml");
+  } catch (const InputError& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("case.yaml:5: airframe.wing.sections.columns: expected a column named 'ei_beam', found no such column"),
+            std::string::npos)
+      << msg;
+}
 }  // namespace FEATHERFOLD_TEST_FILE
 }  // namespace

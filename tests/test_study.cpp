@@ -76,6 +76,36 @@ TEST(StudyExpand, ProductHasEveryCombinationLastSweepFastest) {
   }
 }
 
+// Two sweeps of 400 values: 160000 cases, more than study::kMaxStudyCases (sweeps of 1e5 values each expanded
+// without end, found while fuzzing the study reader).
+TEST(StudyExpand, ProductAboveTheCaseLimitIsAnError) {
+  std::vector<std::string> v;
+  for (int i = 0; i < 400; ++i) v.push_back(std::to_string(i));
+  study::Spec spec;
+  spec.file = "s.yaml";
+  spec.sweeps = {sweep("a.x", v), sweep("b.y", v)};
+  const auto issue = first_issue([&] { (void)study::expand(spec); });
+  EXPECT_EQ(issue.file, "s.yaml");
+  EXPECT_EQ(issue.line, 3);
+  EXPECT_EQ(issue.key_path, "sweeps");
+  EXPECT_EQ(issue.expected, "at most 100000 cases (the product of the sweeps' lengths)");
+  EXPECT_EQ(issue.found, "400 x 400 values");
+}
+
+// A selector that is neither an index nor field=value passed the check and threw std::invalid_argument when the
+// table was collected, after every case had run (found by fuzzing the study reader): an error before any case.
+TEST(StudyExpand, CollectSelectorNeitherIndexNorFieldIsAnError) {
+  study::Spec spec;
+  spec.file = "s.yaml";
+  spec.sweeps = {sweep("a.x", {"1", "2"})};
+  spec.collect = {{9, "d", "fold_angles[fold_angle_deg00].velocity", "in/s"}};
+  const auto issue = first_issue([&] { (void)study::expand(spec); });
+  EXPECT_EQ(issue.line, 9);
+  EXPECT_EQ(issue.key_path, "collect[0].path");
+  EXPECT_EQ(issue.found, "selector [fold_angle_deg00]: an index or field=value");
+  EXPECT_EQ(study::check_path("fold_angles[2].modes[fold_angle_deg=0]"), "");
+}
+
 TEST(StudyExpand, ZipPairsValuesAndRejectsUnequalLengths) {
   study::Spec spec;
   spec.file = "s.yaml";

@@ -81,6 +81,12 @@ struct Includer {
       issues.push_back({aircraft_name, 1, "", "a YAML map of sections at the top level", "something else"});
       return;
     }
+    try {
+      check_document(a, aircraft_name);
+    } catch (const InputError& e) {
+      issues.insert(issues.end(), e.issues().begin(), e.issues().end());
+      return;
+    }
     const auto u = a["units"];
     if (!u.IsDefined() || !u.IsScalar() || u.Scalar() != file.context->units->name) {
       issues.push_back({aircraft_name, u.IsDefined() ? line_of(u) : 1, "units",

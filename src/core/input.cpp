@@ -323,6 +323,12 @@ std::vector<CaseNode> CaseNode::list(const std::string& key) {
 
 CaseTable CaseNode::table(const std::string& key, const std::vector<ColumnSpec>& specs) {
   CaseTable out;
+  // a required column that is missing (reported) reads as zeros, so the readers index every required column
+  const auto finish = [&out, &specs]() -> CaseTable {
+    for (const auto& s : specs)
+      if (s.required && !out.has(s.name)) out.columns[s.name].assign(out.rows(), 0.0);
+    return out;
+  };
   CaseNode t = child(key);
   const auto tpath = sub(key);
   auto cols_node = t.get("columns");
@@ -331,7 +337,7 @@ CaseTable CaseNode::table(const std::string& key, const std::vector<ColumnSpec>&
   for (const auto& s : specs) known += (known.empty() ? "" : ", ") + s.name;
   if (!cols_node.IsSequence()) {
     t.problem("columns", "a list of column names from: " + known, node_text(cols_node));
-    return out;
+    return finish();
   }
   std::vector<const ColumnSpec*> order;
   for (std::size_t i = 0; i < cols_node.size(); ++i) {
@@ -359,7 +365,7 @@ CaseTable CaseNode::table(const std::string& key, const std::vector<ColumnSpec>&
   }
   if (!rows_node.IsSequence() || rows_node.size() == 0) {
     t.problem("rows", "a non-empty list of rows", node_text(rows_node));
-    return out;
+    return finish();
   }
   for (std::size_t r = 0; r < rows_node.size(); ++r) {
     const auto row = rows_node[r];
@@ -386,7 +392,49 @@ CaseTable CaseNode::table(const std::string& key, const std::vector<ColumnSpec>&
       out.columns[spec->name].push_back(spec->degrees ? *v * kDegToRad : units().to_si(*v, spec->dim));
     }
   }
-  return out;
+  return finish();
+}
+
+namespace {
+constexpr std::size_t kMaxDocumentValues = 200000;  // the largest example (an aircraft file) holds about 3000
+constexpr int kMaxDocumentDepth = 64;                // the examples nest 5 levels
+
+// Walks a parsed document: counts its values (aliases expanded) and records every map key that is not plain text.
+void check_node(const YAML::Node& n, const std::string& file, const std::string& path, int depth, std::size_t& values,
+                std::vector<InputIssue>& issues) {
+  if (++values > kMaxDocumentValues || issues.size() >= 20) return;
+  if (depth > kMaxDocumentDepth) {  // an alias inside its own anchor (`&a [*a]`) nests without end: reported once
+    values = kMaxDocumentValues;   // and the walk stops
+    issues.push_back({file, mark_line(n), path.substr(0, path.find_first_of(".[")) + "...",
+                      fmt::format("at most {} levels of nested lists and maps", kMaxDocumentDepth),
+                      "more (a YAML alias used inside its own anchor?)"});
+    return;
+  }
+  if (n.IsSequence()) {
+    std::size_t i = 0;
+    for (const auto& e : n) check_node(e, file, fmt::format("{}[{}]", path, i++), depth + 1, values, issues);
+  } else if (n.IsMap()) {
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar()) {
+        issues.push_back({file, mark_line(kv.first), path.empty() ? "(key)" : path + ".(key)", "a plain key (a name)",
+                          node_text(kv.first)});
+        continue;
+      }
+      check_node(kv.second, file, path.empty() ? kv.first.Scalar() : path + "." + kv.first.Scalar(), depth + 1, values,
+                 issues);
+    }
+  }
+}
+}  // namespace
+
+void check_document(const YAML::Node& root, const std::string& file) {
+  std::size_t values = 0;
+  std::vector<InputIssue> issues;
+  check_node(root, file, "", 0, values, issues);
+  if (values > kMaxDocumentValues && issues.empty())
+    issues.push_back({file, 0, "", fmt::format("at most {} values (YAML aliases counted where they are used)", kMaxDocumentValues),
+                      "more"});
+  if (!issues.empty()) throw InputError(issues);
 }
 
 namespace {
@@ -419,6 +467,7 @@ CaseFile parse_case_text(const std::string& text, const std::string& name) {
   } catch (const YAML::Exception& e) {
     throw InputError({{name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "valid YAML", e.msg}});
   }
+  check_document(root, name);
   auto f = finish_open(root, name);
   resolve_case_includes(f, name);
   return f;

@@ -135,6 +135,12 @@ struct CaseFile {
   std::vector<std::string> aircraft_sections;  ///< top-level sections taken from it (core/case_include.hpp)
 };
 
+/// Checks a parsed YAML document before it is read: every map key plain text (a list or map as a key would
+/// be skipped by the readers); at most 64 levels deep (an alias inside its own anchor nests without end) and
+/// 200000 values (scalars, lists and maps, each alias counted where it is used: nested aliases multiply), so
+/// every walk over a document ends. Throws InputError (file, line, key path).
+void check_document(const YAML::Node& root, const std::string& file);
+
 /// Loads a YAML file, reads its `units:` key and resolves its `aircraft:` include and `overrides:`
 /// (core/case_include.hpp). Throws InputError on a syntax error, a missing
 /// file, or a missing or unknown unit system.

@@ -66,8 +66,9 @@ void read_stability(CaseNode& s, StabilityCase& out) {
   }
   out.rotor_aerodynamics = s.choice_or("rotor_aerodynamics", {"strips", "derivatives"}, "strips");
   if (out.rotor_aerodynamics == "derivatives") {
-    const auto t = s.table("derivatives", {{"row", dim::none, true, Check::positive()},
-                                           {"column", dim::none, true, Check::positive()},
+    // indices bounded before they become ints (the model's own size is checked when it is assembled)
+    const auto t = s.table("derivatives", {{"row", dim::none, true, Check::in_range(1, 1e6)},
+                                           {"column", dim::none, true, Check::in_range(1, 1e6)},
                                            {"stiffness_per_q", kDerivative, false},
                                            {"damping_per_q", kDerivative, false}});
     for (std::size_t i = 0; i < t.rows(); ++i) {

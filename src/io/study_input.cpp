@@ -299,6 +299,7 @@ study::Spec parse_study(const std::string& text, const std::string& name, const 
   } catch (const YAML::Exception& e) {
     throw InputError({{name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "valid YAML", e.msg}});
   }
+  check_document(root, name);
   return read(root, name, dir);
 }
 

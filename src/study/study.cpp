@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include "core/diagnostics.hpp"
 
 namespace ff::study {
@@ -121,6 +123,17 @@ std::vector<Case> expand(const Spec& spec_in) {
         cases.push_back(std::move(c));
       }
     } else {
+      // the product's size first: sweeps of 1e5 values each would otherwise expand without end
+      std::size_t total = 1;
+      for (const auto& sw : spec.sweeps)
+        total = sw.values.empty() || total > kMaxStudyCases ? total : total * sw.values.size();
+      if (total > kMaxStudyCases) {
+        std::string sizes;
+        for (const auto& sw : spec.sweeps) sizes += fmt::format("{}{}", sizes.empty() ? "" : " x ", sw.values.size());
+        throw InputError({{spec.file, spec.sweeps[0].line, "sweeps",
+                           fmt::format("at most {} cases (the product of the sweeps' lengths)", kMaxStudyCases),
+                           sizes + " values"}});
+      }
       std::vector<std::size_t> idx(n, 0);
       bool empty = false;
       for (const auto& sw : spec.sweeps) empty = empty || sw.values.empty();
@@ -177,6 +190,23 @@ std::vector<Case> expand(const Spec& spec_in) {
   return cases;
 }
 
+std::vector<PathOverride> path_overrides(const Spec& spec, const Case& c) {
+  std::vector<PathOverride> out;
+  for (const auto& o : c.overrides) {
+    YAML::Node v;
+    if (o.mode == Mode::scale) {
+      v = YAML::Node(YAML::NodeType::Map);
+      v["scale"] = o.value.text;
+    } else if (o.value.yaml) {
+      v = ff::unmarked_copy(YAML::Load(o.value.text));
+    } else {
+      v = YAML::Node(o.value.text);
+    }
+    out.push_back({o.key_path, v, spec.file, o.line, o.where});
+  }
+  return out;
+}
+
 std::string hash_text(const std::string& text) {
   std::uint64_t h = 14695981039346656037ULL;  // FNV-1a offset basis
   for (char c : text) {
@@ -205,6 +235,10 @@ std::vector<Step> parse_path(const std::string& path) {
       if (close == std::string::npos) throw std::invalid_argument(fmt::format("no ']' after '[' at {}", i + 1));
       const auto sel = path.substr(i + 1, close - i - 1);
       if (sel.empty()) throw std::invalid_argument("an empty selector []");
+      std::size_t k = 0;
+      if (sel.find('=') == std::string::npos &&
+          std::from_chars(sel.data(), sel.data() + sel.size(), k).ptr != sel.data() + sel.size())
+        throw std::invalid_argument(fmt::format("selector [{}]: an index or field=value", sel));
       st.selectors.push_back(sel);
       i = close + 1;
     }

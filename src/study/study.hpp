@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/case_include.hpp"
 #include "study/spec.hpp"
 
 namespace ff::study {
@@ -19,6 +20,9 @@ struct Case {
   std::vector<Override> overrides;
   bool named = false;
 };
+
+/// Most cases a study may expand to (a sweep's range holds at most as many values).
+constexpr std::size_t kMaxStudyCases = 100000;
 
 /// Evenly spaced values from..to (count >= 2, or 1: from).
 [[nodiscard]] std::vector<double> linear_range(double from, double to, int count);
@@ -35,8 +39,13 @@ struct Case {
 /// The cases of a study in table order: the sweep cases (full factorial product, the last sweep varying
 /// fastest, or zipped), then the named cases. Throws InputError (study file, line, key) when zipped sweeps
 /// have different lengths, a range is bad (log spacing through zero or below, one value for two ends), a collect
-/// path is malformed, or two cases would get the same folder name (compared ignoring case).
+/// path is malformed, the product of the sweeps exceeds kMaxStudyCases, or two cases would get the same folder
+/// name (compared ignoring case).
 [[nodiscard]] std::vector<Case> expand(const Spec& spec);
+
+/// A case's overrides as the include machinery takes them (fresh nodes: each case may be opened on its own
+/// thread), in the order they apply: the study's own, then the case's.
+[[nodiscard]] std::vector<PathOverride> path_overrides(const Spec& spec, const Case& c);
 
 /// 64-bit FNV-1a of a text, as 16 hex digits (the manifest key of a case's resolved inputs).
 [[nodiscard]] std::string hash_text(const std::string& text);

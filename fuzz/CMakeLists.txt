@@ -1,0 +1,32 @@
+# Fuzz targets of the input readers (README, Fuzzing; docs/VALIDATION.md, Fuzzing). With FEATHERFOLD_FUZZ (clang): libFuzzer executables.
+# Otherwise each target's file is linked with replay_main.cpp into a replay executable that runs the kept
+# regression inputs and the example seeds (CTest, label `unit`): the targets build in every pass.
+set(FEATHERFOLD_FUZZ_TARGETS case_yaml c81 airfoil_csv study history_csv)
+if(NOT FEATHERFOLD_FUZZ)
+  add_library(featherfold_fuzz_replay_main OBJECT replay_main.cpp)
+  target_link_libraries(featherfold_fuzz_replay_main PRIVATE featherfold_warnings)
+endif()
+add_custom_target(featherfold_fuzz)
+foreach(t ${FEATHERFOLD_FUZZ_TARGETS})
+  add_executable(fuzz_${t} fuzz_${t}.cpp)
+  target_link_libraries(fuzz_${t} PRIVATE featherfold featherfold_warnings)
+  target_compile_definitions(fuzz_${t} PRIVATE FEATHERFOLD_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  if(FEATHERFOLD_FUZZ)
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+  else()
+    target_link_libraries(fuzz_${t} PRIVATE featherfold_fuzz_replay_main)
+  endif()
+  add_dependencies(featherfold_fuzz fuzz_${t})
+endforeach()
+
+if(BUILD_TESTING AND NOT FEATHERFOLD_FUZZ)
+  # Every kept finding (fuzz/regressions/<target>/) and the example inputs the seed corpus starts from.
+  set(ex ${PROJECT_SOURCE_DIR}/examples)
+  set(seeds_case_yaml ${ex}/semispan ${ex}/d270a)
+  set(seeds_c81 ${PROJECT_SOURCE_DIR}/data/airfoils/report_fig11.c81 ${PROJECT_SOURCE_DIR}/data/airfoils/report_fig11_published.c81)
+  set(seeds_study ${ex}/semispan/study_wing_torsion.yaml)
+  foreach(t ${FEATHERFOLD_FUZZ_TARGETS})
+    add_test(NAME fuzz_replay.${t} COMMAND fuzz_${t} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t} ${seeds_${t}})
+    set_tests_properties(fuzz_replay.${t} PROPERTIES LABELS unit TIMEOUT 120)
+  endforeach()
+endif()
