@@ -21,6 +21,13 @@ void CsvTable::add_row(std::vector<Cell> cells) {
   rows_.push_back(std::move(cells));
 }
 
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string q = "\"";
+  for (char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
 std::string CsvTable::header(std::size_t c, const UnitSystem& units) const {
   const auto& col = columns_[c];
   if (col.is_text) return col.name;
@@ -36,14 +43,14 @@ std::string CsvTable::to_string(const UnitSystem& units) const {
   std::string out;
   std::vector<double> f;
   for (std::size_t c = 0; c < columns_.size(); ++c) {
-    out += fmt::format("{}{}", c == 0 ? "" : ",", header(c, units));
+    out += fmt::format("{}{}", c == 0 ? "" : ",", csv_field(header(c, units)));
     f.push_back(factor(c, units));
   }
   out += "\n";
   for (const auto& row : rows_) {
     for (std::size_t c = 0; c < row.size(); ++c) {
       if (const auto* t = std::get_if<std::string>(&row[c]))
-        out += fmt::format("{}{}", c == 0 ? "" : ",", *t);
+        out += fmt::format("{}{}", c == 0 ? "" : ",", csv_field(*t));
       else
         out += fmt::format("{}{:.10g}", c == 0 ? "" : ",", std::get<double>(row[c]) * f[c]);
     }

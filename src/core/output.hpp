@@ -43,6 +43,9 @@ struct CapturedTable {
   std::vector<std::vector<std::string>> texts;   ///< per column (empty for a number column)
 };
 
+/// One CSV cell (RFC 4180): quoted, with its quotes doubled, when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& text);
+
 /// A table built row by row in SI and written in a unit system; header cells read "name [unit]".
 class CsvTable {
  public:

@@ -13,6 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/diagnostics.hpp"
+#include "core/output.hpp"
 
 namespace ff::study {
 
@@ -324,13 +325,6 @@ std::vector<nlohmann::json> collect(const Spec& spec, const nlohmann::json& summ
 }
 
 namespace {
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
 
 std::string cell(const nlohmann::json& v) {
   if (v.is_null()) return "";

@@ -271,6 +271,10 @@ int compare_csv(const fs::path& out, const fs::path& ans, Report& rep, const std
     const auto& w = want[r];
     const std::size_t row = static_cast<std::size_t>(std::stol(w[0]));
     const auto& g = got[row + 1];
+    if (w.size() != header.size()) {
+      rep.add(fmt::format("answer row {}: {} cells, its header has {}", row, w.size() - 1, header.size() - 1));
+      continue;
+    }
     if (g.size() + 1 != w.size()) {
       rep.add(fmt::format("row {}: {} cells, answer has {}", row, g.size(), w.size() - 1));
       continue;
