@@ -124,6 +124,12 @@ add_test(NAME study.kill_resume
                  ${CMAKE_CURRENT_BINARY_DIR}/study_kill)
 set_tests_properties(study.kill_resume PROPERTIES LABELS example TIMEOUT 300)
 
+# A study of stability cases ("completed" summaries) counts them as ok (tests/study_completed.cmake; ~1 s).
+add_test(NAME study.completed_status
+         COMMAND ${CMAKE_COMMAND} -DFEATHERFOLD=$<TARGET_FILE:featherfold_cli> -DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/examples/semispan
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/study_completed -P ${CMAKE_CURRENT_SOURCE_DIR}/study_completed.cmake)
+set_tests_properties(study.completed_status PROPERTIES LABELS example)
+
 # The example study (semispan wing GJ) with the square-root law of the divergence speed (tests/study_example.cmake).
 add_test(NAME example.semispan_study
          COMMAND ${CMAKE_COMMAND} -DFEATHERFOLD=$<TARGET_FILE:featherfold_cli> -DANSWERS_TOOL=$<TARGET_FILE:featherfold_answers>
