@@ -1,5 +1,6 @@
 # Runs one featherfold command with --jobs 1 and --jobs 2 and requires byte-identical output files.
 # -DFEATHERFOLD=<cli> -DCOMMAND=<command words, ^-separated> -DCASE=<case.yaml> -DOUT_DIR=<dir>
+include(${CMAKE_CURRENT_LIST_DIR}/same_files.cmake)
 string(REPLACE "^" ";" COMMAND "${COMMAND}")
 foreach(j 1 2)
   file(REMOVE_RECURSE ${OUT_DIR}/jobs${j})
@@ -16,10 +17,5 @@ list(LENGTH files2 n2)
 if(n1 EQUAL 0 OR NOT n1 EQUAL n2)
   message(FATAL_ERROR "--jobs 1 wrote ${n1} files, --jobs 2 wrote ${n2}")
 endif()
-foreach(f ${files})
-  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT_DIR}/jobs1/${f} ${OUT_DIR}/jobs2/${f} RESULT_VARIABLE same)
-  if(NOT same EQUAL 0)
-    message(FATAL_ERROR "${f} differs between --jobs 1 and --jobs 2")
-  endif()
-endforeach()
+expect_same_files(${OUT_DIR}/jobs1 ${OUT_DIR}/jobs2 ${files})
 message(STATUS "${n1} files identical for --jobs 1 and 2")

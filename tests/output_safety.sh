@@ -7,24 +7,13 @@
 # decimal writes one history file per airspeed.
 # Usage: output_safety.sh <featherfold> <examples dir> <work dir>
 set -uo pipefail
-ff=$1
-ex=$(cd "$2" && pwd)
-work=$3
-rm -rf "$work"
-mkdir -p "$work"
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+. "$(dirname "$0")/cli_test_lib.sh"
+cli_test_init "$@"
 case_fs="$ex/semispan/featherstop_feather.yaml"
 
 # Waits until the file holds a progress line of the feather-stop integration (at most ~60 s).
-wait_progress() {
-  for _ in $(seq 600); do
-    grep -q "featherstop: t = " "$1" 2>/dev/null && return 0
-    kill -0 "$2" 2>/dev/null || return 1
-    sleep 0.1
-  done
-  return 1
-}
+has_progress() { grep -q "featherstop: t = " "$1" 2>/dev/null; }
+wait_progress() { wait_until "$2" has_progress "$1"; }
 
 # A folder's summary.json, when present, has a status and a time_history.csv with exactly `samples` rows,
 # every row as wide as the header.
@@ -141,8 +130,4 @@ done
 n=$(ls "$work/gust" | grep -c '^history_')
 [ "$n" = 3 ] || fail "gust sweep: $n history files, expected 3"
 
-if [ "$failures" -gt 0 ]; then
-  echo "$failures failure(s)" >&2
-  exit 1
-fi
-echo "all output-safety checks passed"
+cli_test_finish "all output-safety checks passed"

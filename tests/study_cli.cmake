@@ -2,6 +2,7 @@
 # a failed case keeping its row, --jobs 1 and 2 byte-identical tables, and resumption from the manifest
 # (a rerun skips every finished case; a lost record reruns that case only; a baseline change reruns only the
 # cases whose resolved inputs it changes). -DFEATHERFOLD=<cli> -DEXAMPLE_DIR=<examples/semispan> -DWORK=<dir>
+include(${CMAKE_CURRENT_LIST_DIR}/same_files.cmake)
 cmake_policy(SET CMP0007 NEW)  # keep empty CSV cells as list elements
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/case)
@@ -43,12 +44,7 @@ function(study out jobs expect)
 endfunction()
 
 function(same a b)
-  foreach(f study.csv study.json)
-    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/${a}/${f} ${WORK}/${b}/${f} RESULT_VARIABLE d)
-    if(NOT d EQUAL 0)
-      message(FATAL_ERROR "${a}/${f} and ${b}/${f} differ")
-    endif()
-  endforeach()
+  expect_same_files(${WORK}/${a} ${WORK}/${b} study.csv study.json)
 endfunction()
 
 study(j1 1 "5 run, 0 finished before")

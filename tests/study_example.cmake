@@ -3,6 +3,7 @@
 # (V_D proportional to sqrt(GJ), exact for a wing whose torsion alone carries the aerodynamic moment).
 # -DFEATHERFOLD=<cli> -DANSWERS_TOOL=<answers tool, for `ratio`> -DSTUDY=<study.yaml> -DOUT_DIR=<dir>
 # -DLO=<lowest> -DHI=<highest> V_D / V_D(gj x 1) / sqrt(scale) allowed
+include(${CMAKE_CURRENT_LIST_DIR}/same_files.cmake)
 file(REMOVE_RECURSE ${OUT_DIR})
 foreach(j 1 2)
   execute_process(COMMAND ${FEATHERFOLD} study ${STUDY} --out ${OUT_DIR}/jobs${j} --jobs ${j}
@@ -12,10 +13,7 @@ foreach(j 1 2)
   endif()
   message(STATUS "${out}")
 endforeach()
-execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT_DIR}/jobs1/study.csv ${OUT_DIR}/jobs2/study.csv RESULT_VARIABLE d)
-if(NOT d EQUAL 0)
-  message(FATAL_ERROR "study.csv differs between --jobs 1 and --jobs 2")
-endif()
+expect_same_files(${OUT_DIR}/jobs1 ${OUT_DIR}/jobs2 study.csv)
 file(READ ${OUT_DIR}/jobs2/study.json doc)
 string(JSON n LENGTH "${doc}" cases)
 if(NOT n EQUAL 4)

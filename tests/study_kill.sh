@@ -4,13 +4,9 @@
 # writes the same study.csv and study.json bytes as an uninterrupted run.
 # Usage: study_kill.sh <featherfold> <examples dir> <work dir>
 set -uo pipefail
-ff=$1
-ex=$(cd "$2" && pwd)
-work=$3
-rm -rf "$work"
+. "$(dirname "$0")/cli_test_lib.sh"
+cli_test_init "$@"
 mkdir -p "$work/case"
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
 cp "$ex/semispan/blade.yaml" "$ex/semispan/aircraft.yaml" "$work/case/"
 n=24
 {
@@ -31,11 +27,8 @@ records() { ls "$1/manifest" 2>/dev/null | grep -c '\.json$'; }
 # the run to kill: one case at a time, killed once the manifest holds its first two records
 "$ff" study "$study" --out "$work/killed" --jobs 1 > /dev/null 2> "$work/killed.stderr" &
 pid=$!
-for _ in $(seq 1200); do
-  [ "$(records "$work/killed")" -ge 2 ] && break
-  kill -0 "$pid" 2>/dev/null || break
-  sleep 0.05
-done
+two_records() { [ "$(records "$work/killed")" -ge 2 ]; }
+wait_until "$pid" two_records || true
 kill -KILL "$pid" 2>/dev/null
 wait "$pid" 2>/dev/null
 k=$(records "$work/killed")
@@ -52,8 +45,4 @@ for f in study.csv study.json; do
 done
 [ "$(records "$work/killed")" = "$n" ] || fail "the rerun did not record every case"
 
-if [ "$failures" -gt 0 ]; then
-  echo "$failures failure(s)" >&2
-  exit 1
-fi
-echo "killed study resumed: $k skipped, $((n - k)) rerun, tables identical to the uninterrupted run"
+cli_test_finish "killed study resumed: $k skipped, $((n - k)) rerun, tables identical to the uninterrupted run"

@@ -2,6 +2,7 @@
 # --jobs 2 and under mpirun with 2 and 3 ranks: byte-identical study.csv, study.json and manifest records, the
 # failed case's exit code 7 through mpirun, and a rerun under MPI skipping every finished case.
 # -DFEATHERFOLD=<cli> -DMPIEXEC=<mpirun, empty: skipped> -DEXAMPLE_DIR=<examples/semispan> -DWORK=<dir>
+include(${CMAKE_CURRENT_LIST_DIR}/same_files.cmake)
 if(NOT MPIEXEC)
   message(STATUS "study-mpi: skipped (featherfold built without MPI: FEATHERFOLD_MPI=OFF or no MPI found)")
   return()
@@ -52,12 +53,7 @@ function(same a b)
   if(NOT records STREQUAL records_b)
     message(FATAL_ERROR "manifest records of ${a} and ${b} differ:\n${records}\n${records_b}")
   endif()
-  foreach(f study.csv study.json ${records})
-    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/${a}/${f} ${WORK}/${b}/${f} RESULT_VARIABLE d)
-    if(NOT d EQUAL 0)
-      message(FATAL_ERROR "${a}/${f} and ${b}/${f} differ")
-    endif()
-  endforeach()
+  expect_same_files(${WORK}/${a} ${WORK}/${b} study.csv study.json ${records})
 endfunction()
 
 set(mpirun ${MPIEXEC} --allow-run-as-root --oversubscribe)

@@ -75,6 +75,29 @@ double harmonic(const FeatherStopResult& r, const Channel& c, double omega, int 
 
 }  // namespace
 
+TEST(FeatherStopScenarios, InVacuumLongStepsReachTheFeatheringCornerAtItsOwnSample) {
+  // The semispan feathering case without air: nothing changes until the collective ramp starts at 0.05 s,
+  // so CVODE's first steps run to the ramp's corner, past the 0.5-ms samples before it. Those samples are
+  // interpolated, each at its own time, and the corner's rate jump waits for the sample at 0.05 s (it was
+  // taken at the first sample after such a step: the sample written at 0.05 s, then CV_ILL_INPUT).
+  io::FeatherStopCase k = example_case();
+  k.model.flight.density = 0.0;
+  k.options.end_time = 0.1;
+  const auto r = simulate(k.model, k.options);
+  ASSERT_EQ(r.summary.status, ff::Status::ok) << r.summary.message;
+  const double rate = k.options.sample_rate;
+  ASSERT_EQ(r.time.size(), static_cast<std::size_t>(std::lround(0.1 * rate)) + 1);
+  for (std::size_t i = 0; i < r.time.size(); ++i)
+    ASSERT_NEAR(r.time[i], static_cast<double>(i) / rate, 1e-12) << "sample " << i;
+  // Before the ramp the blades sit at the windmilling collective (eq. 134), after it they move toward
+  // feather at the ramp's rate: the pitch changes only from 0.05 s on (0.5 ms of ramp at ~2.2 rad/s is
+  // 1e-3 rad per sample).
+  const auto& pitch = channel(r, "collective").values;
+  const std::size_t corner = static_cast<std::size_t>(std::lround(0.05 * rate));
+  EXPECT_NEAR(pitch[corner - 1], pitch[0], 1e-9);
+  EXPECT_GT(pitch[corner + 4] - pitch[corner], 1e-3);
+}
+
 TEST(FeatherStopScenarios, BladePassageDominatesTheHubNormalForce) {
   // Table III (transition model, rotor in front of a wing): normal force / q at 1, 2, 3 blade passages
   // measured 26, 9.5, 15 in^2; the model's geometry is lost (Figure 24 is a photograph), so this uses the

@@ -116,4 +116,27 @@ struct FoldingModel {
   FoldingBlades blades;
 };
 
+/// Names of the structure's beam elements, which load stations refer to (analysis/flutter/folding_structure.cpp
+/// names its elements with these): wing element 1 .. n+1 from the root (n+1: the tip element), the mast,
+/// blade k hub element (elastic hub elements only), blade k element 1 .. n from the fold hinge.
+inline std::string folding_wing_element_name(int j) { return "wing element " + std::to_string(j); }
+inline std::string folding_blade_name(int k) { return "blade " + std::to_string(k + 1); }  ///< k from 0
+inline std::string folding_hub_element_name(int k) { return folding_blade_name(k) + " hub element"; }
+inline std::string folding_blade_element_name(int k, int j) {
+  return folding_blade_name(k) + " element " + std::to_string(j);
+}
+inline constexpr const char* kFoldingMastElementName = "mast";
+
+/// Every beam element name of the structure built from m, in the order above.
+inline std::vector<std::string> folding_element_names(const FoldingModel& m) {
+  std::vector<std::string> names;
+  for (int j = 1; j <= m.wing.element_count + 1; ++j) names.push_back(folding_wing_element_name(j));
+  names.emplace_back(kFoldingMastElementName);
+  for (int k = 0; k < m.blades.count; ++k) {
+    if (!m.hub.rigid_hub_elements) names.push_back(folding_hub_element_name(k));
+    for (int j = 1; j <= m.blades.elastic_element_count; ++j) names.push_back(folding_blade_element_name(k, j));
+  }
+  return names;
+}
+
 }  // namespace ff::analysis

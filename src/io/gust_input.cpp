@@ -98,6 +98,22 @@ void read_request(CaseNode& g, FoldingGustRequest& q, const FoldingModel& model)
     st.allowable = l.number_or("allowable", d, 0.0, Check::positive());
     st.steady = l.number_or("steady", d, 0.0);
     st.report_method = l.flag_or("report_method", false);
+    // the element names of the structure the model builds, checked here so the error carries file and line
+    const auto names = folding_element_names(model);
+    if (!st.element.empty() && std::find(names.begin(), names.end(), st.element) == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "'" : ", '") + n + "'";
+      l.problem("element", "an element of the folding structure (" + list + ")", "'" + st.element + "'");
+    } else if (st.report_method) {
+      // eqs. 216-221 take the shear, moment and torque at a wing station inboard of a wing station
+      const int last = model.wing.element_count;
+      bool ok = false;
+      for (int j = 2; j <= last; ++j) ok = ok || st.element == folding_wing_element_name(j);
+      if (!ok)
+        l.problem("element", fmt::format("a wing element between two wing stations ('{}' .. '{}'), as report_method needs",
+                                         folding_wing_element_name(2), folding_wing_element_name(last)),
+                  "'" + st.element + "'");
+    }
     q.loads.push_back(st);
   }
   if (auto sf = g.optional_child("blade_slope_factor")) {

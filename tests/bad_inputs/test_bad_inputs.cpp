@@ -208,6 +208,8 @@ std::vector<BadInput> table() {
   value("fold_angles_out_of_range", "semispan", "flutter", "folding.yaml", "folding.yaml", "fold_angles_deg: [0, 15,", "fold_angles_deg: [-10, 15,", "folding.fold_angles_deg");
   value("gust_airspeeds_inf", "semispan", "gust", "gust.yaml", "gust.yaml", "airspeeds: [1293]", "airspeeds: [.inf]", "gust.airspeeds");
   value("gust_airspeeds_colliding", "semispan", "gust", "gust.yaml", "gust.yaml", "airspeeds: [1293]", "airspeeds: [1293, 1293.0000001]", "gust.airspeeds");
+  value("gust_load_element_unknown", "semispan", "gust", "gust.yaml", "gust.yaml", "element: wing element 1, end", "element: wing element 99, end", "gust.loads[2].element");
+  value("gust_load_report_element_root", "semispan", "gust", "gust.yaml", "gust.yaml", "element: wing element 2, end: i, quantity: bending_normal, report_method: true", "element: wing element 1, end: i, quantity: bending_normal, report_method: true", "gust.loads[3].element");
   value("gust_methods_unknown", "semispan", "gust", "gust.yaml", "gust.yaml", "methods: [transfer_function, state_space]", "methods: [magic]", "gust.methods");
   value("blade_station_not_monotonic", "semispan", "modes blade", "blade.yaml", "aircraft.yaml", "- [0.20, 0.03093,", "- [0.12, 0.03093,", "rotor.blade.sections");
   value("blade_station_beyond_tip", "semispan", "modes blade", "blade.yaml", "aircraft.yaml", "- [0.95, 0.02233,", "- [1.5, 0.02233,", "rotor.blade.sections");

@@ -638,9 +638,12 @@ FeatherStopResult simulate(const FeatherStopModel& model, const RunOptions& opti
   for (long k = 1; k <= samples && !stop; ++k) {
     const double tout = static_cast<double>(k) / options.sample_rate;
     for (;;) {
-      // Reached (to round-off: CVODE refuses a tstop within round-off of its current time).
-      if (next_corner < corners.size() &&
-          integ.current_time() >= corners[next_corner] - 1e-10 * std::max(1.0, corners[next_corner])) {
+      // Reached (to round-off: CVODE refuses a tstop within round-off of its current time) by the integrator and
+      // by the output time: a step that ends on the corner before the next sample leaves samples before the
+      // corner to interpolate from that step (a long step: slow motion, or no air).
+      const double corner_eps = next_corner < corners.size() ? 1e-10 * std::max(1.0, corners[next_corner]) : 0.0;
+      if (next_corner < corners.size() && integ.current_time() >= corners[next_corner] - corner_eps &&
+          tout >= corners[next_corner] - corner_eps) {
         // At a corner: momentum-conserving rate jump; its work (the kinetic energy change) is booked.
         const double tc = corners[next_corner++];
         const double before = coll.rate(tc - 1e-9 * std::max(1.0, tc)), after = coll.rate(tc);
@@ -648,10 +651,7 @@ FeatherStopResult simulate(const FeatherStopModel& model, const RunOptions& opti
         const double t0 = dyn.kinetic_energy(tc, xe, before, ctx.locked);
         xe = dyn.collective_corner(tc, xe, before, after, ctx.locked);
         xe(L.work) += dyn.kinetic_energy(tc, xe, after, ctx.locked) - t0;
-        integ.statistics(result.statistics);
-  result.summary.counters.steps = result.statistics.steps;
-  result.summary.counters.evaluations = result.statistics.rhs_evaluations;
-  result.summary.counters.points = static_cast<long>(result.time.size());
+        integ.statistics(result.statistics);  // the counts so far: ReInit restarts them
         integ.reinit(tc, xe);
         // ReInit keeps the old tstop (SUNDIALS 6.4 has no ClearStopTime): move it past the end.
         integ.stop_time(next_corner < corners.size() ? corners[next_corner] : 2.0 * options.end_time + 1.0);
@@ -670,10 +670,7 @@ FeatherStopResult simulate(const FeatherStopModel& model, const RunOptions& opti
         xe(L.work) -= before.kinetic_energy - after.kinetic_energy;  // energy taken out by the lock
         ctx.locked = true;
         result.gimbal_lock_time = t;
-        integ.statistics(result.statistics);
-  result.summary.counters.steps = result.statistics.steps;
-  result.summary.counters.evaluations = result.statistics.rhs_evaluations;
-  result.summary.counters.points = static_cast<long>(result.time.size());
+        integ.statistics(result.statistics);  // the counts so far: ReInit restarts them
         integ.roots(false);
         integ.reinit(t, xe);
         // ReInit keeps the old tstop (SUNDIALS 6.4 has no ClearStopTime): move it past the end.

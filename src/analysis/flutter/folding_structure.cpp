@@ -252,7 +252,7 @@ BuiltFolding build_tagged(const FoldingModel& m, double fold) {
     const double s1 = j <= nw ? j * hw : L;
     const std::string nm = j <= nw ? fmt::format("wing station {}", j) : "wing tip";
     const int nd = b.node(s1 * ew, nm);
-    b.beam(prev, nd, element_stiffness(ws, (j - 1) * hw, s1), wing_ref, fmt::format("wing element {}", j), {0, -1});
+    b.beam(prev, nd, element_stiffness(ws, (j - 1) * hw, s1), wing_ref, folding_wing_element_name(j), {0, -1});
     if (j <= nw) {
       strip_nodes.push_back({nd, axes_rows(ew, wing_ref, Z), nm});
       const auto [a, c] = tributary(j, nw, hw, L);
@@ -293,7 +293,7 @@ BuiltFolding build_tagged(const FoldingModel& m, double fold) {
   // ---- mast (9) and hub ----
   const Eigen::Vector3d p_hub = p_pylon - m.mast.length * Y;
   const int hub = b.node(p_hub, "hub");
-  b.beam(pylon, hub, m.mast.stiffness, Z, "mast", {1, -1});
+  b.beam(pylon, hub, m.mast.stiffness, Z, kFoldingMastElementName, {1, -1});
   if (m.hub.mass > 0 || m.hub.polar_inertia > 0 || m.hub.diametral_inertia > 0)
     b.frame.add_point_mass(hub, m.hub.mass, Eigen::Vector3d::Zero(),
                            Eigen::Vector3d(m.hub.diametral_inertia, m.hub.polar_inertia, m.hub.diametral_inertia)
@@ -322,11 +322,11 @@ BuiltFolding build_tagged(const FoldingModel& m, double fold) {
     g.xs = Y.cross(g.n);
     g.span = std::cos(fold) * g.er + std::sin(fold) * Y;
     geom.push_back(g);
-    const std::string bn = fmt::format("blade {}", k + 1);
+    const std::string bn = folding_blade_name(k);
     const Eigen::Vector3d p_h = p_hub + rh * g.er;
     const int hinge = b.node(p_h, bn + " fold hinge (hub side)");
     if (m.hub.rigid_hub_elements) b.rigid(hub, hinge);
-    else b.beam(hub, hinge, m.hub.hub_element, Y, bn + " hub element", {2, k});
+    else b.beam(hub, hinge, m.hub.hub_element, Y, folding_hub_element_name(k), {2, k});
     const int broot = b.node(p_h, bn + " root");
     {
       std::vector<FrameModel::Release> r;
@@ -357,7 +357,7 @@ BuiltFolding build_tagged(const FoldingModel& m, double fold) {
       const std::string nm = fmt::format("{} station {}", bn, j);
       const int nd = b.node(p_h + j * hb * g.span, nm);
       b.beam(pv, nd, element_stiffness(m.blades.sections, rh + (j - 1) * hb, rh + j * hb), ref,
-             fmt::format("{} element {}", bn, j), {3, k});
+             folding_blade_element_name(k, j), {3, k});
       strip_nodes.push_back({nd, saxes, nm});
       const auto [a, c] = tributary(j, ne, hb, Lb);
       S.blade_dumbbells[static_cast<std::size_t>(k)].push_back(station_dumbbell(m.blades.sections, rh + a, rh + c));
