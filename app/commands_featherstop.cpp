@@ -70,9 +70,9 @@ Command featherstop_command() {
         extra["blade_mode_source"] = in.blade_mode_source;
         extra["wing_mode_source"] = in.wing_mode_source;
         extra["notes"] = in.notes;
-        if (in.parts.rotor)  // at the flight density and the initial rotor speed
+        if (in.inputs.rotor)  // at the flight density and the initial rotor speed
           extra["rotor_summary"] = io::rotor_summary_json(
-              rotor::summarize(*in.parts.rotor, in.model.flight.density, {in.model.rotor.speed.schedule.value(0.0)}),
+              rotor::summarize(*in.inputs.rotor, in.model.flight.density, {in.model.rotor.speed.schedule.value(0.0)}),
               *in.units);
         // 1, N and 2N per rev over the steady window (run.harmonics, else the default: docs/THEORY.md)
         const auto harmonics = featherstop::harmonic_analysis(result, in.model.rotor.blade_count, in.harmonics);

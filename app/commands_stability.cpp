@@ -42,9 +42,9 @@ int run_stability(const std::string& case_path, const std::filesystem::path& out
   extra["notes"] = notes;
   extra["velocity_scale"] = c.velocity_scale;
   extra["rotor_speed_scale"] = c.rotor_speed_scale;
-  if (c.featherstop.parts.rotor)  // at the flight density and the rotor speeds of the sweep (scaled)
+  if (c.featherstop.inputs.rotor)  // at the flight density and the rotor speeds of the sweep (scaled)
     extra["rotor_summary"] = io::rotor_summary_json(
-        rotor::summarize(*c.featherstop.parts.rotor, c.featherstop.model.flight.density, c.options.rotor_speeds),
+        rotor::summarize(*c.featherstop.inputs.rotor, c.featherstop.model.flight.density, c.options.rotor_speeds),
         *c.featherstop.units);
   stability::write_stability(result, c.options, out, *c.featherstop.units, extra);
   std::cout << fmt::format("stability: {} rotor speeds x {} airspeeds in {:.2f} s\n", c.options.rotor_speeds.size(),

@@ -15,6 +15,7 @@
 #include "assembly/blade_basis.hpp"
 #include "assembly/blade_strips.hpp"
 #include "assembly/featherstop_assembly.hpp"
+#include "core/diagnostics.hpp"
 #include "core/units.hpp"
 #include "model/validate.hpp"
 #include "structure/myklestad.hpp"
@@ -257,7 +258,7 @@ TEST(AssemblySmallAircraft, EveryAnalysisRunsWithoutACaseFile) {
   fo.blade_modes->rotor_speed = 40.0;
   fo.blade_modes->collective_modes = 1;
   fo.blade_modes->cyclic_modes = 1;
-  fo.wing_pylon = assembly::WingPylonAssembly{};
+  fo.wing_pylon.emplace();
   fo.wing_pylon->options.mode_count = 2;
   fo.wing_pylon->options.element_count = 8;
   fo.speed.schedule = rotor::CollectiveSchedule::constant(40.0);
@@ -272,6 +273,123 @@ TEST(AssemblySmallAircraft, EveryAnalysisRunsWithoutACaseFile) {
   EXPECT_TRUE(res.summary.ok()) << res.summary.message;
 }
 
+// A feather-stop model with wing strips, a pylon vane, response points on the pylon and the wing, and the
+// eq. 134 windmilling collective, built from C++ alone and run; bad requests are errors at their member path.
+TEST(AssemblySmallAircraft, FeatherStopWithWingStripsVanePointsAndWindmillingFromCpp) {
+  const auto a = small_aircraft();
+  const double omega = 40.0, airspeed = 10.0;
+  assembly::FeatherStopAssembly fo;
+  fo.strip_count = 6;
+  fo.speed.schedule = rotor::CollectiveSchedule::constant(omega);
+  fo.collective = rotor::CollectiveSchedule::linear_ramp(0.01, 0.0, 0.03, 0.5);
+  fo.windmilling_values = {0};  // the ramp starts at the windmilling collective
+  assembly::WingPylonAssembly w;
+  w.options.mode_count = 2;
+  w.options.element_count = 8;
+  w.damping_ratio = {0.01, 0.02};
+  w.wing_strips = assembly::WingStripSections{};
+  w.wing_strips->section.chord = 0.3;
+  w.wing_strips->tip_chord = 0.2;
+  w.wing_strips->section.lift_slope = 2.0 * kPi;
+  assembly::ResponsePointRequest at_ca;  // a pylon point at CA moves as CA
+  at_ca.name = "at_ca";
+  assembly::ResponsePointRequest on_wing;
+  on_wing.name = "on_wing";
+  on_wing.on = assembly::ResponsePointRequest::On::wing;
+  w.response_points = {at_ca, on_wing};
+  fo.wing_pylon = w;
+  fo.excitation.vane.area = 0.01;
+  fo.excitation.vane.lift_slope = 2.0 * kPi;
+  fo.excitation.vane.steady_incidence = 0.1;
+  fo.vane_offset = std::array<double, 3>{0.0, 0.0, 0.0};
+  model::FlightCondition flight;
+  flight.airspeed = airspeed;
+
+  // the wing point at the second strip's station: its mode data are that strip's (interpolation at a node)
+  auto probe = assembly::featherstop_model(a, flight, fo);
+  ASSERT_GE(probe.wing_pylon.strips.size(), 2u);
+  fo.wing_pylon->response_points[1].span = probe.wing_pylon.strips[1].span;
+  std::vector<std::string> notes;
+  const auto m = assembly::featherstop_model(a, flight, fo, &notes);
+  const auto& WP = m.wing_pylon;
+  ASSERT_EQ(WP.modes.size(), 2u);
+  EXPECT_EQ(WP.damping_ratio, (std::vector<double>{0.01, 0.02}));
+
+  // wing strips on the modes' strips: widths add up to the wing length (root to tip), chord linear from 0.3
+  // at the root to 0.2 at the outer edge of the last strip
+  double width = 0.0;
+  const double outer_edge = WP.strips.back().span + 0.5 * WP.strips.back().section.length;
+  for (const auto& s : WP.strips) {
+    width += s.section.length;
+    EXPECT_NEAR(s.section.chord, 0.3 - 0.1 * s.span / outer_edge, kRoundoff);
+    EXPECT_GT(s.mass, 0.0);  // eq. 95 strip masses of the 5 kg/m wing
+  }
+  EXPECT_NEAR(width, a.wing.length, kRoundoff);
+
+  // response points: the conversion axis, then the two asked for
+  ASSERT_EQ(WP.response_points.size(), 3u);
+  EXPECT_EQ(WP.response_points[0].name, "conversion_axis");
+  const auto& p_ca = WP.response_points[1];
+  const auto& p_wing = WP.response_points[2];
+  for (std::size_t j = 0; j < WP.modes.size(); ++j) {
+    EXPECT_NEAR(p_ca.phi_x[j], WP.modes[j].ca.phi_x, 0.0);
+    EXPECT_NEAR(p_ca.phi_z[j], WP.modes[j].ca.phi_z, 0.0);
+    EXPECT_NEAR(p_wing.phi_z[j], WP.modes[j].strips.phi_z[1], kRoundoff);
+    EXPECT_NEAR(p_wing.phi_x[j], WP.modes[j].strips.phi_x[1], kRoundoff);
+    // the vane at CA carries CA's mode data
+    EXPECT_NEAR(m.excitation.vane.phi_z[j], WP.modes[j].ca.phi_z, 0.0);
+  }
+
+  // eq. 134: cos(theta_pc) atan(V / (0.73 Omega R)) less the twist at 0.73 R (-0.2 x 0.73 on this blade)
+  const double eq134 = std::atan(airspeed / (0.73 * omega * a.rotor.radius)) + 0.2 * 0.73;
+  EXPECT_NEAR(m.rotor.controls.collective.value(0.0), eq134, kRoundoff);
+  EXPECT_NEAR(m.rotor.controls.collective.value(0.03), 0.5, 0.0);
+  ASSERT_FALSE(notes.empty());
+  EXPECT_NE(notes.back().find("eq. 134"), std::string::npos);
+
+  // a short run, and the vane's lift moves the wing-pylon response by far more than the tolerance (1e-6)
+  featherstop::RunOptions run;
+  run.end_time = 0.04;
+  run.sample_rate = 500.0;
+  const auto with_vane = featherstop::simulate(m, run);
+  ASSERT_TRUE(with_vane.summary.ok()) << with_vane.summary.message;
+  auto quiet = m;
+  quiet.excitation.vane.area = 0.0;
+  const auto without = featherstop::simulate(quiet, run);
+  ASSERT_TRUE(without.summary.ok()) << without.summary.message;
+  double change = 0.0, scale = 0.0;
+  for (std::size_t j = 0; j < WP.modes.size(); ++j) {
+    scale = std::max(scale, std::abs(with_vane.final_coordinates[j]));
+    change = std::max(change, std::abs(with_vane.final_coordinates[j] - without.final_coordinates[j]));
+  }
+  EXPECT_GT(change, 1e-3 * scale) << "the vane did not load the wing-pylon modes";
+
+  // bad requests: each problem at its member path, all at once
+  auto bad = fo;
+  bad.wing_pylon->response_points[1].span = 2.0 * a.wing.length;  // beyond the tip
+  bad.wing_pylon->damping_ratio = {0.01, 0.02, 0.03};            // three values for two modes
+  try {
+    (void)assembly::featherstop_model(a, flight, bad);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.issues().size(), 2u) << e.what();
+    EXPECT_EQ(e.issues()[0].key_path, "wing_pylon.damping_ratio");
+    EXPECT_EQ(e.issues()[1].key_path, "wing_pylon.response_points[1].span");
+  }
+  auto no_modes = fo;
+  no_modes.wing_pylon.reset();
+  try {
+    (void)assembly::featherstop_model(a, flight, no_modes);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.issues().size(), 1u) << e.what();
+    EXPECT_EQ(e.issues()[0].key_path, "vane_offset");
+  }
+  auto bad_aircraft = a;
+  bad_aircraft.rotor.blade_count = 0;
+  EXPECT_THROW((void)assembly::featherstop_model(bad_aircraft, flight, fo), InputError);
+}
+
 // delta-3 and the mast length are typed once, on the hub, and reach the models built from the aircraft.
 TEST(AssemblySmallAircraft, Delta3AndMastLengthReachTheFeatherStopModel) {
   auto a = small_aircraft();
@@ -280,10 +398,10 @@ TEST(AssemblySmallAircraft, Delta3AndMastLengthReachTheFeatherStopModel) {
   assembly::FeatherStopAssembly fo;
   fo.strip_count = 4;
   fo.speed.schedule = rotor::CollectiveSchedule::constant(40.0);
-  fo.wing_pylon = assembly::WingPylonAssembly{};
+  fo.wing_pylon.emplace();
   fo.wing_pylon->options.mode_count = 2;
   fo.wing_pylon->options.element_count = 6;
-  fo.interference = true;
+  fo.interference = assembly::InterferenceSource::aircraft_wing;
   model::FlightCondition flight;
   const auto m = assembly::featherstop_model(a, flight, fo);
   EXPECT_NEAR(m.rotor.controls.delta3, -25.0 * kDegToRad, 0.0);
@@ -309,7 +427,7 @@ TEST(AssemblySmallAircraft, Delta3ReachesEveryAnalysisOrItsSummarySaysWhyNot) {
   fo.flapping = featherstop::FlappingModel::gimbal;
   fo.speed.schedule = rotor::CollectiveSchedule::constant(40.0);
   fo.collective = rotor::CollectiveSchedule::constant(0.3);
-  fo.wing_pylon = assembly::WingPylonAssembly{};
+  fo.wing_pylon.emplace();
   fo.wing_pylon->conversion_angle = 0.2;
   fo.wing_pylon->options.mode_count = 2;
   fo.wing_pylon->options.element_count = 6;
@@ -400,7 +518,7 @@ TEST(AssemblyCache, AnAirspeedSweepComputesTheModesOnce) {
   fo.blade_modes->rotor_speed = 40.0;
   fo.blade_modes->collective_modes = 1;
   fo.blade_modes->cyclic_modes = 0;
-  fo.wing_pylon = assembly::WingPylonAssembly{};
+  fo.wing_pylon.emplace();
   fo.wing_pylon->options.mode_count = 2;
   fo.wing_pylon->options.element_count = 6;
   assembly::DerivedModelCache cache;

@@ -34,7 +34,7 @@ const std::map<std::string, int> kRank{{"core", 0},     {"model", 1},    {"struc
 // moves to a data-only header (or src/model).
 const std::set<std::string> kAnalysisDataHeaders{
     "analysis/airfoil/airfoil_report.hpp",            // AirfoilReport
-    "analysis/featherstop/featherstop_case.hpp",      // FeatherStopCase, FeatherStopParts (what io reads into)
+    "analysis/featherstop/featherstop_case.hpp",      // FeatherStopCase (what io reads into)
     "analysis/featherstop/featherstop_harmonics.hpp",  // HarmonicWindow (read), HarmonicAnalysis (written)
     "analysis/featherstop/featherstop_simulation.hpp",  // RunOptions, FeatherStopResult
     "analysis/flutter/divergence.hpp",                // DivergenceResult
@@ -48,6 +48,7 @@ const std::set<std::string> kAnalysisDataHeaders{
 // Headers under src/assembly that hold only the plain data of a derived model: what io reads into and the
 // writers summarise.
 const std::set<std::string> kAssemblyDataHeaders{
+    "assembly/featherstop_inputs.hpp",  // FeatherStopInputs (what io reads a feather-stop case into)
     "assembly/featherstop_model.hpp",  // FeatherStopModel (read by io, summarised by the writer)
     "assembly/folding_model.hpp",      // FoldingModel (read by io)
 };

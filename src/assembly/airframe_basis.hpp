@@ -9,15 +9,9 @@
 
 #include "airframe/airframe_model.hpp"
 #include "airframe/airframe_modes.hpp"
+#include "assembly/featherstop_inputs.hpp"  // BladeMassPolicy
 
 namespace ff::assembly {
-
-/// Where the airframe model holds the blades that the simulation carries as its own mass points.
-enum class BladeMassPolicy {
-  rotor,  ///< in the lumped rotor group: the blades leave, the rest of the group stays at the hub
-  pylon,  ///< inside the pylon as a point mass at the hub: taken out keeping the rest's cg and inertia
-  none,   ///< the airframe model holds no blade mass
-};
 
 /// What remove_rotor_mass did, or why it could not (problem non-empty; the model is then unchanged).
 struct RotorMassRemoval {

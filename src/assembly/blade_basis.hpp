@@ -5,28 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "assembly/featherstop_inputs.hpp"  // BladeBasisOptions
 #include "assembly/featherstop_model.hpp"
 #include "rotor/rotor_model.hpp"
 
 namespace ff::assembly {
-
-enum class BladeSolver { myklestad, finite_element };
-
-struct BladeBasisOptions {
-  double rotor_speed = 0;  ///< reference rotor speed of the modes [rad/s]
-  double collective = 0;   ///< root collective of the modes [rad]
-  int collective_modes = 2;
-  int cyclic_modes = 2;
-  BladeSolver solver = BladeSolver::myklestad;
-  int segments = 40;
-  /// Table I row for the root conditions: the rotor's own type when empty (a locked gimbal clamps the
-  /// cyclic flap: `hingeless`).
-  std::optional<rotor::RotorType> root_conditions_of;
-  double damping_ratio = 0;  ///< tau of eq. 48, every mode
-  /// The simulation flaps on a gimbal: the pinned cyclic set's first (rigid flap) mode is the gimbal's
-  /// tip-path-plane tilt and is left out.
-  bool gimbal = false;
-};
 
 struct BladeBasis {
   std::vector<featherstop::BladeMode> modes;

@@ -1,12 +1,16 @@
-// Feather-stop model assembly from the Aircraft (no case file).
+// Feather-stop model assembly: from its inputs (a case file's or an Aircraft's) to the model.
 #include "assembly/featherstop_assembly.hpp"
 
 #include <memory>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "aero/airfoil_set.hpp"
 #include "assembly/aircraft_models.hpp"
 #include "assembly/blade_strips.hpp"
+#include "core/interpolation.hpp"
+#include "core/units.hpp"
 #include "model/validate.hpp"
 
 namespace ff::assembly {
@@ -33,39 +37,260 @@ featherstop::ResponsePoint conversion_axis_point(const std::vector<airframe::Air
   return ca;
 }
 
-featherstop::FeatherStopModel featherstop_model(const model::Aircraft& a, const model::FlightCondition& flight,
-                                                const FeatherStopAssembly& o, std::vector<std::string>* notes,
+namespace {
+
+// The issue at `at` (or at the C++ member `member` when no key was given) with what was expected and found.
+InputIssue with(InputIssue at, const std::string& member, std::string expected, std::string found) {
+  if (at.key_path.empty()) at.key_path = member;
+  at.expected = std::move(expected);
+  at.found = std::move(found);
+  return at;
+}
+
+// A list of n numbers, or a problem there (sized to n either way).
+std::vector<double> sized(std::vector<double> v, std::size_t n, const InputIssue& at, const std::string& member,
+                          std::vector<InputIssue>& issues) {
+  if (v.size() != n) {
+    issues.push_back(with(at, member, fmt::format("{} values (one per {})", n, n == 1 ? "item" : "station/mode"),
+                          fmt::format("{} values", v.size())));
+    v.resize(n, 0.0);
+  }
+  return v;
+}
+
+}  // namespace
+
+featherstop::FeatherStopModel featherstop_model(const FeatherStopInputs& P, std::vector<std::string>* notes,
                                                 DerivedModelCache* cache) {
+  featherstop::FeatherStopModel m = P.given;
+  auto& R = m.rotor;
+  auto& WP = m.wing_pylon;
+  std::vector<InputIssue> issues;
+  auto fail_if_any = [&] {
+    if (!issues.empty()) throw InputError(issues);
+  };
+  auto note = [&](std::string n) {
+    if (notes) notes->push_back(std::move(n));
+  };
+
+  // blade strips, then the blade modes sampled at them
+  if (P.rotor && (P.strip_count > 0 || !P.strip_radii.empty())) {
+    try {
+      const double root = P.rotor->blade.root.radius;
+      const auto edges = P.strip_radii.empty() ? equal_strip_edges(root, R.radius, P.strip_count)
+                                               : strip_edges_around(P.strip_radii, root, R.radius);
+      R.stations = blade_strips(P.rotor->blade.table, edges, P.ac_offset);
+    } catch (const std::invalid_argument& e) {
+      issues.push_back(with(P.strips_at, "strip_count", "strips that each hold blade mass", e.what()));
+    }
+  }
+  if (P.blade_modes && P.rotor && !R.stations.empty()) {
+    auto opt = P.blade_modes->options;
+    opt.gimbal = R.flapping == featherstop::FlappingModel::gimbal;
+    try {
+      const auto basis = cache ? cache->blade_basis(*P.rotor, R.stations, opt)
+                               : std::make_shared<const BladeBasis>(blade_modal_basis(*P.rotor, R.stations, opt));
+      set_blade_modes(R.blade_modes, *basis, notes);
+    } catch (const std::exception& e) {
+      issues.push_back(with(P.blade_modes->at, "blade_modes", "blade modes the modal analysis can compute", e.what()));
+    }
+  }
+  fail_if_any();
+
+  // wing-pylon modes: computed (blades out per the policy, eq. 94 gravity) or the pylon-only shortcut
+  std::vector<double> span = P.strip_span, length = P.strip_length, mass = P.strip_mass, cg;
+  std::shared_ptr<const AirframeBasis> basis;
+  if (P.computed_wing_modes) {
+    const auto& w = *P.computed_wing_modes;
+    auto model = w.airframe;
+    const double blade_mass = blade_strip_mass(R.stations, R.blade_count);
+    const auto removal = remove_rotor_mass(model, blade_mass, w.blades_in);
+    if (!removal.expected.empty()) {
+      issues.push_back(with(w.blades_in_at, "wing_pylon.blades_in", removal.expected, removal.problem));
+    } else {
+      try {
+        if (cache) {
+          basis = cache->airframe_basis(w.airframe, blade_mass, w.blades_in, w.options, WP.conversion_angle, notes);
+        } else {
+          if (!removal.note.empty()) note(removal.note);
+          basis = std::make_shared<const AirframeBasis>(
+              airframe_basis(airframe::airframe_modes_at(model, w.options, WP.conversion_angle), w.airframe.wing_length));
+        }
+      } catch (const std::exception& e) {
+        issues.push_back(with(w.source_at, "wing_pylon.source", "airframe modes the FE analysis can compute", e.what()));
+      }
+    }
+  } else if (P.pylon_only) {
+    try {
+      basis = std::make_shared<const AirframeBasis>(airframe_basis(airframe::pylon_only_modes(*P.pylon_only), 0.0));
+    } catch (const std::exception& e) {
+      issues.push_back(with(P.pylon_only_at, "wing_pylon.pylon_only", "a pylon the shortcut can model", e.what()));
+    }
+  }
+  fail_if_any();
+  if (basis) {
+    set_wing_pylon_modes(WP, *basis);
+    span = basis->strip_span;
+    mass = basis->strip_mass;
+    cg = basis->strip_cg_offset;
+    length = basis->strip_length;
+  }
+  const std::size_t n = WP.modes.size();
+  {
+    auto d = P.damping_ratio;
+    if (d.size() == 1) d.assign(n, d.front());
+    if (d.size() != n)
+      issues.push_back(with(P.damping_ratio_at, "wing_pylon.damping_ratio", fmt::format("one value or {} (one per mode)", n),
+                            fmt::format("{} values", d.size())));
+    d.resize(n, 0.0);
+    WP.damping_ratio = d;
+  }
+  if (P.wing_strips && !span.empty()) {
+    const auto& sec = P.wing_strips->section;
+    const double wing_end = span.back() + 0.5 * length.back();
+    for (std::size_t i = 0; i < span.size(); ++i) {
+      featherstop::WingStrip ws;
+      ws.span = span[i];
+      ws.section = sec;
+      ws.section.length = length[i];
+      if (wing_end > 0.0) ws.section.chord = sec.chord + (P.wing_strips->tip_chord - sec.chord) * span[i] / wing_end;
+      ws.mass = i < mass.size() ? mass[i] : 0.0;
+      ws.cg_offset = i < cg.size() ? cg[i] : 0.0;
+      WP.strips.push_back(ws);
+    }
+  }
+
+  // response points: the conversion axis first, then the requested ones
+  if (P.conversion_axis_point) WP.response_points.push_back(conversion_axis_point(WP.modes));
+  using On = ResponsePointRequest::On;
+  for (std::size_t k = 0; k < P.response_points.size(); ++k) {
+    const auto& p = P.response_points[k];
+    const std::string member = fmt::format("wing_pylon.response_points[{}]", k);
+    featherstop::ResponsePoint rp;
+    rp.name = p.name;
+    if (p.on == On::pylon) {
+      for (const auto& mode : WP.modes) {
+        const auto v = pylon_point_shape(mode.ca, WP.conversion_angle, Eigen::Vector3d(p.offset[0], p.offset[1], p.offset[2]));
+        rp.phi_x.push_back(v.x());
+        rp.phi_y.push_back(v.y());
+        rp.phi_z.push_back(v.z());
+      }
+    } else if (p.on == On::wing) {
+      if (span.size() < 2) {
+        issues.push_back(with(p.span_at, member + ".span", "wing modes with strip data (at least two strips)",
+                              fmt::format("{} strips", span.size())));
+        continue;
+      }
+      // on the wing: up to the outer edge of the last strip (strips of equal width)
+      const double tip = span.back() + 0.5 * (span.back() - span[span.size() - 2]);
+      if (!(p.span <= tip * (1.0 + 1e-9))) {
+        const double k_len = 1.0 / P.length_unit;
+        issues.push_back(with(p.span_at, member + ".span",
+                              fmt::format("a span on the wing (at most {:.6g}, the outer edge of its last strip)", tip * k_len),
+                              fmt::format("{:.6g}", p.span * k_len)));
+        continue;
+      }
+      for (const auto& mode : WP.modes) {
+        rp.phi_x.push_back(interp_linear(span, mode.strips.phi_x, p.span));
+        rp.phi_y.push_back(0.0);
+        rp.phi_z.push_back(interp_linear(span, mode.strips.phi_z, p.span));
+      }
+    } else {
+      rp.phi_x = sized(p.phi_x, n, p.phi_x_at, member + ".phi_x", issues);
+      rp.phi_y = sized(p.phi_y, n, p.phi_y_at, member + ".phi_y", issues);
+      rp.phi_z = sized(p.phi_z, n, p.phi_z_at, member + ".phi_z", issues);
+    }
+    WP.response_points.push_back(std::move(rp));
+  }
+
+  // eq. 134 windmilling collective at the initial rotor speed, twist at 0.73 R
+  if (!P.windmilling_values.empty()) {
+    double windmilling = 0.0;
+    const double omega0 = P.windmilling_rotor_speed;
+    if (P.rotor && !P.rotor->blade.table.radius.empty() && omega0 > 0.0 && R.radius > 0.0)
+      windmilling = windmilling_collective(*P.rotor, R.radius, m.flight.airspeed, omega0, WP.conversion_angle);
+    auto times = R.controls.collective.times();
+    auto values = R.controls.collective.values();
+    for (const auto i : P.windmilling_values)
+      if (i < values.size()) values[i] = windmilling;
+    R.controls.collective = rotor::CollectiveSchedule(times, values);
+    note(fmt::format("windmilling collective (eq. 134) at {:.1f} rpm: {:.3f} deg", omega0 / kRpmToRadPerSec,
+                     windmilling / kDegToRad));
+  }
+
+  // the vane's mode data (eqs. 150-152)
+  if (P.vane_offset) {
+    auto& V = m.excitation.vane;
+    const auto& o = *P.vane_offset;
+    if (WP.modes.empty())
+      issues.push_back(with(P.vane_at, "vane_offset", "wing-pylon modes (the vane loads them through its mode data)", "none"));
+    V.phi_x.clear();
+    V.phi_y.clear();
+    V.phi_z.clear();
+    for (const auto& mode : WP.modes) {
+      const auto d = pylon_point_shape(mode.ca, WP.conversion_angle, Eigen::Vector3d(o[0], o[1], o[2]));
+      V.phi_x.push_back(d.x());
+      V.phi_y.push_back(d.y());
+      V.phi_z.push_back(d.z());
+    }
+  }
+  fail_if_any();
+  return m;
+}
+
+FeatherStopInputs featherstop_inputs(const model::Aircraft& a, const model::FlightCondition& flight,
+                                     const FeatherStopAssembly& o) {
   const auto report = model::validate(a);
-  if (!report.ok()) throw std::invalid_argument("aircraft: " + report.format());
-  featherstop::FeatherStopModel m;
-  m.title = a.name;
+  if (!report.ok()) {
+    std::vector<InputIssue> issues;
+    for (const auto& i : report.issues) issues.push_back({"", 0, "aircraft." + i.key, i.expected, i.value});
+    throw InputError(issues);
+  }
+  FeatherStopInputs in;
+  auto& m = in.given;
+  m.title = o.title.empty() ? a.name : o.title;
   const auto rotor = rotor_model(a);
   auto& R = m.rotor;
   R.blade_count = a.rotor.blade_count;
   R.radius = a.rotor.radius;
   R.precone = a.rotor.precone;
   R.mast_length = a.rotor.hub.mast_length;
-  R.stations = blade_strips(rotor.blade.table, equal_strip_edges(a.rotor.root_radius, a.rotor.radius, o.strip_count),
-                            o.ac_offset);
-  if (!o.airfoil.empty())
+  if (o.airfoils)
+    R.airfoils = o.airfoils;
+  else if (!o.airfoil.empty())
     R.airfoils = std::make_shared<const aero::AirfoilSet>(aero::report_thickness_layout(aero::bundled_airfoil(o.airfoil)));
+  R.pitch_damping = o.pitch_damping;
+  R.torsion_frequency = o.torsion_frequency;
+  R.inflow = o.inflow;
   R.flapping = o.flapping;
-  R.gimbal.restraint = rotor::HubRestraint(a.rotor.hub.hub_restraint, a.rotor.hub.hub_restraint);
+  R.gimbal.restraint = o.hub_restraint ? *o.hub_restraint : rotor::HubRestraint(a.rotor.hub.hub_restraint, a.rotor.hub.hub_restraint);
+  R.gimbal.damping = o.gimbal_damping;
+  R.gimbal.has_stops = o.gimbal_stops.has_value();
+  if (o.gimbal_stops) R.gimbal.stops = *o.gimbal_stops;
+  R.gimbal.lockout = o.lockout;
+  R.blade_flap_stops = o.blade_flap_stops;
+  R.blade_modes.coupling = o.blade_mode_coupling;
+  in.rotor = rotor;
+  in.strip_count = o.strip_count;
+  in.strip_radii = o.strip_radii;
+  in.ac_offset = o.ac_offset;
   if (o.blade_modes) {
-    auto bm = *o.blade_modes;
-    bm.gimbal = o.flapping == featherstop::FlappingModel::gimbal;
-    const auto basis = cache ? cache->blade_basis(rotor, R.stations, bm)
-                             : std::make_shared<const BladeBasis>(blade_modal_basis(rotor, R.stations, bm));
-    R.blade_modes.reference_rotor_speed = bm.rotor_speed;
-    set_blade_modes(R.blade_modes, *basis, notes);
+    in.blade_modes = FeatherStopInputs::ComputedBladeModes{*o.blade_modes, {}};
+    R.blade_modes.reference_rotor_speed = o.blade_modes->rotor_speed;
+  } else if (!o.blade_mode_table.empty()) {
+    R.blade_modes.modes = o.blade_mode_table;
+    R.blade_modes.reference_rotor_speed = o.blade_mode_table_rotor_speed;
   }
   R.speed = o.speed;
   R.speed.drive.shaft_inertia = a.drive.shaft_inertia;
   R.speed.drive.max_engine_torque = a.drive.max_engine_torque;
   R.speed.drive.brake_torque = a.drive.brake_torque;
   R.controls.collective = o.collective;
+  R.controls.lateral_cyclic = o.lateral_cyclic;
+  R.controls.longitudinal_cyclic = o.longitudinal_cyclic;
   R.controls.delta3 = a.rotor.hub.delta3;
+  in.windmilling_values = o.windmilling_values;
+  in.windmilling_rotor_speed = o.windmilling_rotor_speed > 0.0 ? o.windmilling_rotor_speed : o.speed.schedule.value(0.0);
 
   m.flight.airspeed = flight.airspeed;
   m.flight.density = flight.atmosphere.density;
@@ -77,18 +302,32 @@ featherstop::FeatherStopModel featherstop_model(const model::Aircraft& a, const 
     auto& WP = m.wing_pylon;
     const auto& w = *o.wing_pylon;
     WP.conversion_angle = w.conversion_angle;
-    auto opt = w.options;
-    opt.conversion_angles = {w.conversion_angle};
-    const double blade_mass = blade_strip_mass(R.stations, R.blade_count);
-    const auto basis = cache ? cache->airframe_basis(airframe_model(a), blade_mass, w.blades_in, opt,
-                                                     w.conversion_angle, notes)
-                             : std::make_shared<const AirframeBasis>(airframe_modal_basis(
-                                   airframe_model(a), blade_mass, w.blades_in, opt, w.conversion_angle, notes));
-    set_wing_pylon_modes(WP, *basis);
-    WP.damping_ratio.assign(WP.modes.size(), w.damping_ratio);
-    WP.response_points.push_back(conversion_axis_point(WP.modes));
+    using Source = WingPylonAssembly::Source;
+    if (w.source == Source::computed) {
+      FeatherStopInputs::ComputedWingModes cm;
+      cm.airframe = airframe_model(a);
+      cm.blades_in = w.blades_in;
+      cm.options = w.options;
+      cm.options.conversion_angles = {w.conversion_angle};
+      in.computed_wing_modes = std::move(cm);
+    } else if (w.source == Source::pylon_only) {
+      auto p = w.pylon_only;
+      p.mast_length = a.rotor.hub.mast_length;
+      p.conversion_angle = w.conversion_angle;
+      in.pylon_only = p;
+    } else {
+      WP.modes = w.modes;
+      WP.gravity_generalized_force = w.gravity_generalized_force;
+      in.strip_span = w.strip_span;
+      in.strip_length = w.strip_length;
+      in.strip_mass = w.strip_mass;
+    }
+    in.damping_ratio = w.damping_ratio;
+    in.wing_strips = w.wing_strips;
+    in.conversion_axis_point = true;
+    in.response_points = w.response_points;
   }
-  if (o.interference) {
+  if (o.interference == InterferenceSource::aircraft_wing) {
     auto& I = m.interference;
     I.enabled = true;
     const auto& t = a.wing.sections;
@@ -98,8 +337,18 @@ featherstop::FeatherStopModel featherstop_model(const model::Aircraft& a, const 
     I.placement.le_to_conversion_axis = t.at(model::column::elastic_axis, a.wing.length) * I.section.chord - a.pylon.ca_x;
     I.placement.sweep = -a.wing.sweep;  // eq. 132: positive forward
     I.placement.angle_of_attack = flight.wing_angle_of_attack;
+  } else if (o.interference == InterferenceSource::given) {
+    m.interference = o.interference_given;
   }
-  return m;
+  m.excitation = o.excitation;
+  in.vane_offset = o.vane_offset;
+  return in;
+}
+
+featherstop::FeatherStopModel featherstop_model(const model::Aircraft& aircraft, const model::FlightCondition& flight,
+                                                const FeatherStopAssembly& options, std::vector<std::string>* notes,
+                                                DerivedModelCache* cache) {
+  return featherstop_model(featherstop_inputs(aircraft, flight, options), notes, cache);
 }
 
 }  // namespace ff::assembly

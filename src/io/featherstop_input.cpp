@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "aero/airfoil_set.hpp"
+#include "assembly/featherstop_inputs.hpp"
 #include "airframe/airframe_modes.hpp"
 #include "model/flight.hpp"
 #include "io/airfoil_input.hpp"
@@ -105,7 +106,7 @@ struct Reader {
 
   // ---------------------------------------------------------------------------------- rotor
   void read_rotor_part(CaseNode& f) {
-    auto& R = c.model.rotor;
+    auto& R = c.inputs.given.rotor;
     if (!root.has("rotor")) {
       f.mark_used("rotor");
       f.problem("", "a top-level `rotor:` section (the blade of the feather-stop model)", "none");
@@ -142,14 +143,14 @@ struct Reader {
                                              units().from_si(R.radius, dim::length), len_label()),
                   fmt::format("{} values", radii.size()));
       } else {
-        c.parts.strip_radii = radii;
+        c.inputs.strip_radii = radii;
       }
     } else {
-      c.parts.strip_count = r.integer_or("strip_count", 10, 1, 100);
+      c.inputs.strip_count = r.integer_or("strip_count", 10, 1, 100);
     }
-    c.parts.ac_offset = ac;
-    c.parts.strips_at = at(r, "strip_count");
-    c.parts.rotor = rm;
+    c.inputs.ac_offset = ac;
+    c.inputs.strips_at = at(r, "strip_count");
+    c.inputs.rotor = rm;
 
     // airfoils: the top-level `airfoils:` list, else one bundled table over the report's four ranges
     if (root.has("airfoils")) {
@@ -206,7 +207,7 @@ struct Reader {
   }
 
   void read_gimbal(CaseNode& r) {
-    auto& G = c.model.rotor.gimbal;
+    auto& G = c.inputs.given.rotor.gimbal;
     const double k_default = rotor_model ? rotor_model->hub_restraint : 0.0;
     G.restraint = rotor::HubRestraint(k_default, k_default);
     if (r.has("hub_restraint")) {
@@ -244,7 +245,7 @@ struct Reader {
   }
 
   void read_blade_modes(CaseNode& r) {
-    auto& BM = c.model.rotor.blade_modes;
+    auto& BM = c.inputs.given.rotor.blade_modes;
     c.blade_mode_source = "none";
     auto bn = r.optional_child("blade_modes");
     if (!bn) return;
@@ -257,8 +258,8 @@ struct Reader {
     if (source == "none") return;
     BM.reference_rotor_speed = bn->number("rotor_speed_rpm", dim::none, Check::non_negative()) * kRpmToRadPerSec;
     // the strips the assembly makes (table modes give one value per strip)
-    const std::size_t strips = c.parts.rotor ? (c.parts.strip_radii.empty() ? static_cast<std::size_t>(c.parts.strip_count)
-                                                                            : c.parts.strip_radii.size())
+    const std::size_t strips = c.inputs.rotor ? (c.inputs.strip_radii.empty() ? static_cast<std::size_t>(c.inputs.strip_count)
+                                                                            : c.inputs.strip_radii.size())
                                              : 0;
     if (source == "table") {
       for (auto& m : bn->list("modes")) {
@@ -288,23 +289,25 @@ struct Reader {
     // `hingeless`)
     const auto type_name = bn->choice_or("root_conditions_of", rotor::rotor_type_names(),
                                          rotor_model ? rotor::to_string(rotor_model->type) : "gimballed");
-    FeatherStopParts::BladeModes opt;
+    assembly::FeatherStopInputs::ComputedBladeModes request;
+    auto& opt = request.options;
     opt.segments = bn->integer_or("segments", 40, 4, 400);
+    opt.root_conditions_of = rotor::RotorType::gimballed;
     for (const auto& n : rotor::rotor_type_names())
       if (n == type_name) opt.root_conditions_of = parse_rotor_type(n);
     opt.rotor_speed = BM.reference_rotor_speed;
     opt.collective = collective;
     opt.collective_modes = n_coll;
     opt.cyclic_modes = n_cyc;
-    opt.finite_element = solver == "finite_element";
+    opt.solver = solver == "finite_element" ? assembly::BladeSolver::finite_element : assembly::BladeSolver::myklestad;
     opt.damping_ratio = tau;
-    opt.at = at(*bn, "source");
-    if (c.parts.rotor) c.parts.blade_modes = opt;
+    request.at = at(*bn, "source");
+    if (c.inputs.rotor) c.inputs.blade_modes = request;
   }
 
   // -------------------------------------------------------------------------- speed and controls
   void read_speed(CaseNode& f) {
-    auto& S = c.model.rotor.speed;
+    auto& S = c.inputs.given.rotor.speed;
     CaseNode s = f.child("speed");
     S.mode = s.choice_or("mode", {"prescribed", "free"}, "prescribed") == "free" ? RotorSpeedMode::free
                                                                                  : RotorSpeedMode::prescribed;
@@ -327,16 +330,16 @@ struct Reader {
   }
 
   void read_controls(CaseNode& f) {
-    auto& C = c.model.rotor.controls;
+    auto& C = c.inputs.given.rotor.controls;
     CaseNode k = f.child("controls");
     // eq. 134 at the initial rotor speed (the assembly computes it)
     const double omega0 = k.has("windmilling_rpm")
                               ? k.number("windmilling_rpm", dim::none, Check::positive()) * kRpmToRadPerSec
-                              : c.model.rotor.speed.schedule.value(0.0);
+                              : c.inputs.given.rotor.speed.schedule.value(0.0);
     CaseNode col = k.child("collective");
-    C.collective = schedule(col, "value_deg", "collective_deg", 1.0, true, &c.parts.windmilling_values);
-    c.parts.windmilling_rotor_speed = omega0;
-    if (!c.parts.windmilling_values.empty() && !(omega0 > 0.0))
+    C.collective = schedule(col, "value_deg", "collective_deg", 1.0, true, &c.inputs.windmilling_values);
+    c.inputs.windmilling_rotor_speed = omega0;
+    if (!c.inputs.windmilling_values.empty() && !(omega0 > 0.0))
       col.problem("type", "an initial rotor speed > 0 (or controls.windmilling_rpm) for the eq. 134 windmilling collective",
                   "0");
     C.lateral_cyclic = k.angle_deg_or("lateral_cyclic_deg", 0.0, Check::in_range(-30, 30));
@@ -356,7 +359,7 @@ struct Reader {
 
   // ------------------------------------------------------------------------------------ flight
   void read_flight(CaseNode& f) {
-    auto& F = c.model.flight;
+    auto& F = c.inputs.given.flight;
     CaseNode n = f.child("flight");
     const double scale = n.number_or("velocity_scale", dim::none, 1.0, Check::positive());
     if (n.has("airspeed") == n.has("airspeed_kt")) {
@@ -387,7 +390,7 @@ struct Reader {
   }
 
   void read_interference(CaseNode& f) {
-    auto& I = c.model.interference;
+    auto& I = c.inputs.given.interference;
     auto n = f.optional_child("interference");
     if (!n) return;
     I.enabled = n->flag_or("enabled", true);
@@ -396,13 +399,13 @@ struct Reader {
     I.placement.le_to_conversion_axis = n->number("le_to_conversion_axis", dim::length, Check::non_negative());
     I.placement.span_offset = n->number_or("span_offset", dim::length, 0.0);
     I.placement.sweep = n->angle_deg_or("sweep_deg", 0.0, Check::in_range(-60, 60));
-    I.placement.angle_of_attack = c.model.flight.wing_angle_of_attack;
+    I.placement.angle_of_attack = c.inputs.given.flight.wing_angle_of_attack;
   }
 
   // ------------------------------------------------------------------------------- wing-pylon
   void read_wing_strip_sections(CaseNode& w) {
     CaseNode s = w.child("wing_strips");
-    FeatherStopParts::WingStrips ws;
+    assembly::WingStripSections ws;
     auto& sec = ws.section;
     sec.chord = s.number("chord", dim::length, Check::positive());
     ws.tip_chord = s.number_or("tip_chord", dim::length, sec.chord, Check::positive());
@@ -415,12 +418,12 @@ struct Reader {
     }
     sec.ac_ahead_of_elastic_axis = s.number_or("ac_offset", dim::length, 0.0);
     sec.elastic_axis_to_strip = s.number_or("elastic_axis_to_strip", dim::length, 0.0);
-    c.parts.wing_strips = ws;
+    c.inputs.wing_strips = ws;
   }
 
   void read_wing_pylon(CaseNode& f) {
-    auto& WP = c.model.wing_pylon;
-    auto& P = c.parts;
+    auto& WP = c.inputs.given.wing_pylon;
+    auto& P = c.inputs;
     c.wing_mode_source = "none";
     auto w = f.optional_child("wing_pylon");
     if (!w) return;
@@ -428,13 +431,14 @@ struct Reader {
     c.wing_mode_source = source;
     WP.conversion_angle = w->angle_deg_or("conversion_angle_deg", 0.0, Check::in_range(0, 90));
     if (source == "none") return;
+    P.conversion_axis_point = true;
     bool strips_known = false;  // strip stations to put wing_strips on (table with strip_span, or computed)
     if (source == "computed") {
       if (!root.has("airframe")) {
         w->problem("source", "a top-level `airframe:` section for source: computed", "none");
         return;
       }
-      FeatherStopParts::ComputedWingModes cm;
+      assembly::FeatherStopInputs::ComputedWingModes cm;
       {
         CaseNode an = root.child("airframe");
         cm.airframe = read_airframe(an);
@@ -442,18 +446,18 @@ struct Reader {
       // one mast: the airframe's hub.mast_length, unless featherstop.rotor.mast_length says the same
       const double zh = cm.airframe.hub.mast_length;
       if (!mast_length_given) {
-        c.model.rotor.mast_length = zh;
-      } else if (std::abs(c.model.rotor.mast_length - zh) > 1e-9 * std::max(zh, 1e-3)) {
+        c.inputs.given.rotor.mast_length = zh;
+      } else if (std::abs(c.inputs.given.rotor.mast_length - zh) > 1e-9 * std::max(zh, 1e-3)) {
         root.context().diagnostics.add(
             {root.context().file, mast_length_line, "featherstop.rotor.mast_length",
              fmt::format("the airframe's hub.mast_length ({} {}), or no mast_length here",
                          units().from_si(zh, dim::length), len_label()),
-             fmt::format("{} {}", units().from_si(c.model.rotor.mast_length, dim::length), len_label())});
+             fmt::format("{} {}", units().from_si(c.inputs.given.rotor.mast_length, dim::length), len_label())});
       }
       const auto blades = w->choice_or("blades_in", {"rotor", "pylon", "none"}, "rotor");
-      cm.blades_in = blades == "rotor"   ? FeatherStopParts::BladesIn::rotor
-                     : blades == "pylon" ? FeatherStopParts::BladesIn::pylon
-                                         : FeatherStopParts::BladesIn::none;
+      cm.blades_in = blades == "rotor"   ? assembly::BladeMassPolicy::rotor
+                     : blades == "pylon" ? assembly::BladeMassPolicy::pylon
+                                         : assembly::BladeMassPolicy::none;
       cm.options.mode_count = w->integer_or("mode_count", 4, 1, 30);
       cm.options.element_count = w->integer_or("element_count", 20, 2, 400);
       cm.options.conversion_angles = {WP.conversion_angle};
@@ -470,7 +474,7 @@ struct Reader {
       in.pylon_inertia = p.number("pylon_inertia", dim::mass_moment_of_inertia, Check::positive());
       in.hub_mass = p.number_or("hub_mass", dim::mass, 0.0, Check::non_negative());
       in.cg_to_hub = p.number("cg_to_hub", dim::length, Check::positive());
-      in.mast_length = c.model.rotor.mast_length;
+      in.mast_length = c.inputs.given.rotor.mast_length;
       in.conversion_angle = WP.conversion_angle;
       if (!(in.mast_length > 0.0)) p.problem("cg_to_hub", "featherstop.rotor.mast_length > 0 for pylon_only modes", "0");
       if (!(in.pitch_frequency > 0.0) && !(in.yaw_frequency > 0.0))
@@ -531,7 +535,7 @@ struct Reader {
 
   void read_response_points(CaseNode& w) {
     if (!w.has("response_points")) return;
-    using Request = FeatherStopParts::ResponsePointRequest;
+    using Request = assembly::ResponsePointRequest;
     for (auto& p : w.list("response_points")) {
       Request rp;
       rp.name = p.text("name");
@@ -553,7 +557,7 @@ struct Reader {
         rp.phi_y_at = at(p, "phi_y");
         rp.phi_z_at = at(p, "phi_z");
       }
-      c.parts.response_points.push_back(std::move(rp));
+      c.inputs.response_points.push_back(std::move(rp));
     }
   }
 
@@ -580,7 +584,7 @@ struct Reader {
     } else if (shape == "one_minus_cosine") {
       r.shape = featherstop::GustProfile::one_minus_cosine;
       r.length = g.number("length", dim::length, Check::positive());
-      if (!(c.model.flight.airspeed > 0.0))
+      if (!(c.inputs.given.flight.airspeed > 0.0))
         g.problem("shape", "a flight airspeed > 0 for a 1-cosine gust (it lasts length / airspeed)", "airspeed 0");
     } else {
       r.shape = featherstop::GustProfile::sharp_edged;
@@ -590,7 +594,7 @@ struct Reader {
   void read_excitation(CaseNode& f) {
     auto n = f.optional_child("excitation");
     if (!n) return;
-    auto& X = c.model.excitation;
+    auto& X = c.inputs.given.excitation;
     if (auto g = n->optional_child("gust")) {
       if (auto h = g->optional_child("head_on")) X.gust.head_on = read_gust_component(*h);
       if (auto v = g->optional_child("vertical")) X.gust.vertical = read_gust_component(*v);
@@ -612,8 +616,8 @@ struct Reader {
       V.phase = read_phase(*v);
       if (auto h = v->optional_child("oscillation")) V.oscillation = read_harmonic(*h);
       const auto o = numbers_of(*v, "offset", dim::length, 3);
-      c.parts.vane_offset = std::array<double, 3>{o[0], o[1], o[2]};
-      c.parts.vane_at = at(*v, "offset");
+      c.inputs.vane_offset = std::array<double, 3>{o[0], o[1], o[2]};
+      c.inputs.vane_at = at(*v, "offset");
     }
   }
 
@@ -653,9 +657,10 @@ struct Reader {
   void read() {
     CaseNode f = root.child("featherstop");
     c.units = &root.units();
-    c.parts.file = root.context().file;
-    c.model.title = f.optional_text("title").value_or(root.has("title") ? "" : "feather-stop case");
-    if (c.model.title.empty()) c.model.title = root.optional_text("title").value_or("");
+    c.inputs.file = root.context().file;
+    c.inputs.length_unit = root.units().to_si_factor(dim::length);
+    c.inputs.given.title = f.optional_text("title").value_or(root.has("title") ? "" : "feather-stop case");
+    if (c.inputs.given.title.empty()) c.inputs.given.title = root.optional_text("title").value_or("");
     read_flight(f);
     read_rotor_part(f);
     read_speed(f);

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/featherstop/featherstop_case.hpp"
+#include "analysis/featherstop/featherstop_case.hpp"  // FeatherStopCase: the model inputs (assembly/featherstop_inputs.hpp) and run options
 #include "core/input.hpp"
 
 namespace ff::io {

@@ -11,7 +11,7 @@ void assemble(StabilityCase& c) {
   featherstop::assemble(c.featherstop);
   if (c.rotor_aerodynamics != "derivatives") return;
   auto& model = c.featherstop.model;
-  const auto& file = c.featherstop.parts.file;
+  const auto& file = c.featherstop.inputs.file;
   const auto& d = c.derivatives;
   const int nw = static_cast<int>(model.wing_pylon.modes.size());
   std::vector<InputIssue> issues;
