@@ -11,6 +11,7 @@ cmake --build "$build" -j"$(nproc)" --target featherfold_cli featherfold_answers
 # The checks stop at the first difference from the old answers; every command has run by then.
 ctest --test-dir "$build" -L '^example$' --output-on-failure || true
 for dir in "$here"/examples/*/; do
+  [ -f "$dir/check.cmake" ] || continue  # folders without answers (examples/python, examples/uniform_wing)
   name=$(basename "$dir")
   out="$build/tests/example_out/$name"
   if [ ! -f "$out.complete" ]; then

@@ -138,6 +138,24 @@ add_test(NAME example.semispan_study
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/study_example.cmake)
 set_tests_properties(example.semispan_study PROPERTIES LABELS example)
 
+# The example studies of the report's parameter variations, each asserting the report's trend
+# (docs/VALIDATION.md, Studies): Figures 34 and 35 (semispan, zero rpm: hub restraint, delta-3; ~4 s), the
+# square-root law of IV.B.3 (a uniform wing exactly, the D270A with its deviation; ~3 s) and Figure 107 (D270A
+# feathering, wing damping; ~2 s).
+add_test(NAME example.semispan_fig34_35
+         COMMAND ${CMAKE_COMMAND} -DFEATHERFOLD=$<TARGET_FILE:featherfold_cli> -DANSWERS_TOOL=$<TARGET_FILE:featherfold_answers>
+                 -DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/examples/semispan
+                 -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/example_out/semispan_fig34_35 -P ${CMAKE_CURRENT_SOURCE_DIR}/study_fig34_35.cmake)
+add_test(NAME example.gj_square_root_law
+         COMMAND ${CMAKE_COMMAND} -DFEATHERFOLD=$<TARGET_FILE:featherfold_cli> -DANSWERS_TOOL=$<TARGET_FILE:featherfold_answers>
+                 -DEXAMPLES=${PROJECT_SOURCE_DIR}/examples
+                 -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/example_out/gj_square_root_law -P ${CMAKE_CURRENT_SOURCE_DIR}/study_gj_law.cmake)
+add_test(NAME example.d270a_fig107
+         COMMAND ${CMAKE_COMMAND} -DFEATHERFOLD=$<TARGET_FILE:featherfold_cli> -DANSWERS_TOOL=$<TARGET_FILE:featherfold_answers>
+                 -DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/examples/d270a
+                 -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/example_out/d270a_fig107 -P ${CMAKE_CURRENT_SOURCE_DIR}/study_fig107.cmake)
+set_tests_properties(example.semispan_fig34_35 example.gj_square_root_law example.d270a_fig107 PROPERTIES LABELS example)
+
 # Bad-input suite: >= 100 malformed or hostile inputs (mutations of the examples) through the command line,
 # each asserting the exit code, file, line and key path, and that nothing was written.
 add_executable(featherfold_bad_inputs bad_inputs/test_bad_inputs.cpp)
