@@ -57,7 +57,7 @@ endif()
 add_library(featherfold_warnings INTERFACE)
 target_compile_options(featherfold_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion
-                       -Wno-restrict)  # GCC 12 false positives in <string> (GCC bug 105329)
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)  # GCC 12 false positives in <string> (GCC bug 105329)
 if(FEATHERFOLD_WERROR)
   target_compile_options(featherfold_warnings INTERFACE -Werror)
 endif()

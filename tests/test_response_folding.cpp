@@ -97,8 +97,21 @@ TEST(ResponseFolding, QuasiSteadyTransferFunctionEqualsQuasiSteadyStateSpaceOnTh
 }
 
 TEST(ResponseFolding, UnknownElementAndMissingKeysAreReported) {
-  const auto c = ff::io::parse_folding_gust_case(
-      d270a_case("  loads:\n    - {name: lug, element: blade 9 element 1, end: i}\n"), "test.yaml", kExamples);
+  // the reader checks the name against the structure's elements (file, line, key path) ...
+  try {
+    (void)ff::io::parse_folding_gust_case(
+        d270a_case("  loads:\n    - {name: lug, element: blade 9 element 1, end: i}\n"), "test.yaml", kExamples);
+    FAIL() << "expected an input error";
+  } catch (const ff::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("test.yaml:"), std::string::npos) << m;
+    EXPECT_NE(m.find("gust.loads[0].element"), std::string::npos) << m;
+    EXPECT_NE(m.find("'blade 9 element 1'"), std::string::npos) << m;
+  }
+  // ... and the analysis a request built in C++
+  auto c = ff::io::parse_folding_gust_case(
+      d270a_case("  loads:\n    - {name: lug, element: blade 3 element 1, end: i}\n"), "test.yaml", kExamples);
+  c.request.loads[0].element = "blade 9 element 1";
   const auto st = build_folding_structure(c.model, 0.0);
   try {
     (void)folding_response_system(st, c.request, 100.0);

@@ -38,14 +38,16 @@ std::string describe_quantity(Dim d, const UnitSystem& u) {
   return fmt::format("a value in {}", u.label(d));
 }
 
-namespace {
-std::string node_text(const YAML::Node& n) {
+std::string describe_found(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
   if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  if (n.IsSequence()) return fmt::format("a list of {} items", n.size());
+  if (n.IsSequence()) return n.size() == 1 ? std::string("a list of 1 item") : fmt::format("a list of {} items", n.size());
   if (n.IsMap()) return "a map";
   return "an unreadable value";
 }
+
+namespace {
+std::string node_text(const YAML::Node& n) { return describe_found(n); }
 int mark_line(const YAML::Node& n) {
   const auto m = n.Mark();
   return m.line >= 0 ? m.line + 1 : 0;

@@ -148,6 +148,9 @@ void check_document(const YAML::Node& root, const std::string& file);
 /// Same, from text (for tests); `name` stands in for the file name in messages.
 [[nodiscard]] CaseFile parse_case_text(const std::string& text, const std::string& name);
 
+/// What a YAML node holds, for the "found" part of a message: "nothing", "'text'", "a list of 3 items", "a map".
+[[nodiscard]] std::string describe_found(const YAML::Node& n);
+
 /// Human description of a dimension in a unit system, e.g. "a length (in)".
 [[nodiscard]] std::string describe_quantity(Dim d, const UnitSystem& u);
 

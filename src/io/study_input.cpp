@@ -20,19 +20,13 @@ namespace {
 
 int study_line(const YAML::Node& n) { return n.IsDefined() && n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 
-std::string found_text(const YAML::Node& n) {
-  if (!n.IsDefined() || n.IsNull()) return "nothing";
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  if (n.IsSequence()) return fmt::format("a list of {} items", n.size());
-  return "a map";
-}
 
 struct StudyReader {
   std::string file;
   std::vector<InputIssue> issues;
 
   void problem(const YAML::Node& n, int fallback_line, const std::string& key, const std::string& expected) {
-    issues.push_back({file, n.IsDefined() ? study_line(n) : fallback_line, key, expected, found_text(n)});
+    issues.push_back({file, n.IsDefined() ? study_line(n) : fallback_line, key, expected, describe_found(n)});
   }
   // Unknown keys of a map are errors.
   void check_keys(const YAML::Node& m, const std::string& path, const std::set<std::string>& known) {
@@ -160,7 +154,7 @@ study::Spec read(const YAML::Node& root, const std::string& name, const std::fil
   StudyReader r{name, {}};
   study::Spec spec;
   spec.file = name;
-  if (!root.IsMap()) throw InputError({{name, 1, "", "a YAML map of study keys at the top level", found_text(root)}});
+  if (!root.IsMap()) throw InputError({{name, 1, "", "a YAML map of study keys at the top level", describe_found(root)}});
   r.check_keys(root, "", {"title", "baseline", "command", "combine", "overrides", "sweeps", "cases", "collect"});
   const auto baseline = r.text(root, "baseline", "", true);
   if (!baseline.empty()) spec.baseline = (dir / baseline).lexically_normal().string();
