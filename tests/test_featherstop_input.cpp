@@ -106,6 +106,13 @@ TEST(FeatherStopInput, FlightConditionAndWindmillingCollective) {
   // ISA at 3000 m: 0.90925 kg/m^3, 328.58 m/s (ICAO standard atmosphere table)
   EXPECT_NEAR(f.density, 0.90925, kIsaTableDigits * 0.90925);
   EXPECT_NEAR(f.speed_of_sound, 328.58, kIsaTableDigits * 328.58);
+  {  // a speed of sound typed beside the altitude is kept; the density stays the ISA's
+    std::string typed = kBasic;
+    typed.replace(typed.find("altitude: 3000"), 14, "altitude: 3000\n    speed_of_sound: 300.0");
+    const auto t = featherstop::assembled(io::parse_featherstop_case(case_text(typed), "fs.yaml"));
+    EXPECT_NEAR(t.model.flight.speed_of_sound, 300.0, 0.0);
+    EXPECT_NEAR(t.model.flight.density, 0.90925, kIsaTableDigits * 0.90925);
+  }
   EXPECT_NEAR(f.gravity, kStandardGravity, 0.0);
   EXPECT_NEAR(f.wing_angle_of_attack, 2.0 * kDegToRad, 1e-15);
   // eq. 134 at 400 rpm, airplane mode: atan(U / (0.73 R Omega)) - theta_t(0.73 R), theta_t = -20 deg * 0.73

@@ -72,6 +72,11 @@ featherstop::FeatherStopModel featherstop_model(const FeatherStopInputs& P, std:
   auto note = [&](std::string n) {
     if (notes) notes->push_back(std::move(n));
   };
+  if (P.altitude) {
+    const auto atm = model::standard_atmosphere(*P.altitude);
+    m.flight.density = atm.density;
+    if (!P.speed_of_sound_given) m.flight.speed_of_sound = atm.speed_of_sound;
+  }
 
   // blade strips, then the blade modes sampled at them
   if (P.rotor && (P.strip_count > 0 || !P.strip_radii.empty())) {

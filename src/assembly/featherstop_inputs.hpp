@@ -74,6 +74,10 @@ struct FeatherStopInputs {
   /// forces, conversion angle, interference, excitation (the vane without its mode data). The assembly adds
   /// what the requests below derive.
   featherstop::FeatherStopModel given;
+  /// Flight at this altitude [m]: density and, unless speed_of_sound_given, the speed of sound from the
+  /// standard atmosphere (model::standard_atmosphere) instead of given.flight's.
+  std::optional<double> altitude;
+  bool speed_of_sound_given = false;
 
   /// The blade hardware (strips and computed modes); none: the stations and modes are as given.
   std::optional<rotor::RotorModel> rotor;

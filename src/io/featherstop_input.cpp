@@ -12,7 +12,6 @@
 #include "aero/airfoil_set.hpp"
 #include "assembly/featherstop_inputs.hpp"
 #include "airframe/airframe_modes.hpp"
-#include "model/flight.hpp"
 #include "io/airfoil_input.hpp"
 #include "io/airframe_input.hpp"
 #include "io/blade_input.hpp"
@@ -372,19 +371,18 @@ struct Reader {
     } else {
       F.airspeed = scale * n.number("airspeed_kt", dim::none, Check::non_negative()) * kMetresPerKnot;
     }
-    model::Atmosphere atm{1.225, 340.294};
-    if (n.has("altitude")) {
+    if (n.has("altitude")) {  // density and speed of sound from the standard atmosphere (the assembly)
       if (n.has("density")) n.problem("density", "either density or altitude, not both", "both");
       const double h = n.number("altitude", dim::length);
       if (h < -500.0 || h > 11000.0)
         n.problem("altitude", "an altitude in the troposphere model's range, -500 m to 11 km",
                   fmt::format("{} m", h));
-      atm = model::standard_atmosphere(std::clamp(h, -500.0, 11000.0));
-      F.density = atm.density;
+      c.inputs.altitude = std::clamp(h, -500.0, 11000.0);
     } else {
       F.density = n.number("density", dim::density, Check::non_negative());
     }
-    F.speed_of_sound = n.number_or("speed_of_sound", dim::velocity, atm.speed_of_sound, Check::positive());
+    c.inputs.speed_of_sound_given = n.has("speed_of_sound");
+    F.speed_of_sound = n.number_or("speed_of_sound", dim::velocity, 340.294, Check::positive());
     F.wing_angle_of_attack = n.angle_deg_or("wing_alpha_deg", 0.0, Check::in_range(-30, 30));
     F.gravity = n.flag_or("gravity", false) ? kStandardGravity : 0.0;
   }

@@ -2,6 +2,7 @@
 // C++ (no case file), analysed by run(inputs, options); checks both against closed forms.
 #include <featherfold/aircraft.hpp>
 #include <featherfold/analyses.hpp>
+#include <featherfold/assembly.hpp>
 #include <featherfold/results.hpp>
 
 #include <cmath>
@@ -50,5 +51,31 @@ int main() {
   const double want = lambda * lambda * std::sqrt(s.ei_flap / (s.mass_per_length * L * L * L * L));
   const double got = modes.cases.at(0).modes.modes.at(0).frequency;
   check(modes.summary.ok() && std::abs(got / want - 1.0) < 5e-3, "first flap frequency [rad/s]", got, want);
+
+  // The feather-stop model from an Aircraft (no case file): the eq. 134 windmilling collective at 40 rad/s
+  // and 10 m/s, airplane mode, is atan(V / (0.73 Omega R)) less the twist at 0.73 R (linear 0 to -0.2 rad).
+  model::Aircraft a;
+  a.name = "consumer";
+  a.rotor.type = model::RotorType::hingeless;
+  a.rotor.radius = 1.0;
+  a.rotor.blade.station = {0.0, 1.0};
+  a.rotor.blade.column[model::column::mass_per_length] = {1.0, 1.0};
+  a.rotor.blade.column[model::column::ei_flap] = {100.0, 100.0};
+  a.rotor.blade.column[model::column::ei_lag] = {1000.0, 1000.0};
+  a.rotor.blade.column[model::column::gj] = {200.0, 200.0};
+  a.rotor.blade.column[model::column::torsional_inertia] = {1e-3, 1e-3};
+  a.rotor.blade.column[model::column::twist] = {0.0, -0.2};
+  a.rotor.blade.column[model::column::chord] = {0.08, 0.08};
+  a.rotor.hub.mast_length = 0.3;
+  assembly::FeatherStopAssembly fo;
+  fo.strip_count = 4;
+  fo.speed.schedule = rotor::CollectiveSchedule::constant(40.0);
+  fo.windmilling_values = {0};
+  model::FlightCondition flight;
+  flight.airspeed = 10.0;
+  const auto fs = assembly::featherstop_model(a, flight, fo);
+  const double eq134 = std::atan(10.0 / (0.73 * 40.0 * 1.0)) + 0.2 * 0.73;
+  const double theta = fs.rotor.controls.collective.value(0.0);
+  check(std::abs(theta - eq134) < 1e-12, "eq. 134 windmilling collective [rad]", theta, eq134);
   return failures == 0 ? 0 : 1;
 }
