@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <streambuf>
@@ -14,6 +15,7 @@
 
 #include "command.hpp"
 #include "core/case_include.hpp"
+#include "core/derived_store.hpp"
 #include "core/diagnostics.hpp"
 #include "core/input.hpp"
 #include "core/output.hpp"
@@ -77,6 +79,7 @@ struct Loaded {
 struct Outcome {
   std::vector<study::Row> rows;
   std::size_t ran = 0, reused = 0, failed = 0;
+  int models_computed = 0, models_reused = 0;  ///< derived models (modal bases) of this process's cases
 };
 
 Loaded load(const Invocation& inv, const StudyCluster& cluster) {
@@ -100,7 +103,7 @@ Loaded load(const Invocation& inv, const StudyCluster& cluster) {
 
 // Runs one case into its folder; its result as the text sent to rank 0: {status, message, values}.
 std::string run_case(const study::Spec& spec, const study::Case& c, const fs::path& folder, const Command& command,
-                     const CommonOptions& inner) {
+                     const CommonOptions& inner, DerivedStore* models) {
   std::error_code ec;
   fs::remove_all(folder, ec);  // outputs of an earlier, different or unfinished, run of this case
   std::string kind;
@@ -108,6 +111,7 @@ std::string run_case(const study::Spec& spec, const study::Case& c, const fs::pa
   int rc = 0;
   try {
     const ScopedCaseOverrides scope(spec.baseline, study::path_overrides(spec, c));
+    const ScopedDerivedStore shared(models);  // modal bases computed once for all cases (nullptr: each its own)
     const Invocation case_inv{spec.baseline, folder, &inner};
     rc = command.execute(case_inv);
   } catch (const OutputError& e) {
@@ -143,7 +147,7 @@ std::string run_case(const study::Spec& spec, const study::Case& c, const fs::pa
   return r.dump();  // numbers printed in their shortest exact form: read back to the same doubles
 }
 
-Outcome run(const Loaded& l, const Invocation& inv, StudyCluster& cluster) {
+Outcome run(const Loaded& l, const Invocation& inv, StudyCluster& cluster, bool share_models) {
   const auto& spec = l.spec;
   const std::size_t n = l.cases.size();
   const fs::path manifest = inv.out / "manifest";
@@ -168,12 +172,16 @@ Outcome run(const Loaded& l, const Invocation& inv, StudyCluster& cluster) {
   CommonOptions inner;
   inner.jobs = 1;
   const Command& command = command_named(spec.command);
+  DerivedStore models;  // one per process: shared by its threads, each MPI rank its own
   const auto start = std::chrono::steady_clock::now();
   NullBuffer null;
   std::streambuf* const cout_buffer = std::cout.rdbuf(&null);
   try {
     cluster.farm(
-        todo, [&](std::size_t i) { return run_case(spec, l.cases[i], inv.out / l.cases[i].name, command, inner); },
+        todo,
+        [&](std::size_t i) {
+          return run_case(spec, l.cases[i], inv.out / l.cases[i].name, command, inner, share_models ? &models : nullptr);
+        },
         [&](std::size_t i, const std::string& text, int rank) {  // rank 0: the record, the row, the progress line
           const auto r = nlohmann::json::parse(text);
           auto& row = o.rows[i];
@@ -195,12 +203,14 @@ Outcome run(const Loaded& l, const Invocation& inv, StudyCluster& cluster) {
     throw;
   }
   std::cout.rdbuf(cout_buffer);
+  o.models_computed = models.computed();
+  o.models_reused = models.reused();
   o.failed = 0;
   for (const auto& r : o.rows) o.failed += !finished_ok(r.status);
   return o;
 }
 
-int write(const Loaded& l, const Outcome& o, const Invocation& inv) {
+int write(const Loaded& l, const Outcome& o, const Invocation& inv, const StudyCluster& cluster) {
   const auto csv = study::table_csv(l.spec, l.cases, o.rows);
   {
     std::ofstream out(inv.out / "study.csv", std::ios::trunc);
@@ -210,6 +220,8 @@ int write(const Loaded& l, const Outcome& o, const Invocation& inv) {
   write_json(inv.out / "study.json", study::table_json(l.spec, l.cases, o.rows));
   std::cout << fmt::format("study {}: {} cases ({} run, {} finished before), {} not ok\n", l.spec.file, l.cases.size(),
                            o.ran, o.reused, o.failed);
+  std::cout << fmt::format("derived models (modal bases){}: {} computed, {} reused\n",
+                           cluster.size() > 1 ? " of rank 0's cases" : "", o.models_computed, o.models_reused);
   std::cout << "table written to " << (inv.out / "study.csv").string() << " and study.json\n";
   return o.failed == 0 ? 0 : kStudyCasesFailed;
 }
@@ -230,17 +242,25 @@ Command study_command() {
            "OUT/manifest/ by the hash of their resolved inputs: rerunning skips them. Cases run on --jobs "
            "threads, or, started as `mpirun -n N featherfold study ...` (a build with MPI), on N ranks, one case at "
            "a time each, handed out by rank 0 as ranks ask, which alone writes the records and the table (the same "
-           "bytes either way). Exit code 7 when a case is neither ok nor completed.";
+           "bytes either way). Blade and airframe modal bases are computed once per set of equal inputs and shared "
+           "by the cases (a sweep of airspeed computes them once). Exit code 7 when a case is neither ok nor "
+           "completed.";
   c.footer = "Study file: baseline, command, combine: product | zip, sweeps: [{key, set | scale, name, unit}],\n"
              "  cases: [{name, overrides}], collect: [{name, path, unit}] (docs/CASE_FILES.md, Studies)";
   c.default_out = [](const std::string& input) { return fs::path("out") / fs::path(input).stem(); };
   c.default_out_help = "out/<study>";
-  c.execute = [](const Invocation& inv) {
+  auto separate = std::make_shared<bool>(false);
+  c.options = [separate](CLI::App& cmd) {
+    cmd.add_flag("--no-shared-models", *separate,
+                 "every case computes its own blade and airframe modal bases (by default cases with equal inputs "
+                 "share them, computed once per process; the outputs are the same)");
+  };
+  c.execute = [separate](const Invocation& inv) {
     // MPI_Init here, under mpirun; MPI_Finalize when the study is written (or failed the same way on every rank)
     const auto cluster = make_study_cluster(inv.common->jobs);
     const auto loaded = load(inv, *cluster);
-    const auto outcome = run(loaded, inv, *cluster);
-    return cluster->rank() == 0 ? write(loaded, outcome, inv) : 0;  // rank 0 alone writes the table
+    const auto outcome = run(loaded, inv, *cluster, !*separate);
+    return cluster->rank() == 0 ? write(loaded, outcome, inv, *cluster) : 0;  // rank 0 alone writes the table
   };
   return c;
 }

@@ -130,6 +130,13 @@ add_test(NAME study.completed_status
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/study_completed -P ${CMAKE_CURRENT_SOURCE_DIR}/study_completed.cmake)
 set_tests_properties(study.completed_status PROPERTIES LABELS example)
 
+# Derived models shared across a study's cases: counted, and the outputs the same without sharing
+# (tests/study_shared_models.cmake; 3 short feather-stop cases, three times: ~3 s).
+add_test(NAME study.shared_models
+         COMMAND ${CMAKE_COMMAND} -DFEATHERFOLD=$<TARGET_FILE:featherfold_cli> -DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/examples/semispan
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/study_shared_models -P ${CMAKE_CURRENT_SOURCE_DIR}/study_shared_models.cmake)
+set_tests_properties(study.shared_models PROPERTIES LABELS example)
+
 # The example study (semispan wing GJ) with the square-root law of the divergence speed (tests/study_example.cmake).
 add_test(NAME example.semispan_study
          COMMAND ${CMAKE_COMMAND} -DFEATHERFOLD=$<TARGET_FILE:featherfold_cli> -DANSWERS_TOOL=$<TARGET_FILE:featherfold_answers>

@@ -15,6 +15,7 @@
 #include "assembly/blade_basis.hpp"
 #include "assembly/blade_strips.hpp"
 #include "assembly/featherstop_assembly.hpp"
+#include "core/derived_store.hpp"
 #include "core/units.hpp"
 #include "model/validate.hpp"
 #include "structure/myklestad.hpp"
@@ -417,6 +418,44 @@ TEST(AssemblyCache, AnAirspeedSweepComputesTheModesOnce) {
   a.rotor.hub.mast_length = 0.35;  // moves the hub: new airframe modes, same blade modes
   (void)assembly::featherstop_model(a, flight, fo, nullptr, &cache);
   EXPECT_EQ(cache.computed(), 3);
+}
+
+// The store a study installs for its cases (core/derived_store.hpp): without a cache of its own the assembly's
+// blade and airframe modal analyses answer equal inputs from it, each computed once, the models equal to
+// those computed without it to the last bit.
+TEST(AssemblyCache, AStudyStoreSharesTheModesAcrossCases) {
+  const auto a = small_aircraft();
+  assembly::FeatherStopAssembly fo;
+  fo.strip_count = 4;
+  fo.blade_modes = assembly::BladeBasisOptions{};
+  fo.blade_modes->rotor_speed = 40.0;
+  fo.blade_modes->collective_modes = 1;
+  fo.blade_modes->cyclic_modes = 0;
+  fo.wing_pylon = assembly::WingPylonAssembly{};
+  fo.wing_pylon->options.mode_count = 2;
+  fo.wing_pylon->options.element_count = 6;
+  model::FlightCondition flight;
+  const auto alone = assembly::featherstop_model(a, flight, fo);
+  DerivedStore store;
+  const ScopedDerivedStore scope(&store);
+  for (double v : {10.0, 20.0, 30.0}) {
+    flight.airspeed = v;
+    const auto m = assembly::featherstop_model(a, flight, fo);
+    ASSERT_EQ(m.wing_pylon.modes.size(), alone.wing_pylon.modes.size());
+    for (std::size_t i = 0; i < m.wing_pylon.modes.size(); ++i) {
+      EXPECT_EQ(m.wing_pylon.modes[i].frequency, alone.wing_pylon.modes[i].frequency);
+      EXPECT_EQ(m.wing_pylon.modes[i].strips.phi_theta, alone.wing_pylon.modes[i].strips.phi_theta);
+    }
+    ASSERT_EQ(m.rotor.blade_modes.modes.size(), 1u);
+    EXPECT_EQ(m.rotor.blade_modes.modes[0].frequency, alone.rotor.blade_modes.modes[0].frequency);
+    EXPECT_EQ(m.rotor.blade_modes.modes[0].flap, alone.rotor.blade_modes.modes[0].flap);
+  }
+  EXPECT_EQ(store.computed(), 2);  // one blade basis, one set of airframe modes
+  EXPECT_EQ(store.reused(), 4);
+  fo.blade_modes->rotor_speed = 41.0;  // new blade modes, the same airframe modes
+  (void)assembly::featherstop_model(a, flight, fo);
+  EXPECT_EQ(store.computed(), 3);
+  EXPECT_EQ(store.reused(), 5);
 }
 
 }  // namespace FEATHERFOLD_TEST_FILE

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "core/derived_store.hpp"
 #include "core/diagnostics.hpp"
 #include "core/interpolation.hpp"
 #include "core/thread_pool.hpp"
@@ -312,7 +313,44 @@ double generalized_mass_eq95(const ConversionAxisModeData& a, const StripModeDat
   return mw + mp + mh + e.pitch_inertia * th * th + e.yaw_inertia * ps * ps;
 }
 
+std::string modes_key(const AirframeModel& m, const AirframeOptions& o, double theta_pc) {
+  KeyWriter k;
+  k.add(m.name);
+  for (double v : {m.wing_length, m.sweep, m.dihedral, theta_pc}) k.add(v);
+  k.add(static_cast<int>(m.root));
+  k.add(m.wing.span);
+  for (const auto& s : m.wing.sections)
+    for (double v : {s.ei_beam, s.ei_chord, s.gj, s.ea, s.mass_per_length, s.cg_offset, s.torsional_inertia}) k.add(v);
+  for (const auto& l : m.lumped_masses) {
+    k.add(l.name);
+    for (double v : {l.span, l.mass, l.cg_offset, l.torsional_inertia}) k.add(v);
+  }
+  const auto& f = m.fuselage;
+  const auto& p = m.pylon;
+  for (double v : {f.mass, f.roll_inertia, f.pitch_inertia, f.yaw_inertia, f.cg_x, f.cg_z, p.mass, p.x_p, p.y_p, p.z_p,
+                   p.pitch_inertia, p.yaw_inertia, p.roll_inertia, p.ca_x, p.ca_y, p.ca_z, m.attachment.pitch_spring,
+                   m.attachment.yaw_spring, m.hub.mass, m.hub.mast_length, m.rotor.mass, m.rotor.diametral_inertia})
+    k.add(v);
+  k.add(static_cast<int>(m.rotor.gimbal));
+  k.add(m.strip_span);
+  k.add(o.mode_count);
+  k.add(o.element_count);
+  k.add(static_cast<int>(o.mass_model));
+  return k.text();
+}
+
+namespace {
+AirframeModes compute_modes_at(const AirframeModel& m, const AirframeOptions& opt, double theta_pc);
+}  // namespace
+
 AirframeModes airframe_modes_at(const AirframeModel& m, const AirframeOptions& opt, double theta_pc) {
+  if (current_derived_store() == nullptr) return compute_modes_at(m, opt, theta_pc);
+  return *shared_derived<AirframeModes>("airframe modes\n" + modes_key(m, opt, theta_pc),
+                                        [&] { return compute_modes_at(m, opt, theta_pc); });
+}
+
+namespace {
+AirframeModes compute_modes_at(const AirframeModel& m, const AirframeOptions& opt, double theta_pc) {
   validate(m);
   if (opt.element_count < 1 || opt.element_count > 200)
     throw std::invalid_argument(fmt::format("airframe options: element count must be in [1, 200], found {}",
@@ -431,6 +469,8 @@ AirframeModes airframe_modes_at(const AirframeModel& m, const AirframeOptions& o
   }
   return out;
 }
+
+}  // namespace
 
 std::vector<AirframeModes> airframe_modes(const AirframeModel& m, const AirframeOptions& opt, int jobs) {
   if (opt.conversion_angles.empty()) throw std::invalid_argument("airframe options: no conversion angle given");

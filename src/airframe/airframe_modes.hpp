@@ -80,9 +80,13 @@ struct AirframeModes {
 [[nodiscard]] std::vector<AirframeModes> airframe_modes(const AirframeModel& model, const AirframeOptions& options,
                                                         int jobs = 1);
 
-/// Normal modes at one conversion angle.
+/// Normal modes at one conversion angle. With a derived-model store installed on this thread
+/// (core/derived_store.hpp: a study's cases), modes computed before from equal inputs (modes_key) are reused.
 [[nodiscard]] AirframeModes airframe_modes_at(const AirframeModel& model, const AirframeOptions& options,
                                               double conversion_angle);
+
+/// The exact key of every input airframe_modes_at depends on (model, options but their conversion angles, angle).
+[[nodiscard]] std::string modes_key(const AirframeModel& model, const AirframeOptions& options, double conversion_angle);
 
 /// Static flexibility check of the wing (pylon excluded): deflection at the wing-tip elastic axis under a
 /// unit tip force (beamwise, chordwise) and rotation under a unit tip torque, root cantilevered.

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "assembly/cache.hpp"
+#include "core/derived_store.hpp"
 #include "core/interpolation.hpp"
 #include "core/units.hpp"
 #include "structure/myklestad.hpp"
@@ -25,8 +27,10 @@ double at_tip(const std::vector<double>& r, const std::vector<double>& y, double
 }
 }  // namespace
 
-BladeBasis blade_modal_basis(const rotor::RotorModel& rotor, const std::vector<featherstop::BladeStation>& st,
-                             const BladeBasisOptions& o) {
+namespace {
+
+BladeBasis compute_blade_basis(const rotor::RotorModel& rotor, const std::vector<featherstop::BladeStation>& st,
+                               const BladeBasisOptions& o) {
   BladeBasis out;
   rotor::RotorModel for_modes = rotor;
   if (o.root_conditions_of) for_modes.type = *o.root_conditions_of;
@@ -75,6 +79,21 @@ BladeBasis blade_modal_basis(const rotor::RotorModel& rotor, const std::vector<f
     }
   }
   return out;
+}
+
+}  // namespace
+
+std::shared_ptr<const BladeBasis> shared_blade_modal_basis(const rotor::RotorModel& rotor,
+                                                           const std::vector<featherstop::BladeStation>& st,
+                                                           const BladeBasisOptions& o) {
+  return shared_derived<BladeBasis>("blade modal basis\n" + fingerprint(rotor, st, o),
+                                    [&] { return compute_blade_basis(rotor, st, o); });
+}
+
+BladeBasis blade_modal_basis(const rotor::RotorModel& rotor, const std::vector<featherstop::BladeStation>& st,
+                             const BladeBasisOptions& o) {
+  if (current_derived_store() == nullptr) return compute_blade_basis(rotor, st, o);
+  return *shared_blade_modal_basis(rotor, st, o);
 }
 
 }  // namespace ff::assembly

@@ -2,14 +2,13 @@
 // the flight condition (airspeed, density) reuses the modes.
 #pragma once
 
-#include <map>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
 #include "assembly/airframe_basis.hpp"
 #include "assembly/blade_basis.hpp"
+#include "core/derived_store.hpp"
 
 namespace ff::assembly {
 
@@ -19,8 +18,9 @@ namespace ff::assembly {
 [[nodiscard]] std::string fingerprint(const airframe::AirframeModel& model, double blade_mass, BladeMassPolicy policy,
                                       const airframe::AirframeOptions& options, double conversion_angle);
 
-/// Thread-safe store of blade and airframe modal bases. Entries are immutable once computed.
-class DerivedModelCache {
+/// Thread-safe store of blade and airframe modal bases, each computed once (core DerivedStore; computed() counts
+/// the bases computed, reused() the requests answered from the store). Entries are immutable.
+class DerivedModelCache : public DerivedStore {
  public:
   [[nodiscard]] std::shared_ptr<const BladeBasis> blade_basis(const rotor::RotorModel& rotor,
                                                               const std::vector<featherstop::BladeStation>& strips,
@@ -30,14 +30,6 @@ class DerivedModelCache {
                                                                     const airframe::AirframeOptions& options,
                                                                     double conversion_angle,
                                                                     std::vector<std::string>* notes = nullptr);
-  /// Bases computed so far (cache misses).
-  [[nodiscard]] int computed() const;
-
- private:
-  mutable std::mutex mutex_;
-  std::map<std::string, std::shared_ptr<const BladeBasis>> blade_;
-  std::map<std::string, std::pair<std::shared_ptr<const AirframeBasis>, std::vector<std::string>>> airframe_;
-  int computed_ = 0;
 };
 
 }  // namespace ff::assembly
