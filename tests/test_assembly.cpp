@@ -549,7 +549,7 @@ TEST(AssemblyCache, AStudyStoreSharesTheModesAcrossCases) {
   fo.blade_modes->rotor_speed = 40.0;
   fo.blade_modes->collective_modes = 1;
   fo.blade_modes->cyclic_modes = 0;
-  fo.wing_pylon = assembly::WingPylonAssembly{};
+  fo.wing_pylon.emplace();
   fo.wing_pylon->options.mode_count = 2;
   fo.wing_pylon->options.element_count = 6;
   model::FlightCondition flight;
