@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -274,6 +275,10 @@ void expect_same_rhs(const featherstop::FeatherStopModel& a, const featherstop::
 
 struct Example {
   std::string folder, file;
+  /// eq. 132's geometry as the case files typed it before aircraft.yaml carried it: chord, t/c, L, sweep
+  /// (positive forward); semispan: 12-in chord, shaft over the 30 % chord elastic axis, t/c 0.15 assumed;
+  /// D270A: Table II-I tip chord 107 in, 64X15, CA at 35.75 % of the tip chord, 6 deg forward sweep.
+  std::array<double, 4> typed_interference{};
   assembly::FeatherStopAssembly options;
   model::FlightCondition flight;
   double shaft_inertia = 0;  ///< aircraft.drive: in the case file it is typed under featherstop.speed.drive
@@ -282,7 +287,7 @@ struct Example {
 // The semispan feather-stop cases of examples/semispan (featherstop_feather*.yaml, featherstop_unfeather.yaml)
 // typed in C++.
 Example semispan(const std::string& file) {
-  Example e{"semispan", file, {}, {}, 0};
+  Example e{"semispan", file, {in(12.0), 0.15, in(3.6), 0.0}, {}, {}, 0};
   auto& o = e.options;
   const auto& u = inch();
   o.strip_count = 10;
@@ -308,11 +313,7 @@ Example semispan(const std::string& file) {
   e.flight.airspeed = 0.365 * 175.0 * kMetresPerKnot;
   e.flight.atmosphere = {u.to_si(1.1463e-7, dim::density), u.to_si(13397.0, dim::velocity)};
   e.flight.wing_angle_of_attack = 3.6 * kDegToRad;
-  o.interference = assembly::InterferenceSource::given;
-  o.interference_given.enabled = true;
-  o.interference_given.section = {in(12.0), 0.15};
-  o.interference_given.placement.le_to_conversion_axis = in(3.6);
-  o.interference_given.placement.angle_of_attack = e.flight.wing_angle_of_attack;
+  o.interference = assembly::InterferenceSource::aircraft_wing;
   assembly::WingPylonAssembly w;
   w.conversion_angle = 0.6 * kDegToRad;
   w.blades_in = assembly::BladeMassPolicy::pylon;
@@ -339,7 +340,7 @@ Example semispan(const std::string& file) {
 
 // The D270A feather-stop cases of examples/d270a (featherstop_feather_1s.yaml, _5s.yaml) typed in C++.
 Example d270a(const std::string& file, double t2) {
-  Example e{"d270a", file, {}, {}, 0};
+  Example e{"d270a", file, {in(107.0), 0.15, in(38.3), 6.0 * kDegToRad}, {}, {}, 0};
   auto& o = e.options;
   const auto& u = inch();
   o.strip_count = 10;
@@ -361,12 +362,7 @@ Example d270a(const std::string& file, double t2) {
   e.flight.airspeed = 175.0 * kMetresPerKnot;
   e.flight.atmosphere = {u.to_si(1.1463e-7, dim::density), u.to_si(13397.0, dim::velocity)};
   e.flight.wing_angle_of_attack = 3.7 * kDegToRad;
-  o.interference = assembly::InterferenceSource::given;
-  o.interference_given.enabled = true;
-  o.interference_given.section = {in(107.0), 0.15};
-  o.interference_given.placement.le_to_conversion_axis = in(38.3);
-  o.interference_given.placement.sweep = 6.0 * kDegToRad;
-  o.interference_given.placement.angle_of_attack = e.flight.wing_angle_of_attack;
+  o.interference = assembly::InterferenceSource::aircraft_wing;
   assembly::WingPylonAssembly w;
   w.blades_in = assembly::BladeMassPolicy::rotor;
   w.options.mode_count = 4;
@@ -395,7 +391,14 @@ void expect_routes_agree(Example e, const std::string& title) {
   e.options.title = title;
   std::vector<std::string> notes;
   const auto from_cpp = assembly::featherstop_model(a, e.flight, e.options, &notes);
-  expect_same_model(from_file.model, from_cpp);
+  expect_same_model(from_file.model, from_cpp);  // the interference geometry among the fields
+  const auto& I = from_cpp.interference;
+  EXPECT_TRUE(I.enabled);
+  const auto& t = e.typed_interference;
+  near(I.section.chord, t[0], "chord from aircraft.yaml vs typed");
+  near(I.section.thickness_ratio, t[1], "t/c from aircraft.yaml vs typed");
+  near(I.placement.le_to_conversion_axis, t[2], "L from aircraft.yaml vs typed");
+  near(I.placement.sweep, t[3], "sweep from aircraft.yaml vs typed", 1.0);
   expect_same_rhs(from_file.model, from_cpp);
   EXPECT_EQ(notes, from_file.notes);  // the removed blade mass, the eq. 134 collective
 }

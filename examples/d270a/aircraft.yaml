@@ -199,11 +199,15 @@ airframe:
     sweep_deg: &wing_sweep -6          # forward
     dihedral_deg: 2
     root: free_free_symmetric
-    sections: &wing_sections   # also the folding wing below; chord and elastic_axis are its aerodynamics
-      columns: [span, ei_beam, ei_chord, gj, weight_per_length, cg_offset, torsional_inertia, chord, elastic_axis]
+    # also the folding wing below; chord, elastic_axis and thickness_ratio are its aerodynamics. The tip row's
+    # chord 107 in (Table II-I), elastic axis 30 % chord with ca_offset_x -6.2 (L = 0.30 x 107 + 6.2 = 38.3 in,
+    # CA at 35.75 % of the tip chord) and t/c 0.15 (tip airfoil 64X15, Table II-I) are the interference
+    # geometry of eq. 132; the root row repeats the tip t/c (no analysis uses the root airfoil).
+    sections: &wing_sections
+      columns: [span, ei_beam, ei_chord, gj, weight_per_length, cg_offset, torsional_inertia, chord, elastic_axis, thickness_ratio]
       rows:
-        - [0.0, 68.0e9, 272.0e9, 4.027e10, 7.89, -15.7, 36.5, 157.0, 0.30]
-        - [387.36, 10.0e9, 40.0e9, 2.014e10, 5.38, -10.7, 11.6, 107.0, 0.30]
+        - [0.0, 68.0e9, 272.0e9, 4.027e10, 7.89, -15.7, 36.5, 157.0, 0.30, 0.15]
+        - [387.36, 10.0e9, 40.0e9, 2.014e10, 5.38, -10.7, 11.6, 107.0, 0.30, 0.15]
     lumped_masses: &engines
       - {name: inboard engine, span: 174.3, weight: 1100, cg_offset: 30.0, torsional_inertia: 0}
       - {name: outboard engine, span: 271.2, weight: 1100, cg_offset: 30.0, torsional_inertia: 0}

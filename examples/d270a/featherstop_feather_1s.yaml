@@ -70,10 +70,7 @@ featherstop:
     wing_alpha_deg: 3.7       # root incidence (Table II-I) at zero fuselage angle of attack (l. 2943)
     gravity: false
   interference:
-    wing_chord: 107.0         # tip chord (Table II-I)
-    thickness_ratio: 0.15     # tip airfoil 64X15 (Table II-I)
-    le_to_conversion_axis: 38.3   # conversion axis at 35.75 % of the 107-in tip chord (assumed there, not at the MAC)
-    sweep_deg: 6              # forward (l. 2925)
+    enabled: true   # geometry (eq. 132) from aircraft.yaml: the airframe wing tip section, sweep, ca_offset_x
   wing_pylon:
     source: computed
     conversion_angle_deg: 0   # shaft at zero angle of attack (l. 2943)

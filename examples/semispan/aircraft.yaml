@@ -180,11 +180,14 @@ airframe:
     sweep_deg: &wing_sweep 0
     dihedral_deg: 0
     root: cantilever
-    sections: &wing_sections   # also the folding wing below; chord and elastic_axis are its aerodynamics
-      columns: [span, ei_beam, ei_chord, gj, weight_per_length, cg_offset, torsional_inertia, chord, elastic_axis]
+    # also the folding wing below; chord, elastic_axis and thickness_ratio are its aerodynamics. The tip row is
+    # the interference geometry of eq. 132: chord 12 in, the shaft over the elastic axis at 30 % chord
+    # (L = 3.6 in; assumed), t/c 0.15 (assumed, not given).
+    sections: &wing_sections
+      columns: [span, ei_beam, ei_chord, gj, weight_per_length, cg_offset, torsional_inertia, chord, elastic_axis, thickness_ratio]
       rows:
-        - [0.0, 493000, 1241500, 439600, 0.08, 0.0, 0.0025, 12.0, 0.30]
-        - [33.0, 164300, 827700, 219800, 0.08, 0.0, 0.0025, 12.0, 0.30]
+        - [0.0, 493000, 1241500, 439600, 0.08, 0.0, 0.0025, 12.0, 0.30, 0.15]
+        - [33.0, 164300, 827700, 219800, 0.08, 0.0, 0.0025, 12.0, 0.30, 0.15]
   pylon:
     weight: 8.8          # Table I-III, includes hub and proprotor (blades as concentrated weights)
     z_p: 7.1             # cg 7.1 in ahead of the conversion axis along the shaft (airplane mode)

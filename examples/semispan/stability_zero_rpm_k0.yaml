@@ -42,9 +42,7 @@ featherstop:
     wing_alpha_deg: 3.6       # Figure 48 legend
     gravity: false
   interference:
-    wing_chord: 12.0          # as examples/semispan/folding.yaml
-    thickness_ratio: 0.15     # assumed (not given)
-    le_to_conversion_axis: 3.6   # shaft over the elastic axis at 30 % chord (assumed)
+    enabled: true   # geometry (eq. 132) from aircraft.yaml: the airframe wing tip section, sweep, ca_offset_x
   wing_pylon:
     source: computed
     conversion_angle_deg: 0.6 # mast angle of attack (Figure 48 legend)

@@ -24,6 +24,10 @@ struct WingSection {
   double mass_per_length = 0;    ///< [kg/m]
   double cg_offset = 0;          ///< chordwise cg ahead of the elastic axis [m] (y_wi of eq. 95)
   double torsional_inertia = 0;  ///< mass moment per length about the elastic axis [kg m] (I_wi per length)
+  // The same section's aerodynamic geometry; not used by the modes (wing-rotor interference, eq. 132).
+  double chord = 0;            ///< [m]
+  double elastic_axis = 0;     ///< elastic axis aft of the leading edge, fraction of chord
+  double thickness_ratio = 0;  ///< t/c
 };
 
 /// Spanwise table: `span` is the distance along the elastic axis from its origin, strictly increasing,

@@ -1,6 +1,8 @@
 // Aircraft -> the analyses' structural models (rotor, airframe, folding structure) and back.
 #include "assembly/aircraft_models.hpp"
 
+#include <algorithm>
+
 #include "rotor/special_provisions.hpp"
 
 namespace ff::assembly {
@@ -93,6 +95,9 @@ airframe::AirframeModel airframe_model(const model::Aircraft& a) {
     s.mass_per_length = col(mc::mass_per_length, i);
     s.cg_offset = col(mc::cg_offset, i);
     s.torsional_inertia = col(mc::torsional_inertia, i);
+    s.chord = col(mc::chord, i);
+    s.elastic_axis = col(mc::elastic_axis, i);
+    s.thickness_ratio = col(mc::thickness_ratio, i);
     m.wing.span.push_back(t.station[i]);
     m.wing.sections.push_back(s);
   }
@@ -251,6 +256,15 @@ void fill_from(model::Aircraft& a, const airframe::AirframeModel& m) {
     w.sections.column[mc::cg_offset].push_back(s.cg_offset);
     w.sections.column[mc::torsional_inertia].push_back(s.torsional_inertia);
   }
+  // the aerodynamic columns when the airframe has them (its reader leaves absent columns 0)
+  const auto aero_column = [&](const char* name, double airframe::WingSection::*field) {
+    std::vector<double> v;
+    for (const auto& s : m.wing.sections) v.push_back(s.*field);
+    if (std::any_of(v.begin(), v.end(), [](double x) { return x != 0.0; })) w.sections.column[name] = std::move(v);
+  };
+  aero_column(mc::chord, &airframe::WingSection::chord);
+  aero_column(mc::elastic_axis, &airframe::WingSection::elastic_axis);
+  aero_column(mc::thickness_ratio, &airframe::WingSection::thickness_ratio);
   w.lumped_masses.clear();
   for (const auto& l : m.lumped_masses) w.lumped_masses.push_back({l.name, l.span, l.mass, l.cg_offset, l.torsional_inertia});
   w.strip_stations = m.strip_span;

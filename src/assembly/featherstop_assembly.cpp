@@ -27,6 +27,29 @@ void set_wing_pylon_modes(featherstop::WingPylon& wing_pylon, const AirframeBasi
   wing_pylon.gravity_generalized_force = basis.gravity_generalized_force;
 }
 
+featherstop::Interference wing_interference(const airframe::AirframeModel& a, double wing_angle_of_attack) {
+  // the tip section, linear between stations (the airframe table's rule; its last station reaches the tip)
+  const auto& span = a.wing.span;
+  const auto& sec = a.wing.sections;
+  const auto at_tip = [&](double airframe::WingSection::*f) {
+    if (span.empty()) return 0.0;
+    std::size_t k = 1;
+    while (k + 1 < span.size() && span[k] < a.wing_length) ++k;
+    if (span.size() == 1 || a.wing_length >= span.back()) return sec.back().*f;
+    const double u = (a.wing_length - span[k - 1]) / (span[k] - span[k - 1]);
+    return u >= 1.0 ? sec[k].*f : sec[k - 1].*f + u * (sec[k].*f - sec[k - 1].*f);
+  };
+  featherstop::Interference I;
+  I.enabled = true;
+  I.section.chord = at_tip(&airframe::WingSection::chord);
+  I.section.thickness_ratio = at_tip(&airframe::WingSection::thickness_ratio);
+  // L: leading edge aft to CA = the elastic axis aft of the LE, less CA's forward offset from it
+  I.placement.le_to_conversion_axis = at_tip(&airframe::WingSection::elastic_axis) * I.section.chord - a.pylon.ca_x;
+  I.placement.sweep = -a.sweep;  // eq. 132: positive forward
+  I.placement.angle_of_attack = wing_angle_of_attack;
+  return I;
+}
+
 featherstop::ResponsePoint conversion_axis_point(const std::vector<airframe::AirframeMode>& modes) {
   featherstop::ResponsePoint ca{"conversion_axis", {}, {}, {}};
   for (const auto& m : modes) {
@@ -239,6 +262,19 @@ featherstop::FeatherStopModel featherstop_model(const FeatherStopInputs& P, std:
       V.phi_z.push_back(d.z());
     }
   }
+  if (P.interference_from_wing) {
+    const auto& W = *P.interference_from_wing;
+    const auto d = wing_interference(W.airframe, m.interference.placement.angle_of_attack);
+    auto& I = m.interference;
+    if (!W.chord_given) I.section.chord = d.section.chord;
+    if (!W.thickness_ratio_given) I.section.thickness_ratio = d.section.thickness_ratio;
+    if (!W.le_to_conversion_axis_given) I.placement.le_to_conversion_axis = d.placement.le_to_conversion_axis;
+    if (!W.sweep_given) I.placement.sweep = d.placement.sweep;
+    if (I.enabled && !(I.section.chord > 0))
+      issues.push_back(with(W.at, "interference.wing_chord",
+                            "a wing chord > 0: the airframe wing's chord column at the tip, or wing_chord here",
+                            fmt::format("{}", I.section.chord / P.length_unit)));
+  }
   fail_if_any();
   return m;
 }
@@ -333,15 +369,9 @@ FeatherStopInputs featherstop_inputs(const model::Aircraft& a, const model::Flig
     in.response_points = w.response_points;
   }
   if (o.interference == InterferenceSource::aircraft_wing) {
-    auto& I = m.interference;
-    I.enabled = true;
-    const auto& t = a.wing.sections;
-    I.section.chord = t.at(model::column::chord, a.wing.length);
-    I.section.thickness_ratio = a.wing.thickness_ratio;
-    // L: leading edge aft to CA = elastic axis from the LE, less CA's forward offset from the elastic axis
-    I.placement.le_to_conversion_axis = t.at(model::column::elastic_axis, a.wing.length) * I.section.chord - a.pylon.ca_x;
-    I.placement.sweep = -a.wing.sweep;  // eq. 132: positive forward
-    I.placement.angle_of_attack = flight.wing_angle_of_attack;
+    m.interference.enabled = true;
+    m.interference.placement.angle_of_attack = flight.wing_angle_of_attack;
+    in.interference_from_wing = FeatherStopInputs::WingInterference{airframe_model(a), false, false, false, false, {}};
   } else if (o.interference == InterferenceSource::given) {
     m.interference = o.interference_given;
   }

@@ -46,7 +46,7 @@ struct WingPylonAssembly {
 /// Wing-rotor interference (eqs. 108-133).
 enum class InterferenceSource {
   none,
-  aircraft_wing,  ///< chord, t/c, sweep and the conversion axis placement from the aircraft's wing tip section
+  aircraft_wing,  ///< wing_interference of the aircraft's airframe (wing tip section, sweep, pylon.ca_x)
   given,          ///< FeatherStopAssembly::interference_given as it is
 };
 
@@ -88,6 +88,12 @@ struct FeatherStopAssembly {
   featherstop::Excitation excitation;            ///< gusts, cyclic and vane (its mode data from vane_offset)
   std::optional<std::array<double, 3>> vane_offset;  ///< the vane's point from CA [m]; needs wing-pylon modes
 };
+
+/// Eq. 132's wing geometry from the airframe's wing at its tip (the section at the rotor): chord and t/c of
+/// the tip section, L = its elastic axis aft of the leading edge less the conversion axis's forward offset
+/// (pylon.ca_x), sweep positive forward (-airframe.sweep). Y_CA 0; enabled, with alpha_w as given.
+[[nodiscard]] featherstop::Interference wing_interference(const airframe::AirframeModel& airframe,
+                                                          double wing_angle_of_attack);
 
 /// The steps of featherstop_model that fill parts of the model from a modal basis: the blade modes (the
 /// basis's notes appended to `notes`), the wing-pylon modes with their eq. 94 gravity forces, and the

@@ -71,9 +71,11 @@ AirframeModel read_airframe(CaseNode& a) {
                                         {"mass_per_length", dim::mass_per_length, false, Check::positive()},
                                         {"cg_offset", dim::length, false, Check::any()},
                                         {"torsional_inertia", dim::inertia_per_length, false, Check::non_negative()},
-                                        // aerodynamic columns of the same wing (folding strips); not used by the modes
+                                        // aerodynamic columns of the same wing (folding strips, interference); not
+                                        // used by the modes
                                         {"chord", dim::length, false, Check::non_negative()},
-                                        {"elastic_axis", dim::none, false, Check::in_range(0, 1)}});
+                                        {"elastic_axis", dim::none, false, Check::in_range(0, 1)},
+                                        {"thickness_ratio", dim::none, false, Check::in_range(0, 0.99)}});
     const bool hw = t.has("weight_per_length"), hm = t.has("mass_per_length");
     if (hw == hm)
       w.problem("sections", "exactly one of the columns 'weight_per_length' or 'mass_per_length'",
@@ -95,6 +97,9 @@ AirframeModel read_airframe(CaseNode& a) {
         s.mass_per_length = hw ? t.at("weight_per_length")[i] / kStandardGravity : t.at("mass_per_length")[i];
         s.cg_offset = t.has("cg_offset") ? t.at("cg_offset")[i] : 0.0;
         s.torsional_inertia = t.has("torsional_inertia") ? t.at("torsional_inertia")[i] : 0.0;
+        s.chord = t.has("chord") ? t.at("chord")[i] : 0.0;
+        s.elastic_axis = t.has("elastic_axis") ? t.at("elastic_axis")[i] : 0.0;
+        s.thickness_ratio = t.has("thickness_ratio") ? t.at("thickness_ratio")[i] : 0.0;
         m.wing.span.push_back(span[i]);
         m.wing.sections.push_back(s);
       }

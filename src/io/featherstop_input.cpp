@@ -40,6 +40,16 @@ struct Reader {
   std::optional<rotor::RotorModel> rotor_model;
   bool mast_length_given = false;
   int mast_length_line = 0;
+  std::optional<airframe::AirframeModel> airframe_section{};  // the top-level `airframe:`, read once
+
+  // The top-level `airframe:` section as read (none when the case has none).
+  const airframe::AirframeModel* airframe() {
+    if (!airframe_section && root.has("airframe")) {
+      CaseNode an = root.child("airframe");
+      airframe_section = read_airframe(an);
+    }
+    return airframe_section ? &*airframe_section : nullptr;
+  }
 
   const UnitSystem& units() const { return root.units(); }
   // Where a key was typed, for a problem found when the case is assembled.
@@ -392,12 +402,26 @@ struct Reader {
     auto n = f.optional_child("interference");
     if (!n) return;
     I.enabled = n->flag_or("enabled", true);
-    I.section.chord = n->number("wing_chord", dim::length, Check::positive());
-    I.section.thickness_ratio = n->number_or("thickness_ratio", dim::none, 0.0, Check::in_range(0, 0.99));
-    I.placement.le_to_conversion_axis = n->number("le_to_conversion_axis", dim::length, Check::non_negative());
     I.placement.span_offset = n->number_or("span_offset", dim::length, 0.0);
-    I.placement.sweep = n->angle_deg_or("sweep_deg", 0.0, Check::in_range(-60, 60));
     I.placement.angle_of_attack = c.inputs.given.flight.wing_angle_of_attack;
+    const auto* af = airframe();
+    if (!af) {  // no aircraft wing: the geometry typed here
+      I.section.chord = n->number("wing_chord", dim::length, Check::positive());
+      I.section.thickness_ratio = n->number_or("thickness_ratio", dim::none, 0.0, Check::in_range(0, 0.99));
+      I.placement.le_to_conversion_axis = n->number("le_to_conversion_axis", dim::length, Check::non_negative());
+      I.placement.sweep = n->angle_deg_or("sweep_deg", 0.0, Check::in_range(-60, 60));
+      return;
+    }
+    // the airframe wing's tip section (assembly::wing_interference); each key typed here overrides its value
+    assembly::FeatherStopInputs::WingInterference W{*af, n->has("wing_chord"), n->has("thickness_ratio"),
+                                                    n->has("le_to_conversion_axis"), n->has("sweep_deg"), at(*n, "")};
+    if (W.chord_given) I.section.chord = n->number("wing_chord", dim::length, Check::positive());
+    if (W.thickness_ratio_given)
+      I.section.thickness_ratio = n->number("thickness_ratio", dim::none, Check::in_range(0, 0.99));
+    if (W.le_to_conversion_axis_given)
+      I.placement.le_to_conversion_axis = n->number("le_to_conversion_axis", dim::length, Check::non_negative());
+    if (W.sweep_given) I.placement.sweep = n->angle_deg_or("sweep_deg", 0.0, Check::in_range(-60, 60));
+    c.inputs.interference_from_wing = std::move(W);
   }
 
   // ------------------------------------------------------------------------------- wing-pylon
@@ -437,10 +461,7 @@ struct Reader {
         return;
       }
       assembly::FeatherStopInputs::ComputedWingModes cm;
-      {
-        CaseNode an = root.child("airframe");
-        cm.airframe = read_airframe(an);
-      }
+      cm.airframe = *airframe();
       // one mast: the airframe's hub.mast_length, unless featherstop.rotor.mast_length says the same
       const double zh = cm.airframe.hub.mast_length;
       if (!mast_length_given) {

@@ -65,7 +65,8 @@ FoldingBeamSections read_sections(CaseNode& parent, const std::string& station_c
        {"torsional_inertia", dim::inertia_per_length, false, Check::non_negative()},
        {"torsional_gyration_radius", dim::length, false, Check::non_negative()},
        {"chord", dim::length, false, Check::non_negative()},
-       {"elastic_axis", dim::none, false, Check::in_range(0, 1)}});
+       {"elastic_axis", dim::none, false, Check::in_range(0, 1)},
+       {"thickness_ratio", dim::none, false, Check::in_range(0, 0.99)}});  // interference only (airframe wing)
   const bool hw = t.has("weight_per_length"), hm = t.has("mass_per_length");
   if (hw == hm)
     parent.problem("sections", "exactly one of the columns 'weight_per_length' or 'mass_per_length'",

@@ -92,12 +92,12 @@ struct Wing {
   double dihedral = 0;  ///< positive tip up [rad]
   RootCondition root = RootCondition::cantilever;
   /// Columns by span [m]: ei_beam, ei_chord, gj, ea (optional), mass_per_length, cg_offset,
-  /// torsional_inertia (about the elastic axis), chord, elastic_axis.
+  /// torsional_inertia (about the elastic axis), chord, elastic_axis, thickness_ratio. The tip section's
+  /// chord, elastic axis and t/c are the wing-rotor interference geometry (eq. 132).
   SpanwiseTable sections;
   std::vector<LumpedMass> lumped_masses;
   std::vector<double> strip_stations;  ///< eq. 92 strip stations [m]; empty: the FE nodes
   double lift_curve_slope = 2.0 * 3.14159265358979323846;  ///< [1/rad]
-  double thickness_ratio = 0;  ///< tip section t/c (wing-rotor interference)
 };
 
 /// A pylon aerodynamic strip (folding structure, report II.B.1.b).

@@ -83,6 +83,7 @@ inline constexpr const char* cg_offset = "cg_offset";                  ///< chor
 inline constexpr const char* twist = "twist";                          ///< built-in twist [rad]
 inline constexpr const char* chord = "chord";                          ///< [m]
 inline constexpr const char* elastic_axis = "elastic_axis";            ///< fraction of chord aft of the LE
+inline constexpr const char* thickness_ratio = "thickness_ratio";      ///< wing: t/c (wing-rotor interference)
 }  // namespace column
 
 }  // namespace ff::model

@@ -131,6 +131,11 @@ ValidationReport validate(const Aircraft& a) {
         const double e = W.sections.values(column::elastic_axis)[i];
         if (!(e >= 0 && e <= 1)) c.add(fmt::format("wing.sections.elastic_axis[{}]", i), e, "a chord fraction in [0, 1]");
       }
+    if (W.sections.has(column::thickness_ratio))
+      for (std::size_t i = 0; i < W.sections.size(); ++i) {
+        const double t = W.sections.values(column::thickness_ratio)[i];
+        if (!(t >= 0 && t < 1)) c.add(fmt::format("wing.sections.thickness_ratio[{}]", i), t, "a t/c in [0, 1)");
+      }
     for (std::size_t i = 0; i < W.lumped_masses.size(); ++i) {
       const auto& m = W.lumped_masses[i];
       c.positive(fmt::format("wing.lumped_masses[{}].mass", i), m.mass);
