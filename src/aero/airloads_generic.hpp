@@ -78,12 +78,14 @@ struct BladeLoads {
   Coefficients<T> coefficients;
   T lift{0.0}, drag{0.0}, moment{0.0}, pitch_damping_coefficient{0.0}, pitch_damping_moment{0.0};
   T reduced_velocity{0.0}, thrust{0.0}, inplane{0.0}, radial{0.0}, pitching{0.0};
+  T cos_inflow{0.0}, sin_inflow{0.0};  ///< of inflow_angle
 };
 
-/// Eqs. 66-79 (inputs checked by the double API blade_strip_loads).
+/// Eqs. 66-79 (inputs checked by the double API blade_strip_loads). Without hub_terms, thrust, inplane,
+/// radial and pitching (eqs. 76-79) are left zero (a caller that resolves lift and drag itself).
 template <class T>
 BladeLoads<T> blade_strip_loads(const BladeStripSection& s, const AirfoilTable& table, const BladeFlow<T>& flow,
-                                const T& theta_bar, const PitchDampingOptions& damping) {
+                                const T& theta_bar, const PitchDampingOptions& damping, bool hub_terms = true) {
   BladeLoads<T> r;
   r.speed = hypot(flow.v_T, flow.v_P);           // eq. 66
   r.inflow_angle = atan2(flow.v_P, flow.v_T);    // eq. 67 over the full circle
@@ -110,6 +112,9 @@ BladeLoads<T> blade_strip_loads(const BladeStripSection& s, const AirfoilTable& 
   if (s.torsion_frequency > 0.0) r.reduced_velocity = 2.0 * r.speed / (s.torsion_frequency * s.chord);  // eq. 75
 
   const T cphi = cos(r.inflow_angle), sphi = sin(r.inflow_angle);
+  r.cos_inflow = cphi;
+  r.sin_inflow = sphi;
+  if (!hub_terms) return r;
   const T normal = r.lift * cphi + r.drag * sphi;
   r.thrust = normal * cos(flow.flap);             // eq. 76
   r.inplane = -r.lift * sphi + r.drag * cphi;      // eq. 77

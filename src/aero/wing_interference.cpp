@@ -60,24 +60,48 @@ cd flat_plate_complex_velocity(double chord, double u_inf, double v_inf, cd zeta
   return u_inf - kI * v_inf * (Z - R) / (Z + R);
 }
 
+namespace {
+// The perturbation (eqs. 114-115, 123-124) at zeta for the stream (u_inf, v_inf), both Joukowski roots
+// (eq. 111) taken once; the same arithmetic as ellipse_ and flat_plate_complex_velocity. Returns false
+// inside the ellipse or at the plate's leading edge (d untouched). Z2, Zp: the roots for R2 and R = c/4.
+bool perturbation_at(const WingSection& s, double u_inf, double v_inf, cd zeta, cd& d, cd& Z2, cd& Zp) {
+  const double R1 = ellipse_circle_radius(s), R2 = ellipse_mapping_parameter(s), R = 0.25 * s.chord;
+  const double tiny = 1e-12 * s.chord;
+  Z2 = joukowski_inverse(zeta, R2);
+  Zp = joukowski_inverse(zeta, R);
+  const double r_in = R1 * (1 - 1e-12);  // |Z2| < r_in, |Zp + R| < tiny, compared squared (no hypot)
+  if (std::norm(Z2) < r_in * r_in || std::norm(Zp + R) < tiny * tiny) return false;
+  const cd d_ellipse = u_inf * (Z2 + R1) * (Z2 - R1) / ((Z2 + R2) * (Z2 - R2)) - u_inf;  // eqs. 114-115
+  // Eq. 124 with the free stream's conjugate u_inf - i v_inf (the report prints u_inf + i v_inf).
+  const cd d_plate = (u_inf - kI * v_inf * (Zp - R) / (Zp + R)) - cd(u_inf, -v_inf);
+  d = d_ellipse + d_plate;
+  return true;
+}
+
+// Eq. 133 with the wing angle's cosine and sine given.
+WingChordPoint chord_position(const WingPlacement& w, double ca, double sa, const Eigen::Vector3d& zeta_F) {
+  WingChordPoint p;
+  p.xi = w.le_to_conversion_axis - zeta_F.x() * ca + zeta_F.z() * sa + (zeta_F.y() + w.span_offset) * std::tan(w.sweep);
+  p.eta = -(zeta_F.x() * sa + zeta_F.z() * ca);
+  return p;
+}
+
+// chordwise e_xi + normal e_eta in X_F Y_F Z_F (wing_chord_axis, wing_normal_axis).
+Eigen::Vector3d to_fixed(double chordwise, double normal, double ca, double sa) {
+  return {chordwise * -ca + normal * -sa, chordwise * 0.0 + normal * 0.0, chordwise * sa + normal * -ca};
+}
+}  // namespace
+
 WingPerturbation wing_perturbation_velocity(const WingSection& s, double speed, double alpha_w, double xi,
                                             double eta) {
   check_section(s);
   const double u_inf = speed * std::cos(alpha_w), v_inf = speed * std::sin(alpha_w);  // eqs. 125-126
-  const cd zeta(xi - 0.5 * s.chord, eta);
   WingPerturbation out;
-  // Inside the ellipse (|Z| < R1), or within rounding of the plate's leading edge (Z = -R).
-  const double R1 = ellipse_circle_radius(s), R = 0.25 * s.chord;
-  const double tiny = 1e-12 * s.chord;
-  if (std::abs(joukowski_inverse(zeta, ellipse_mapping_parameter(s))) < R1 * (1 - 1e-12) ||
-      std::abs(joukowski_inverse(zeta, R) + R) < tiny) {
+  cd d, Z2, Zp;
+  if (!perturbation_at(s, u_inf, v_inf, cd(xi - 0.5 * s.chord, eta), d, Z2, Zp)) {
     out.inside_section = true;
     return out;
   }
-  const cd d_ellipse = ellipse_complex_velocity(s, u_inf, zeta) - u_inf;  // eq. 115
-  // Eq. 124 with the free stream's conjugate u_inf - i v_inf (the report prints u_inf + i v_inf).
-  const cd d_plate = flat_plate_complex_velocity(s.chord, u_inf, v_inf, zeta) - cd(u_inf, -v_inf);
-  const cd d = d_ellipse + d_plate;
   out.chordwise = std::real(d);
   out.normal = -std::imag(d);
   return out;
@@ -87,46 +111,52 @@ Eigen::Vector3d wing_chord_axis(double alpha_w) { return {-std::cos(alpha_w), 0.
 Eigen::Vector3d wing_normal_axis(double alpha_w) { return {-std::sin(alpha_w), 0.0, -std::cos(alpha_w)}; }
 
 WingChordPoint wing_chord_position(const WingPlacement& w, const Eigen::Vector3d& zeta_F) {
-  const double ca = std::cos(w.angle_of_attack), sa = std::sin(w.angle_of_attack);
-  WingChordPoint p;  // eq. 133
-  p.xi = w.le_to_conversion_axis - zeta_F.x() * ca + zeta_F.z() * sa +
-         (zeta_F.y() + w.span_offset) * std::tan(w.sweep);
-  p.eta = -(zeta_F.x() * sa + zeta_F.z() * ca);
-  return p;
+  return chord_position(w, std::cos(w.angle_of_attack), std::sin(w.angle_of_attack), zeta_F);  // eq. 133
 }
 
 Eigen::Vector3d wing_perturbation_fixed(const WingSection& s, const WingPlacement& w, double speed,
                                         const Eigen::Vector3d& zeta_F, bool* inside_section) {
-  const WingChordPoint p = wing_chord_position(w, zeta_F);
-  const WingPerturbation d = wing_perturbation_velocity(s, speed, w.angle_of_attack, p.xi, p.eta);
-  if (inside_section != nullptr) *inside_section = d.inside_section;
-  return d.chordwise * wing_chord_axis(w.angle_of_attack) + d.normal * wing_normal_axis(w.angle_of_attack);
+  return wing_perturbation_and_gradient_fixed(s, w, speed, zeta_F, nullptr, inside_section);
+}
+
+Eigen::Vector3d wing_perturbation_and_gradient_fixed(const WingSection& s, const WingPlacement& w, double speed,
+                                                     const Eigen::Vector3d& zeta_F, Eigen::Matrix3d* gradient,
+                                                     bool* inside_section) {
+  check_section(s);
+  const double ca = std::cos(w.angle_of_attack), sa = std::sin(w.angle_of_attack);
+  const WingChordPoint p = chord_position(w, ca, sa, zeta_F);
+  const double u_inf = speed * ca, v_inf = speed * sa;  // eqs. 125-126
+  const cd zeta(p.xi - 0.5 * s.chord, p.eta);
+  cd d, Z, Zp;
+  const bool outside = perturbation_at(s, u_inf, v_inf, zeta, d, Z, Zp);
+  if (inside_section != nullptr) *inside_section = !outside;
+  if (!outside) {
+    if (gradient != nullptr) gradient->setZero();
+    return Eigen::Vector3d::Zero();
+  }
+  if (gradient != nullptr) {
+    // Ellipse (eq. 114): W = u (Z^2 - R1^2) / (Z^2 - R2^2), dZ/dzeta = Z^2 / (Z^2 - R2^2) (eq. 111).
+    const double R1 = ellipse_circle_radius(s), R2 = ellipse_mapping_parameter(s);
+    const cd z2 = Z * Z - R2 * R2;
+    const cd d_ellipse = u_inf * 2.0 * Z * (R1 * R1 - R2 * R2) / (z2 * z2) * (Z * Z / z2);
+    // Plate (eq. 123): W = u - i v (Zp - R) / (Zp + R), dZp/dzeta = Zp^2 / (Zp^2 - R^2).
+    const double R = 0.25 * s.chord;
+    const cd d_plate = -kI * v_inf * (2.0 * R / ((Zp + R) * (Zp + R))) * (Zp * Zp / (Zp * Zp - R * R));
+    const cd D = d_ellipse + d_plate;  // d (u - i v) / d zeta, analytic
+    // chordwise = Re d, normal = -Im d; d/dxi = D, d/deta = i D (Cauchy-Riemann).
+    const Eigen::RowVector3d dxi(-ca, std::tan(w.sweep), sa), deta(-sa, 0.0, -ca);  // eq. 133
+    const Eigen::RowVector3d d_chordwise = D.real() * dxi - D.imag() * deta;
+    const Eigen::RowVector3d d_normal = -(D.imag() * dxi + D.real() * deta);
+    *gradient = Eigen::Vector3d(-ca, 0.0, sa) * d_chordwise + Eigen::Vector3d(-sa, 0.0, -ca) * d_normal;
+  }
+  return to_fixed(std::real(d), -std::imag(d), ca, sa);
 }
 
 Eigen::Matrix3d wing_perturbation_gradient_fixed(const WingSection& s, const WingPlacement& w, double speed,
                                                  const Eigen::Vector3d& zeta_F) {
-  bool inside = false;
-  (void)wing_perturbation_fixed(s, w, speed, zeta_F, &inside);
-  if (inside) return Eigen::Matrix3d::Zero();
-  const WingChordPoint p = wing_chord_position(w, zeta_F);
-  const double u_inf = speed * std::cos(w.angle_of_attack), v_inf = speed * std::sin(w.angle_of_attack);
-  const cd zeta(p.xi - 0.5 * s.chord, p.eta);
-  // Ellipse (eq. 114): W = u (Z^2 - R1^2) / (Z^2 - R2^2), dZ/dzeta = Z^2 / (Z^2 - R2^2) (eq. 111).
-  const double R1 = ellipse_circle_radius(s), R2 = ellipse_mapping_parameter(s);
-  const cd Z = joukowski_inverse(zeta, R2);
-  const cd z2 = Z * Z - R2 * R2;
-  const cd d_ellipse = u_inf * 2.0 * Z * (R1 * R1 - R2 * R2) / (z2 * z2) * (Z * Z / z2);
-  // Plate (eq. 123): W = u - i v (Zp - R) / (Zp + R), dZp/dzeta = Zp^2 / (Zp^2 - R^2).
-  const double R = 0.25 * s.chord;
-  const cd Zp = joukowski_inverse(zeta, R);
-  const cd d_plate = -kI * v_inf * (2.0 * R / ((Zp + R) * (Zp + R))) * (Zp * Zp / (Zp * Zp - R * R));
-  const cd D = d_ellipse + d_plate;  // d (u - i v) / d zeta, analytic
-  // chordwise = Re d, normal = -Im d; d/dxi = D, d/deta = i D (Cauchy-Riemann).
-  const double ca = std::cos(w.angle_of_attack), sa = std::sin(w.angle_of_attack);
-  const Eigen::RowVector3d dxi(-ca, std::tan(w.sweep), sa), deta(-sa, 0.0, -ca);  // eq. 133
-  const Eigen::RowVector3d d_chordwise = D.real() * dxi - D.imag() * deta;
-  const Eigen::RowVector3d d_normal = -(D.imag() * dxi + D.real() * deta);
-  return wing_chord_axis(w.angle_of_attack) * d_chordwise + wing_normal_axis(w.angle_of_attack) * d_normal;
+  Eigen::Matrix3d G;
+  (void)wing_perturbation_and_gradient_fixed(s, w, speed, zeta_F, &G);
+  return G;
 }
 
 }  // namespace ff::aero

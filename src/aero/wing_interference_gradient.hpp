@@ -13,5 +13,10 @@ namespace ff::aero {
 /// Zero where wing_perturbation_fixed is zero (inside the section).
 [[nodiscard]] Eigen::Matrix3d wing_perturbation_gradient_fixed(const WingSection& s, const WingPlacement& w,
                                                                double speed, const Eigen::Vector3d& zeta_F);
+/// wing_perturbation_fixed and (when gradient is not null) its gradient from one evaluation of the field.
+[[nodiscard]] Eigen::Vector3d wing_perturbation_and_gradient_fixed(const WingSection& s, const WingPlacement& w,
+                                                                   double speed, const Eigen::Vector3d& zeta_F,
+                                                                   Eigen::Matrix3d* gradient,
+                                                                   bool* inside_section = nullptr);
 
 }  // namespace ff::aero

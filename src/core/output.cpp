@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <iterator>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -47,14 +48,16 @@ std::string CsvTable::to_string(const UnitSystem& units) const {
     f.push_back(factor(c, units));
   }
   out += "\n";
+  // Formatted in place (no string per cell): about 17 characters per number.
+  out.reserve(out.size() + rows_.size() * (columns_.size() * 17 + 1));
+  auto it = std::back_inserter(out);
   for (const auto& row : rows_) {
     for (std::size_t c = 0; c < row.size(); ++c) {
-      if (const auto* t = std::get_if<std::string>(&row[c]))
-        out += fmt::format("{}{}", c == 0 ? "" : ",", csv_field(*t));
-      else
-        out += fmt::format("{}{:.10g}", c == 0 ? "" : ",", std::get<double>(row[c]) * f[c]);
+      if (c != 0) out.push_back(',');
+      if (const auto* t = std::get_if<std::string>(&row[c])) out += csv_field(*t);
+      else fmt::format_to(it, "{:.10g}", std::get<double>(row[c]) * f[c]);
     }
-    out += "\n";
+    out.push_back('\n');
   }
   return out;
 }

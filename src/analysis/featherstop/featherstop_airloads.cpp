@@ -30,7 +30,8 @@ const aero::AirfoilTable& airfoil_at(const aero::AirfoilSet& set, double r_over_
 
 template <class S>
 BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, const BladeStation& station,
-                                              const BladeStripKinematicsOf<S>& k, const S& inflow) {
+                                              const BladeStripKinematicsOf<S>& k, const S& inflow,
+                                              bool want_pitching_moment) {
   using ff::value_of;
   BladeStripAirloadOf<S> out;
   const auto& flight = model.flight;
@@ -45,13 +46,13 @@ BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, con
   if (model.interference.enabled) {
     // The wing's perturbation at the element's position; for duals its gradient along the position.
     const Eigen::Vector3d off(value_of(k.offset_from_ca[0]), value_of(k.offset_from_ca[1]), value_of(k.offset_from_ca[2]));
-    const Eigen::Vector3d w = aero::wing_perturbation_fixed(model.interference.section, model.interference.placement,
-                                                            flight.airspeed, off);
-    if constexpr (std::is_same_v<S, double>) {
+    constexpr bool is_double = std::is_same_v<S, double>;
+    Eigen::Matrix3d G;
+    const Eigen::Vector3d w = aero::wing_perturbation_and_gradient_fixed(
+        model.interference.section, model.interference.placement, flight.airspeed, off, is_double ? nullptr : &G);
+    if constexpr (is_double) {
       for (int a = 0; a < 3; ++a) air[a] = air[a] + w(a);
     } else {
-      const Eigen::Matrix3d G = aero::wing_perturbation_gradient_fixed(
-          model.interference.section, model.interference.placement, flight.airspeed, off);
       for (int a = 0; a < 3; ++a) {
         S wa(w(a));
         for (int b = 0; b < 3; ++b) wa += G(a, b) * (k.offset_from_ca[b] - off(b));
@@ -87,15 +88,11 @@ BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, con
 
   const double r_over_R = model.rotor.radius > 0.0 ? station.radius / model.rotor.radius : 0.0;
   const auto d = aero::generic::blade_strip_loads(section, airfoil_at(*model.rotor.airfoils, r_over_R), flow, k.pitch,
-                                                  model.rotor.pitch_damping);
+                                                  model.rotor.pitch_damping, want_pitching_moment);
 
   // Lift normal to the in-plane wind with a positive e_normal component at phi = 0, drag along the wind
   // (the wind direction is cos(phi) (-e_lead) + sin(phi) e_normal).
-  using std::cos;
-  using std::sin;
-  using ff::cos;
-  using ff::sin;
-  const S c = cos(d.inflow_angle), sn = sin(d.inflow_angle);
+  const S c = d.cos_inflow, sn = d.sin_inflow;
   const S fn = d.lift * c + d.drag * sn, fl = d.lift * sn - d.drag * c;
   for (int a = 0; a < 3; ++a) out.force[a] = fn * k.e_normal[a] + fl * k.e_lead[a];
   out.pitching_moment = d.pitching;
@@ -103,10 +100,10 @@ BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, con
   return out;
 }
 template BladeStripAirloadOf<double> blade_strip_airload_of(const FeatherStopModel&, const BladeStation&,
-                                                            const BladeStripKinematicsOf<double>&, const double&);
+                                                            const BladeStripKinematicsOf<double>&, const double&, bool);
 template BladeStripAirloadOf<JacobianDual> blade_strip_airload_of(const FeatherStopModel&, const BladeStation&,
                                                                   const BladeStripKinematicsOf<JacobianDual>&,
-                                                                  const JacobianDual&);
+                                                                  const JacobianDual&, bool);
 
 BladeStripAirload blade_strip_airload(const FeatherStopModel& model, const BladeStation& station,
                                       const BladeStripKinematics& k, double inflow) {

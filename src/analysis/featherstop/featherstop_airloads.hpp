@@ -88,9 +88,11 @@ struct BladeStripAirloadOf {
   Eigen::Vector3d interference_velocity = Eigen::Vector3d::Zero();
   bool loaded = false;  ///< false: no airfoils, density, width or chord (all zero)
 };
+/// Without want_pitching_moment, pitching_moment (eq. 79, not needed by the equations of motion) stays zero.
 template <class S>
 BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, const BladeStation& station,
-                                              const BladeStripKinematicsOf<S>& k, const S& inflow);
+                                              const BladeStripKinematicsOf<S>& k, const S& inflow,
+                                              bool want_pitching_moment = true);
 /// wing_strip_airload's force X, Z and pitching moment from the strip motion (q, q_dot of the modes).
 template <class S>
 struct WingStripAirloadOf {

@@ -788,7 +788,7 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
     bk.pitch_rate = pitch.d1;
     bk.flap = c.beta.v;
     bk.gust = e.gust;
-    const BladeStripAirloadOf<S> load = blade_strip_airload_of(model_, st[i], bk, e.inflow);
+    const BladeStripAirloadOf<S> load = blade_strip_airload_of(model_, st[i], bk, e.inflow, false);
     // The force acts at the quarter-chord point, so only the couple of eqs. 73-74 goes on the pitch
     // (the force's arm about the feathering axis supplies the rest of eq. 79's dQ).
     S f_rot[3];
@@ -1426,25 +1426,24 @@ Summary FeatherStopDynamics::runaway(const VectorXd& x, const DynamicsOutputs& o
   const CoordinateLayout& L = layout_;
   for (int i = 0; i < L.state_size; ++i)
     if (!std::isfinite(x(i))) return runaway(x, t, limit);
-  auto check = [&](double v, const std::string& what) -> std::string {
-    if (std::abs(v) > limit)
-      return what + " = " + std::to_string(v) + " rad exceeds the runaway limit " + std::to_string(limit) +
-             " rad at t = " + std::to_string(t) + " s";
-    return {};
+  // The message is built only for an angle over the limit (this runs at every sample).
+  auto over = [&](double v, const std::string& what) -> Summary {
+    return {Status::runaway, what + " = " + std::to_string(v) + " rad exceeds the runaway limit " +
+                                 std::to_string(limit) + " rad at t = " + std::to_string(t) + " s", {}};
   };
   for (std::size_t k = 0; k < o.blade_flap.size(); ++k) {
-    const std::string b = "blade" + std::to_string(k + 1);
-    for (const auto& s : {check(o.blade_flap[k], b + " flap angle"), check(o.blade_lag[k], b + " lag angle"),
-                          check(o.blade_pitch_deflection[k], b + " elastic pitch")})
-      if (!s.empty()) return {Status::runaway, s, {}};
+    const double v[3] = {o.blade_flap[k], o.blade_lag[k], o.blade_pitch_deflection[k]};
+    static constexpr const char* kWhat[3] = {" flap angle", " lag angle", " elastic pitch"};
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(v[i]) > limit) return over(v[i], "blade" + std::to_string(k + 1) + kWhat[i]);
   }
   double tp = 0.0, pp = 0.0;
   for (int i = 0; i < L.wing_modes; ++i) {
     tp += model_.wing_pylon.modes[static_cast<std::size_t>(i)].ca.phi_theta * x(i);
     pp += model_.wing_pylon.modes[static_cast<std::size_t>(i)].ca.phi_psi * x(i);
   }
-  for (const auto& s : {check(tp, "pylon pitch deflection"), check(pp, "pylon yaw deflection")})
-    if (!s.empty()) return {Status::runaway, s, {}};
+  if (std::abs(tp) > limit) return over(tp, "pylon pitch deflection");
+  if (std::abs(pp) > limit) return over(pp, "pylon yaw deflection");
   return {};
 }
 

@@ -383,6 +383,15 @@ class Recorder {
     add_tip_channels();
   }
 
+  /// Room for `samples` state samples and `load_samples` load samples (capped: a long run grows as before).
+  void reserve(long samples, long load_samples) {
+    constexpr long kMost = 200000;
+    const auto n = static_cast<std::size_t>(std::min(samples, kMost)), nl = static_cast<std::size_t>(std::min(load_samples, kMost));
+    r_.time.reserve(n);
+    if (load_samples < samples) r_.load_time.reserve(nl);
+    for (Channel& ch : r_.channels) ch.values.reserve(ch.load ? nl : n);
+  }
+
   /// Appends one sample of the states (from the integrator's dense output; no evaluation of the
   /// equations) and, with `loads`, of the load channels (one evaluation with outputs); returns false if
   /// an output is not finite.
@@ -600,6 +609,10 @@ FeatherStopResult simulate(const FeatherStopModel& model, const RunOptions& opti
   const long load_stride =
       options.loads_sample_rate > 0.0 ? std::lround(options.sample_rate / options.loads_sample_rate) : 1L;
   const bool own_load_time = load_stride > 1;
+  {
+    const auto samples = static_cast<long>(std::floor(options.end_time * options.sample_rate + 1e-9));
+    rec.reserve(samples + 1, samples / load_stride + 1);
+  }
   if (!rec.record(0.0, x, ctx.locked, outs, ws, true, own_load_time)) {
     result.summary.status = Status::not_finite;
     result.summary.message = "the initial state gives non-finite derivatives";
