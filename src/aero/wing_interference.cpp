@@ -23,9 +23,31 @@ void check_section(const WingSection& s) {
 }
 }  // namespace
 
+namespace {
+double norm2(cd w) { return w.real() * w.real() + w.imag() * w.imag(); }  // |w|^2 (std::norm takes a hypot)
+// a / b without the library's handling of infinite and huge operands (b is away from zero here).
+cd divide(cd a, cd b) {
+  const double d = norm2(b);
+  return {(a.real() * b.real() + a.imag() * b.imag()) / d, (a.imag() * b.real() - a.real() * b.imag()) / d};
+}
+// A square root of w (the principal one but on the cut): without std::sqrt's scaling for magnitudes near
+// overflow and underflow, which a wing field in metres does not reach, and several times faster.
+cd square_root(cd w) {
+  const double x = w.real(), y = w.imag();
+  const double r = std::sqrt(x * x + y * y);
+  if (r == 0.0) return {0.0, y};
+  if (x >= 0.0) {
+    const double s = std::sqrt(0.5 * (r + x));
+    return {s, 0.5 * y / s};
+  }
+  const double s = std::sqrt(0.5 * (r - x));
+  return {0.5 * std::abs(y) / s, std::copysign(s, y)};
+}
+}  // namespace
+
 cd joukowski_inverse(cd zeta, double R2) {
   // Z = zeta/2 +- sqrt(zeta^2/4 - R2^2); the two roots multiply to R2^2, take the larger one.
-  cd root = std::sqrt(0.25 * zeta * zeta - R2 * R2);
+  cd root = square_root(0.25 * zeta * zeta - R2 * R2);
   if (std::real(std::conj(zeta) * root) < 0) root = -root;
   return 0.5 * zeta + root;
 }
@@ -70,10 +92,10 @@ bool perturbation_at(const WingSection& s, double u_inf, double v_inf, cd zeta, 
   Z2 = joukowski_inverse(zeta, R2);
   Zp = joukowski_inverse(zeta, R);
   const double r_in = R1 * (1 - 1e-12);  // |Z2| < r_in, |Zp + R| < tiny, compared squared (no hypot)
-  if (std::norm(Z2) < r_in * r_in || std::norm(Zp + R) < tiny * tiny) return false;
-  const cd d_ellipse = u_inf * (Z2 + R1) * (Z2 - R1) / ((Z2 + R2) * (Z2 - R2)) - u_inf;  // eqs. 114-115
+  if (norm2(Z2) < r_in * r_in || norm2(Zp + R) < tiny * tiny) return false;
+  const cd d_ellipse = divide(u_inf * (Z2 + R1) * (Z2 - R1), (Z2 + R2) * (Z2 - R2)) - u_inf;  // eqs. 114-115
   // Eq. 124 with the free stream's conjugate u_inf - i v_inf (the report prints u_inf + i v_inf).
-  const cd d_plate = (u_inf - kI * v_inf * (Zp - R) / (Zp + R)) - cd(u_inf, -v_inf);
+  const cd d_plate = (u_inf - divide(kI * v_inf * (Zp - R), Zp + R)) - cd(u_inf, -v_inf);
   d = d_ellipse + d_plate;
   return true;
 }

@@ -331,6 +331,11 @@ struct Evaluation {
   std::vector<S> M, Q;     // n x n row-major, n (Q - bias)
   std::vector<S> M_u, f_u; // per blade: nu x nu row-major, nu
   std::vector<S> ud, uv, zv, zd, Sz;  // scratch
+  std::vector<S> T;        // nu x n row-major: M_u L_k
+  // A blade's mass points (double evaluations): column c of the partial velocities J (local kThetaP + c)
+  // and m J over the rows 3 p + a, the point masses and forces per row (M_u, f_u summed after the points).
+  std::vector<double> pJ, pmJ, pf;
+  int point_rows = 0;
   std::array<S, 3 * kMaxLocalCoordinates> J;  // a point's partial velocities, row a: dR_a/du (rotating)
   std::array<S, 3 * kMaxLocalCoordinates> sJ;  // per blade: sum m J over its points, column-major
   S kinetic{0.0}, potential{0.0}, p_nc{0.0}, aero_power{0.0}, thrust{0.0}, torque{0.0};
@@ -387,6 +392,11 @@ struct Evaluation {
     zv.assign(sz(modes), S(0.0));
     zd.assign(sz(modes), S(0.0));
     Sz.assign(sz(modes), S(0.0));
+    T.assign(sz(nu * n), S(0.0));
+    point_rows = 3 * static_cast<int>(d.points().size());
+    pJ.assign(sz((nu - kThetaP) * point_rows), 0.0);
+    pmJ.assign(pJ.size(), 0.0);
+    pf.assign(sz(point_rows), 0.0);
     cyclic_pitch_rate.assign(sz(nb), S(0.0));
     qdd.assign(sz(n), S(0.0));
     udd.assign(sz(nu), S(0.0));
@@ -697,6 +707,7 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
   const kin::Vec3<S> hub_centre{X0v[0] + e3[0] * rotor.mast_length, X0v[1] + e3[1] * rotor.mast_length,
                                 X0v[2] + e3[2] * rotor.mast_length};
   std::size_t next_point = 0;
+  int point_row = 0;  // this blade's points so far (double evaluations)
   for (std::size_t i = 0; i < st.size(); ++i) {
     const bool has_points = next_point < points_.size() && points_[next_point].station == i;
     const bool has_strip = aero_on && st[i].width > 0.0;
@@ -727,17 +738,32 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
       const double m = pt.mass;
       const S f[3] = {m * g * gz[0] - m * p.acc[0], m * g * gz[1] - m * p.acc[1], m * g * gz[2] - m * p.acc[2]};
       m_sum += m;
-      for (int a = 0; a < 3; ++a) {
-        f_sum[a] += f[a];
-        const S* Ja = J + a * nu;
-        for (int ii = kThetaP; ii < nu; ++ii) {
-          if constexpr (!is_double)
+      if constexpr (is_double) {
+        // Stored by columns; summed after the blade's points (below), each sum one vectorised dot product.
+        const int R = e.point_rows;
+        for (int a = 0; a < 3; ++a) {
+          f_sum[a] += f[a];
+          const int r = 3 * point_row + a;
+          e.pf[z(r)] = f[a];
+          for (int ii = kThetaP; ii < nu; ++ii) {
+            const std::size_t at = z((ii - kThetaP) * R + r);
+            e.pJ[at] = J[a * nu + ii];
+            e.pmJ[at] = m * J[a * nu + ii];
+          }
+        }
+        ++point_row;
+      } else {
+        for (int a = 0; a < 3; ++a) {
+          f_sum[a] += f[a];
+          const S* Ja = J + a * nu;
+          for (int ii = kThetaP; ii < nu; ++ii) {
             if (is_zero(Ja[ii])) continue;  // structural zeros of the partial velocities (a dual costs 8)
-          const S mJ = m * Ja[ii];
-          e.sJ[z(3 * ii + a)] += mJ;
-          S* row = Mu + ii * nu;
-          for (int j = kThetaP; j <= ii; ++j) row[j] += mJ * Ja[j];
-          fu[ii] += Ja[ii] * f[a];
+            const S mJ = m * Ja[ii];
+            e.sJ[z(3 * ii + a)] += mJ;
+            S* row = Mu + ii * nu;
+            for (int j = kThetaP; j <= ii; ++j) row[j] += mJ * Ja[j];
+            fu[ii] += Ja[ii] * f[a];
+          }
         }
       }
       if constexpr (is_double) {
@@ -813,6 +839,22 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
         e.aero_blade.push_back(k);
       }
   }
+  (void)point_row;
+  if constexpr (is_double) {
+    // M_u(i, j) = sum m J_i J_j, f_u(i) = sum J_i f over the point rows (columns i, j >= kThetaP), and
+    // sum m j_i per component a for the translations' rows.
+    using Col = Eigen::Map<const Eigen::VectorXd>;
+    const int R = e.point_rows, rows = 3 * point_row;
+    for (int ii = kThetaP; ii < nu; ++ii) {
+      const Col mJi(e.pmJ.data() + (ii - kThetaP) * R, rows), Ji(e.pJ.data() + (ii - kThetaP) * R, rows);
+      for (int j = kThetaP; j <= ii; ++j) Mu[ii * nu + j] += mJi.dot(Col(e.pJ.data() + (j - kThetaP) * R, rows));
+      fu[ii] += Ji.dot(Col(e.pf.data(), rows));
+      double s3[3] = {0.0, 0.0, 0.0};
+      for (int r = 0; r < rows; r += 3)
+        for (int a = 0; a < 3; ++a) s3[a] += mJi(r + a);
+      for (int a = 0; a < 3; ++a) e.sJ[z(3 * ii + a)] += s3[a];
+    }
+  }
   // The translations' rows: J_X0 = e_X (fixed), so M_u(X0_a, c) = (A sum m j_c)_a, f_u(X0_a) = (A sum f)_a.
   for (int a = 0; a < 3; ++a) {
     Mu[a * nu + a] += m_sum;
@@ -826,11 +868,18 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
     for (int j = i + 1; j < nu; ++j) Mu[i * nu + j] = Mu[j * nu + i];
   // The nonzeros of L_k (a few per row: the mode data, the multiblade weights), so the products skip
   // its structural zeros.
+  // In two passes of row operations: T = M_u L_k (M_u symmetric: column m is row m), then M += L_k' T.
   const auto& nz = e.map_nonzeros[gimbal_locked ? 1 : 0][kk];
+  S* T = e.T.data();
+  for (int i = 0; i < nu * n; ++i) T[i] = S(0.0);
+  for (const auto& [m, j, b] : nz) {
+    const S* Mum = Mu + m * nu;
+    for (int l = 0; l < nu; ++l) T[l * n + j] += Mum[l] * b;
+  }
   for (const auto& [l, i, a] : nz) {
     S* Mi = e.M.data() + static_cast<std::size_t>(i * n);
-    const S* Mul = Mu + l * nu;
-    for (const auto& [m, j, b] : nz) Mi[j] += (a * b) * Mul[m];
+    const S* Tl = T + l * n;
+    for (int j = 0; j < n; ++j) Mi[j] += a * Tl[j];
     e.Q[static_cast<std::size_t>(i)] += a * fu[l];
   }
   if constexpr (is_double)
