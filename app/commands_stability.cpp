@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/identification/modal_identification.hpp"
+#include "analysis/stability/stability_analysis.hpp"
 #include "analysis/stability/stability_case.hpp"
 #include "analysis/stability/stability_output.hpp"
 #include "command.hpp"

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "airframe/airframe_modes.hpp"
+#include "analysis/featherstop/featherstop_case.hpp"
 #include "analysis/featherstop/featherstop_dynamics.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "analysis/flutter/folding_flutter.hpp"

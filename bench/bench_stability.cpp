@@ -5,6 +5,7 @@
 #include <string>
 
 #include "analysis/stability/stability_analysis.hpp"
+#include "analysis/stability/stability_case.hpp"
 #include "core/units.hpp"
 #include "io/stability_input.hpp"
 

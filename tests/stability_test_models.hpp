@@ -8,7 +8,7 @@
 
 #include "aero/airfoil_set.hpp"
 #include "aero/airfoil_table.hpp"
-#include "assembly/featherstop_model.hpp"
+#include "data/featherstop_model.hpp"
 #include "core/units.hpp"
 
 namespace ff::stability_test {

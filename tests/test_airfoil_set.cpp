@@ -9,7 +9,9 @@
 
 #include "aero/airfoil_csv.hpp"
 #include "aero/airfoil_set.hpp"
+#include "aero/airfoil_file.hpp"
 #include "aero/c81.hpp"
+#include "assembly/featherstop_assembly.hpp"
 #include "core/diagnostics.hpp"
 #include "core/input.hpp"
 #include "core/units.hpp"
@@ -144,11 +146,13 @@ struct CaseDir {
   }
 };
 
+// The list as read, then its tables read by the assembly (as for a feather-stop case), on a blade of radius 2 m.
 aero::AirfoilSet read_text(const std::string& yaml, const std::filesystem::path& dir) {
   auto file = parse_case_text("units: SI\n" + yaml, "case.yaml");  // the YAML starts on line 2
   CaseNode root(file.root, "", file.context);
   root.mark_used("units");
-  return io::read_airfoil_set(root, dir);
+  const auto list = io::read_airfoils(root, dir, 2.0);
+  return *assembly::rotor_airfoils(list.airfoils, 2.0, list.at);
 }
 
 std::string read_error(const std::string& yaml, const std::filesystem::path& dir) {
@@ -174,6 +178,60 @@ TEST(AirfoilInput, ReadsBundledAndFileTables) {
   EXPECT_NE(set.table_at(0.2).provenance().find("report Figure 11"), std::string::npos);
   EXPECT_NEAR(set.table_at(0.5).coefficients(0.0, 0.5).cl, 0.2, kExact);
   EXPECT_NEAR(set.table_at(0.95).coefficients(0.0, 0.5).cl, 0.2, kExact);  // same grid through C81
+}
+
+// One reader choice for every route: the extension in any case, the same table as the lower-case file.
+TEST(AirfoilInput, ReadsAFileByItsExtensionInAnyCase) {
+  CaseDir c;
+  std::filesystem::copy_file(c.dir / "tables" / "tip.c81", c.dir / "tables" / "TIP.C81");
+  std::filesystem::copy_file(c.dir / "tables" / "grid.csv", c.dir / "tables" / "GRID.CSV");
+  const AirfoilReadOptions opt{AlphaCoverage::full_circle, "table read from file"};
+  for (const auto& [upper, lower] : {std::pair{"TIP.C81", "tip.c81"}, std::pair{"GRID.CSV", "grid.csv"}}) {
+    const auto a = read_airfoil_file(c.dir / "tables" / upper, opt);
+    const auto b = read_airfoil_file(c.dir / "tables" / lower, opt);
+    for (double alpha : {-90.0, 0.0, 5.0, 170.0})
+      EXPECT_EQ(a.coefficients(alpha * kDegToRad, 0.5).cl, b.coefficients(alpha * kDegToRad, 0.5).cl) << upper << " " << alpha;
+  }
+  try {
+    (void)read_airfoil_file(c.dir / "tables" / "grid.txt");
+    FAIL();
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.issues().size(), 1u);
+    EXPECT_NE(e.issues()[0].file.find("grid.txt"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected a C81 (.c81) or CSV (.csv) airfoil table file, found extension '.txt'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// A case file's `airfoils:` list becomes the aircraft's model::Rotor::airfoils entries (radii = r/R x R) and
+// the same function reads them: the set equals the one of an aircraft typed in C++ with those entries.
+TEST(AirfoilInput, TheCaseListIsTheAircraftsAirfoilsByRadius) {
+  CaseDir c;
+  auto file = parse_case_text("units: SI\n"
+                              "airfoils:\n"
+                              "  - {name: root, table: report_fig11, r_over_R: [0.0, 0.5]}\n"
+                              "  - {name: tip, file: tables/grid.csv, r_over_R: [0.5, 1.0]}\n",
+                              "case.yaml");
+  CaseNode root(file.root, "", file.context);
+  root.mark_used("units");
+  const auto list = io::read_airfoils(root, c.dir, 2.0);
+  ASSERT_EQ(list.airfoils.size(), 2u);
+  EXPECT_EQ(list.airfoils[1].name, "tip");
+  EXPECT_EQ(list.airfoils[1].from_radius, 1.0);  // 0.5 x 2 m, exact
+  EXPECT_EQ(list.airfoils[1].to_radius, 2.0);
+  EXPECT_EQ(list.at[1].line, 4);
+  EXPECT_EQ(list.at[1].key_path, "airfoils[1].file");
+  model::Rotor r;
+  r.radius = 2.0;
+  r.airfoils = {{"report_fig11", 0.0, 1.0, "root"}, {(c.dir / "tables" / "grid.csv").string(), 1.0, 2.0, "tip"}};
+  const auto from_case = assembly::rotor_airfoils(list.airfoils, 2.0, list.at);
+  const auto from_cpp = assembly::rotor_airfoils(r);
+  ASSERT_EQ(from_case->sections().size(), from_cpp->sections().size());
+  for (double x : {0.1, 0.49, 0.51, 0.99}) {
+    EXPECT_EQ(from_case->section_at(x).name, from_cpp->section_at(x).name) << x;
+    EXPECT_EQ(from_case->table_at(x).coefficients(0.1, 0.3).cl, from_cpp->table_at(x).coefficients(0.1, 0.3).cl) << x;
+  }
 }
 
 TEST(AirfoilInput, ReportsProblemsWithLines) {

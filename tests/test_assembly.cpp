@@ -423,7 +423,7 @@ TEST(AssemblySmallAircraft, TheAircraftsAirfoilsByRadiusReachTheFeatherStopModel
   fo.strip_count = 4;
   fo.speed.schedule = rotor::CollectiveSchedule::constant(40.0);
   const model::FlightCondition flight;
-  a.rotor.airfoils = {{"report_fig11", 0.0, 0.5 * a.rotor.radius}, {"thin_airfoil", 0.5 * a.rotor.radius, a.rotor.radius}};
+  a.rotor.airfoils = {{"report_fig11", 0.0, 0.5 * a.rotor.radius, ""}, {"thin_airfoil", 0.5 * a.rotor.radius, a.rotor.radius, ""}};
   const auto m = assembly::featherstop_model(a, flight, fo);
   ASSERT_TRUE(m.rotor.airfoils);
   const auto& sec = m.rotor.airfoils->sections();

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <string>
 
+#include "analysis/featherstop/featherstop_case.hpp"
 #include "core/diagnostics.hpp"
 #include "core/input.hpp"
 #include "core/units.hpp"
@@ -117,11 +118,13 @@ TEST(CaseInclude, Delta3OfTheAircraftReachesTheFeatherStopModel) {
   text << in.rdbuf();
   std::string t = text.str();
   // rigid blades and no wing modes keep the reading fast; delta-3 does not depend on them
-  const auto base = featherstop::assembled(io::parse_featherstop_case(t, d270a));
+  auto base = io::parse_featherstop_case(t, d270a);
+  featherstop::assemble(base);
   EXPECT_NEAR(base.model.rotor.controls.delta3, -25.0 * kDegToRad, 1e-15);
   EXPECT_NEAR(base.model.rotor.mast_length, 122.0 * 0.0254, 1e-12);  // the airframe's hub.mast_length
   t.replace(t.find("aircraft: aircraft.yaml"), 23, "aircraft: aircraft.yaml\noverrides: {rotor.delta3_deg: -15}");
-  const auto changed = featherstop::assembled(io::parse_featherstop_case(t, d270a));
+  auto changed = io::parse_featherstop_case(t, d270a);
+  featherstop::assemble(changed);
   EXPECT_NEAR(changed.model.rotor.controls.delta3, -15.0 * kDegToRad, 1e-15);
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "analysis/featherstop/featherstop_case.hpp"
 #include "core/diagnostics.hpp"
 #include "core/units.hpp"
 #include "io/featherstop_input.hpp"
@@ -62,7 +63,8 @@ featherstop:
 
 std::string error_of(const std::string& text) {
   try {
-    (void)featherstop::assembled(io::parse_featherstop_case(text, "fs.yaml"));
+    auto c = io::parse_featherstop_case(text, "fs.yaml");
+    featherstop::assemble(c);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -89,7 +91,8 @@ const char* kAll = R"(  excitation:
 }  // namespace
 
 TEST(FeatherStopExcitationInput, EveryKeyReachesTheModel) {
-  const auto c = featherstop::assembled(io::parse_featherstop_case(case_text(kAll), "fs.yaml"));
+  auto c = io::parse_featherstop_case(case_text(kAll), "fs.yaml");
+  featherstop::assemble(c);
   const auto& x = c.model.excitation;
   EXPECT_EQ(x.gust.head_on.shape, GustProfile::sinusoidal);
   EXPECT_NEAR(x.gust.head_on.frequency, 6.0 * kPi, kRoundoff);

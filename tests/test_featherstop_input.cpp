@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "analysis/featherstop/featherstop_case.hpp"
 #include "analysis/modes/blade_modes.hpp"
 #include "core/diagnostics.hpp"
 #include "core/units.hpp"
@@ -71,7 +72,8 @@ const char* kBasic = R"(  rotor:
 
 std::string error_of(const std::string& text) {
   try {
-    (void)featherstop::assembled(io::parse_featherstop_case(text, "fs.yaml"));
+    auto c = io::parse_featherstop_case(text, "fs.yaml");
+    featherstop::assemble(c);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -80,7 +82,8 @@ std::string error_of(const std::string& text) {
 }  // namespace
 
 TEST(FeatherStopInput, StripsIntegratedFromTheBladeTable) {
-  const auto c = featherstop::assembled(io::parse_featherstop_case(case_text(kBasic), "fs.yaml"));
+  auto c = io::parse_featherstop_case(case_text(kBasic), "fs.yaml");
+  featherstop::assemble(c);
   const auto& st = c.model.rotor.stations;
   ASSERT_EQ(st.size(), 10u);
   const double w = 3.6 / 10.0;
@@ -100,7 +103,8 @@ TEST(FeatherStopInput, StripsIntegratedFromTheBladeTable) {
 }
 
 TEST(FeatherStopInput, FlightConditionAndWindmillingCollective) {
-  const auto c = featherstop::assembled(io::parse_featherstop_case(case_text(kBasic), "fs.yaml"));
+  auto c = io::parse_featherstop_case(case_text(kBasic), "fs.yaml");
+  featherstop::assemble(c);
   const auto& f = c.model.flight;
   EXPECT_NEAR(f.airspeed, 0.5 * 175.0 * 1852.0 / 3600.0, 1e-12);
   // ISA at 3000 m: 0.90925 kg/m^3, 328.58 m/s (ICAO standard atmosphere table)
@@ -109,7 +113,8 @@ TEST(FeatherStopInput, FlightConditionAndWindmillingCollective) {
   {  // a speed of sound typed beside the altitude is kept; the density stays the ISA's
     std::string typed = kBasic;
     typed.replace(typed.find("altitude: 3000"), 14, "altitude: 3000\n    speed_of_sound: 300.0");
-    const auto t = featherstop::assembled(io::parse_featherstop_case(case_text(typed), "fs.yaml"));
+    auto t = io::parse_featherstop_case(case_text(typed), "fs.yaml");
+    featherstop::assemble(t);
     EXPECT_NEAR(t.model.flight.speed_of_sound, 300.0, 0.0);
     EXPECT_NEAR(t.model.flight.density, 0.90925, kIsaTableDigits * 0.90925);
   }
@@ -141,7 +146,8 @@ TEST(FeatherStopInput, ComputedBladeModesAreSampledAtTheStrips) {
   const std::string block = text.substr(pos);
   text.erase(pos);
   text.insert(text.find("    ac_offset: 0.02\n") + std::string("    ac_offset: 0.02\n").size(), block);
-  const auto c = featherstop::assembled(io::parse_featherstop_case(text, "fs.yaml"));
+  auto c = io::parse_featherstop_case(text, "fs.yaml");
+  featherstop::assemble(c);
   const auto& bm = c.model.rotor.blade_modes;
   ASSERT_EQ(bm.modes.size(), 3u);
   EXPECT_EQ(bm.modes[0].kind, BladeModeKind::collective);
@@ -177,7 +183,8 @@ TEST(FeatherStopInput, TableWingModesAndResponsePoints) {
       - {name: hub, on: pylon, offset: [1.2, 0, 0]}
       - {name: mid wing, on: wing, span: 1.5}
 )";
-  const auto c = featherstop::assembled(io::parse_featherstop_case(case_text(fs), "fs.yaml"));
+  auto c = io::parse_featherstop_case(case_text(fs), "fs.yaml");
+  featherstop::assemble(c);
   const auto& wp = c.model.wing_pylon;
   ASSERT_EQ(wp.modes.size(), 1u);
   EXPECT_NEAR(wp.modes[0].frequency, 10.0 * kPi, 1e-12);

@@ -388,7 +388,8 @@ Example d270a(const std::string& file, double t2) {
 
 void expect_routes_agree(Example e, const std::string& title) {
   SCOPED_TRACE(e.folder + "/" + e.file);
-  const auto from_file = featherstop::assembled(io::load_featherstop_case(example(e.folder + "/" + e.file)));
+  auto from_file = io::load_featherstop_case(example(e.folder + "/" + e.file));
+  featherstop::assemble(from_file);
   auto a = aircraft_of(e.folder);
   a.drive.shaft_inertia = e.shaft_inertia;
   e.options.title = title;
@@ -453,8 +454,10 @@ TEST(FeatherStopRoutes, InterferenceKeysTypedInTheCaseOverrideTheAircraftsWing) 
   const std::string block = "  interference:\n    enabled: true";
   write(dir / "from_aircraft.yaml", feather);
   write(dir / "typed.yaml", replaced(feather, block, block + "\n    wing_chord: 10.0\n    span_offset: 0.5"));
-  const auto from_aircraft = featherstop::assembled(io::load_featherstop_case((dir / "from_aircraft.yaml").string()));
-  const auto typed = featherstop::assembled(io::load_featherstop_case((dir / "typed.yaml").string()));
+  auto from_aircraft = io::load_featherstop_case((dir / "from_aircraft.yaml").string());
+  featherstop::assemble(from_aircraft);
+  auto typed = io::load_featherstop_case((dir / "typed.yaml").string());
+  featherstop::assemble(typed);
   const auto& A = from_aircraft.model.interference;
   const auto& T = typed.model.interference;
   // from the aircraft: Y_CA = ca_offset_y; chord 12 in, t/c 0.15, L 3.6 in (30 % of 12 in) as the example

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/featherstop/featherstop_case.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "core/units.hpp"
 #include "io/featherstop_input.hpp"
@@ -36,7 +37,9 @@ const io::FeatherStopCase& example_case() {
     std::string t = text.str();
     const std::string from = "strip_count: 10", to = "strip_count: 5 ";
     t.replace(t.find(from), from.size(), to);
-    return featherstop::assembled(io::parse_featherstop_case(t, path));  // the path: its aircraft.yaml is found beside it
+    auto parsed = io::parse_featherstop_case(t, path);  // the path: its aircraft.yaml is found beside it
+    featherstop::assemble(parsed);
+    return parsed;
   }();
   return c;
 }

@@ -1,7 +1,6 @@
-// Layering of the sources: includes go one way (core <- model <- structure, aero <- rotor, airframe <- assembly
-// <- analysis <- study <- io), src/io includes from assembly only the plain-data model headers, from analysis
-// only the option and result types it reads and writes (from study only study/spec.hpp), and calls no analysis
-// or assembly function.
+// Layering of the sources: includes go one way (core <- model <- structure, aero <- rotor, airframe <- data <-
+// assembly <- analysis <- study <- io), src/io includes no assembly or analysis header (the types it reads into
+// and writes out are in src/data; from study only study/spec.hpp), and calls no analysis or assembly function.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -26,32 +25,8 @@ const fs::path kSrc = fs::path(FEATHERFOLD_EXAMPLES_DIR) / ".." / "src";
 // Rank of each layer; a file may include from its own layer or lower ranks, and never from another layer of
 // the same rank (structure and aero are independent).
 const std::map<std::string, int> kRank{{"core", 0},     {"model", 1},    {"structure", 2}, {"aero", 2},
-                                       {"rotor", 3},    {"airframe", 3}, {"assembly", 4},  {"analysis", 5},
-                                       {"study", 6},    {"io", 7}};
-
-// Headers under src/analysis that hold only what io reads into (options, requests, analysis models) and
-// writes out (results). They also declare the analysis functions today; each entry goes when its data
-// moves to a data-only header (or src/model).
-const std::set<std::string> kAnalysisDataHeaders{
-    "analysis/airfoil/airfoil_report.hpp",            // AirfoilReport
-    "analysis/featherstop/featherstop_case.hpp",      // FeatherStopCase (what io reads into)
-    "analysis/featherstop/featherstop_harmonics.hpp",  // HarmonicWindow (read), HarmonicAnalysis (written)
-    "analysis/featherstop/featherstop_simulation.hpp",  // RunOptions, FeatherStopResult
-    "analysis/flutter/divergence.hpp",                // DivergenceResult
-    "analysis/flutter/flutter_result.hpp",            // FlutterResult
-    "analysis/flutter/folding_flutter.hpp",           // FoldingFlutterRequest, FoldingFlutterResult
-    "analysis/modes/blade_modes.hpp",                 // BladeModesRequest, FanRequest, BladeModesResult
-    "analysis/response/folding_response.hpp",         // FoldingGustRequest, FoldingGustResult
-    "analysis/stability/stability_case.hpp",          // StabilityCase, DerivativeEntries
-};
-
-// Headers under src/assembly that hold only the plain data of a derived model: what io reads into and the
-// writers summarise.
-const std::set<std::string> kAssemblyDataHeaders{
-    "assembly/featherstop_inputs.hpp",  // FeatherStopInputs (what io reads a feather-stop case into)
-    "assembly/featherstop_model.hpp",  // FeatherStopModel (read by io, summarised by the writer)
-    "assembly/folding_model.hpp",      // FoldingModel (read by io)
-};
+                                       {"rotor", 3},    {"airframe", 3}, {"data", 4},      {"assembly", 5},
+                                       {"analysis", 6}, {"study", 7},    {"io", 8}};
 
 // Analysis and assembly entry points io must not call.
 const std::vector<std::string> kComputations{
@@ -61,7 +36,7 @@ const std::vector<std::string> kComputations{
     "effective_mass(",    "analysis::run(",    "featherstop::run(", "assemble(",         "assembled(",
     "pylon_only_modes(",  "blade_strips(",     "blade_modal_basis(", "airframe_basis(",   "airframe_modal_basis(",
     "remove_rotor_mass(", "windmilling_collective(", "pylon_point_shape(", "featherstop_model(", "folding_model(",
-    "rotor_model(",       "airframe_model(",   "standard_atmosphere("};
+    "rotor_model(",       "airframe_model(",   "standard_atmosphere(", "rotor_airfoils("};
 
 // Calls io still makes (none: the readers only read; an entry that no longer holds fails the test, so the
 // list only shrinks).
@@ -111,25 +86,36 @@ TEST(Layers, IncludesGoOneWay) {
   EXPECT_GT(checked, 50);  // the scan found the project's includes
 }
 
-TEST(Layers, IoIncludesOnlyDataFromAssemblyAndAnalysis) {
-  std::set<std::string> used;
+TEST(Layers, IoIncludesNoAssemblyOrAnalysisHeader) {
+  int data_includes = 0;
   for (const auto& f : sources(kSrc / "io"))
     for (const auto& inc : includes(f)) {
       const auto t = layer_of(inc);
-      if (t == "assembly") {
-        used.insert(inc);
-        EXPECT_TRUE(kAssemblyDataHeaders.count(inc)) << f << " includes " << inc << ", not an assembly data header";
-      }
+      EXPECT_NE(t, "assembly") << f << " includes " << inc;
+      EXPECT_NE(t, "analysis") << f << " includes " << inc;
       // from study only the study file's data types (io reads a study file into them)
       if (t == "study") {
         EXPECT_EQ(inc, "study/spec.hpp") << f << " includes " << inc << ", not the study data header";
       }
-      if (t != "analysis") continue;
-      used.insert(inc);
-      EXPECT_TRUE(kAnalysisDataHeaders.count(inc)) << f << " includes " << inc << ", not an analysis data header";
+      if (t == "data") ++data_includes;
     }
-  for (const auto& h : kAnalysisDataHeaders) EXPECT_TRUE(used.count(h)) << h << " is no longer used by io: drop it";
-  for (const auto& h : kAssemblyDataHeaders) EXPECT_TRUE(used.count(h)) << h << " is no longer used by io: drop it";
+  EXPECT_GT(data_includes, 5);  // the scan found io's data includes
+}
+
+// src/data holds types only: no header there declares an analysis or assembly entry point.
+TEST(Layers, DataDeclaresNoComputation) {
+  ASSERT_TRUE(fs::is_directory(kSrc / "data")) << kSrc;
+  static const std::regex entry(R"(\b(run|simulate|analyse_\w+|assemble|solve_\w+|run_\w+|\w+_model)\s*\()");
+  int headers = 0;
+  for (const auto& f : sources(kSrc / "data")) {
+    if (f.extension() != ".hpp") continue;
+    ++headers;
+    static const std::regex comment(R"(//[^\n]*)");
+    const std::string text = std::regex_replace(read(f), comment, "");  // declarations, not what comments name
+    std::smatch m;
+    EXPECT_FALSE(std::regex_search(text, m, entry)) << f << " declares " << m.str();
+  }
+  EXPECT_GT(headers, 5);
 }
 
 TEST(Layers, IoCallsNoAnalysis) {

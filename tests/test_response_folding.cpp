@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "analysis/flutter/folding_flutter.hpp"
+#include "analysis/response/folding_response.hpp"
 #include "core/diagnostics.hpp"
 #include "io/gust_input.hpp"
 

@@ -4,8 +4,8 @@
 #include "aero/airfoil_set.hpp"                  // AirfoilSet, bundled tables
 #include "aero/airfoil_table.hpp"                // AirfoilTable
 #include "airframe/airframe_model.hpp"           // airframe::AirframeModel (wing, pylon, hub)
-#include "assembly/featherstop_model.hpp"        // featherstop::FeatherStopModel
-#include "assembly/folding_model.hpp"            // FoldingModel (wing, pylon, folding blades)
 #include "core/units.hpp"                        // UnitSystem, dimensions, constants
+#include "data/featherstop_model.hpp"            // featherstop::FeatherStopModel
+#include "data/folding_model.hpp"                // FoldingModel (wing, pylon, folding blades)
 #include "rotor/rotor_model.hpp"                 // rotor::RotorModel (rotor, hub, blade table)
 #include "structure/blade_structure.hpp"         // structure::BladeStructure, BladeSectionTable

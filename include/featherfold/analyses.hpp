@@ -2,7 +2,16 @@
 // ff::featherstop::run), plus the options each takes.
 #pragma once
 
+#include "analysis/airfoil/airfoil_report.hpp"
 #include "analysis/featherstop/featherstop_case.hpp"  // featherstop::assemble (a case read by io)
+#include "analysis/featherstop/featherstop_harmonics.hpp"
+#include "analysis/featherstop/featherstop_simulation.hpp"
+#include "analysis/flutter/folding_flutter.hpp"
+#include "analysis/modes/airframe_modes.hpp"
+#include "analysis/modes/blade_modes.hpp"
+#include "analysis/response/folding_response.hpp"
+#include "analysis/stability/stability_analysis.hpp"
+#include "analysis/stability/stability_case.hpp"  // stability::assemble (a case read by io)
 #include "featherfold/aircraft.hpp"
 #include "featherfold/results.hpp"
 
@@ -11,5 +20,7 @@
 // run(FoldingModel, FoldingFlutterRequest[, progress])          -> FoldingFlutterResult
 // run(FoldingModel, FoldingGustRequest[, progress])             -> FoldingGustResult
 // featherstop::run(FeatherStopModel, featherstop::RunOptions)   -> featherstop::FeatherStopResult
+// stability::analyse_stability(FeatherStopModel, StabilityOptions) -> stability::StabilityResult
 // run(AirfoilTable, AirfoilReportOptions)                       -> AirfoilReport
-// featherstop::assemble(FeatherStopCase&): the model of a case read by io::load_featherstop_case
+// featherstop::assemble(FeatherStopCase&), stability::assemble(StabilityCase&): the model of a case read by
+// io::load_featherstop_case, io::load_stability_case

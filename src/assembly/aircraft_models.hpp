@@ -3,7 +3,7 @@
 #pragma once
 
 #include "airframe/airframe_model.hpp"
-#include "assembly/folding_model.hpp"
+#include "data/folding_model.hpp"
 #include "model/aircraft.hpp"
 #include "rotor/rotor_model.hpp"
 

@@ -9,7 +9,7 @@
 
 #include "airframe/airframe_model.hpp"
 #include "airframe/airframe_modes.hpp"
-#include "assembly/featherstop_inputs.hpp"  // BladeMassPolicy
+#include "data/featherstop_inputs.hpp"  // BladeMassPolicy
 
 namespace ff::assembly {
 

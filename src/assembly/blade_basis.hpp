@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "assembly/featherstop_inputs.hpp"  // BladeBasisOptions
-#include "assembly/featherstop_model.hpp"
+#include "data/featherstop_inputs.hpp"  // BladeBasisOptions
+#include "data/featherstop_model.hpp"
 #include "rotor/rotor_model.hpp"
 
 namespace ff::assembly {

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "assembly/featherstop_model.hpp"
+#include "data/featherstop_model.hpp"
 #include "structure/blade_structure.hpp"
 
 namespace ff::assembly {

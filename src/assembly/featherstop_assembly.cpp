@@ -3,14 +3,14 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
-#include "aero/airfoil_csv.hpp"
+#include "aero/airfoil_file.hpp"
 #include "aero/airfoil_set.hpp"
-#include "aero/c81.hpp"
 #include "assembly/aircraft_models.hpp"
 #include "assembly/blade_strips.hpp"
 #include "core/interpolation.hpp"
@@ -29,40 +29,6 @@ void set_blade_modes(featherstop::BladeModes& modes, const BladeBasis& basis, st
 void set_wing_pylon_modes(featherstop::WingPylon& wing_pylon, const AirframeBasis& basis) {
   wing_pylon.modes = basis.modes;
   wing_pylon.gravity_generalized_force = basis.gravity_generalized_force;
-}
-
-std::shared_ptr<const aero::AirfoilSet> rotor_airfoils(const model::Rotor& rotor) {
-  std::vector<InputIssue> issues;
-  std::vector<aero::AirfoilSection> sections;
-  const auto& names = aero::bundled_airfoil_names();
-  for (std::size_t i = 0; i < rotor.airfoils.size(); ++i) {
-    const auto& f = rotor.airfoils[i];
-    const auto key = fmt::format("rotor.airfoils[{}].table", i);
-    aero::AirfoilSection s{f.table, f.from_radius / rotor.radius, f.to_radius / rotor.radius, nullptr};
-    const std::filesystem::path path(f.table);
-    const auto ext = path.extension().string();
-    try {
-      if (std::find(names.begin(), names.end(), f.table) != names.end()) {
-        s.table = aero::bundled_airfoil(f.table);
-      } else if (ext == ".c81" || ext == ".csv") {
-        const aero::AirfoilReadOptions opt{aero::AlphaCoverage::full_circle, "table read from file"};
-        s.table = std::make_shared<const aero::AirfoilTable>(ext == ".c81" ? aero::read_c81_file(path, opt)
-                                                                           : aero::read_airfoil_csv_file(path, opt));
-      } else {
-        issues.push_back({"", 0, key, "a bundled airfoil table name or a .c81 / .csv file", "'" + f.table + "'"});
-        continue;
-      }
-    } catch (const InputError& e) {
-      for (auto issue : e.issues()) {
-        if (issue.key_path.empty()) issue.key_path = key;
-        issues.push_back(std::move(issue));
-      }
-      continue;
-    }
-    sections.push_back(std::move(s));
-  }
-  if (!issues.empty()) throw InputError(std::move(issues));
-  return std::make_shared<const aero::AirfoilSet>(std::move(sections));
 }
 
 featherstop::Interference wing_interference(const airframe::AirframeModel& a, double wing_angle_of_attack) {
@@ -123,6 +89,48 @@ std::vector<double> sized(std::vector<double> v, std::size_t n, const InputIssue
 
 }  // namespace
 
+std::shared_ptr<const aero::AirfoilSet> rotor_airfoils(const std::vector<model::AirfoilAssignment>& airfoils,
+                                                       double radius, const std::vector<InputIssue>& at) {
+  std::vector<InputIssue> issues;
+  std::vector<aero::AirfoilSection> sections;
+  std::map<std::filesystem::path, std::shared_ptr<const aero::AirfoilTable>> files;  // a file named twice: read once
+  const auto& names = aero::bundled_airfoil_names();
+  for (std::size_t i = 0; i < airfoils.size(); ++i) {
+    const auto& f = airfoils[i];
+    const InputIssue where = i < at.size() ? at[i] : InputIssue{};
+    const auto member = fmt::format("rotor.airfoils[{}].table", i);
+    aero::AirfoilSection s{f.name.empty() ? f.table : f.name, f.from_radius / radius, f.to_radius / radius, nullptr};
+    const std::filesystem::path path(f.table);
+    try {
+      if (std::find(names.begin(), names.end(), f.table) != names.end()) {
+        s.table = aero::bundled_airfoil(f.table);
+      } else if (aero::is_airfoil_file(path)) {
+        auto& table = files[std::filesystem::weakly_canonical(path)];
+        if (!table)
+          table = std::make_shared<const aero::AirfoilTable>(
+              aero::read_airfoil_file(path, {aero::AlphaCoverage::full_circle, "table read from file"}));
+        s.table = table;
+      } else {
+        issues.push_back(with(where, member, "a bundled airfoil table name or a .c81 / .csv file", "'" + f.table + "'"));
+        continue;
+      }
+    } catch (const InputError& e) {
+      for (auto issue : e.issues()) {
+        if (issue.key_path.empty()) issue.key_path = where.key_path.empty() ? member : where.key_path;
+        issues.push_back(std::move(issue));
+      }
+      continue;
+    }
+    sections.push_back(std::move(s));
+  }
+  if (!issues.empty()) throw InputError(std::move(issues));
+  return std::make_shared<const aero::AirfoilSet>(std::move(sections));
+}
+
+std::shared_ptr<const aero::AirfoilSet> rotor_airfoils(const model::Rotor& rotor) {
+  return rotor_airfoils(rotor.airfoils, rotor.radius);
+}
+
 featherstop::FeatherStopModel featherstop_model(const FeatherStopInputs& P, std::vector<std::string>* notes,
                                                 DerivedModelCache* cache) {
   featherstop::FeatherStopModel m = P.given;
@@ -139,6 +147,13 @@ featherstop::FeatherStopModel featherstop_model(const FeatherStopInputs& P, std:
     const auto atm = model::standard_atmosphere(*P.altitude);
     m.flight.density = atm.density;
     if (!P.speed_of_sound_given) m.flight.speed_of_sound = atm.speed_of_sound;
+  }
+  if (!P.airfoils.empty()) {
+    try {
+      R.airfoils = rotor_airfoils(P.airfoils, R.radius, P.airfoils_at);
+    } catch (const InputError& e) {
+      issues.insert(issues.end(), e.issues().begin(), e.issues().end());
+    }
   }
 
   // blade strips, then the blade modes sampled at them
@@ -340,7 +355,7 @@ FeatherStopInputs featherstop_inputs(const model::Aircraft& a, const model::Flig
   if (o.airfoils)
     R.airfoils = o.airfoils;
   else if (!a.rotor.airfoils.empty())
-    R.airfoils = rotor_airfoils(a.rotor);
+    in.airfoils = a.rotor.airfoils;  // resolved by featherstop_model, as a case file's list
   else if (!o.airfoil.empty())
     R.airfoils = std::make_shared<const aero::AirfoilSet>(aero::report_thickness_layout(aero::bundled_airfoil(o.airfoil)));
   R.pitch_damping = o.pitch_damping;

@@ -11,8 +11,8 @@
 #include "assembly/airframe_basis.hpp"
 #include "assembly/blade_basis.hpp"
 #include "assembly/cache.hpp"
-#include "assembly/featherstop_inputs.hpp"
-#include "assembly/featherstop_model.hpp"
+#include "data/featherstop_inputs.hpp"
+#include "data/featherstop_model.hpp"
 #include "model/aircraft.hpp"
 #include "model/flight.hpp"
 
@@ -91,10 +91,16 @@ struct FeatherStopAssembly {
   std::optional<std::array<double, 3>> vane_offset;  ///< the vane's point from CA [m]; needs wing-pylon modes
 };
 
-/// The aircraft's airfoils by radius (model::Rotor::airfoils) as a set in r/R: each a bundled table name or a
-/// C81 (.c81) or CSV (.csv) file (a path as given, relative to the working directory). Throws InputError
-/// naming rotor.airfoils[i] for an unknown table or an unreadable file, and for ranges that overlap, leave a
-/// gap or fall outside the blade (AirfoilSet).
+/// The blade's airfoils by radius (model::Rotor::airfoils' entries: from an aircraft, or a case file's
+/// `airfoils:` list) as a set in r/R = radius / `radius`: each a bundled table name or a C81 (.c81) or CSV
+/// (.csv) file, read by aero::read_airfoil_file (a path as given, relative to the working directory; a file
+/// named twice is read once). Throws InputError for an unknown table, an unreadable file, and ranges that
+/// overlap, leave a gap or fall outside the blade (AirfoilSet): at `at[i]` (file, line, key) where given, else
+/// at rotor.airfoils[i].table; a table file's own problems keep its file and line.
+[[nodiscard]] std::shared_ptr<const aero::AirfoilSet> rotor_airfoils(const std::vector<model::AirfoilAssignment>& airfoils,
+                                                                     double radius,
+                                                                     const std::vector<InputIssue>& at = {});
+/// rotor_airfoils(rotor.airfoils, rotor.radius).
 [[nodiscard]] std::shared_ptr<const aero::AirfoilSet> rotor_airfoils(const model::Rotor& rotor);
 
 /// Eq. 132's wing geometry from the airframe's wing at its tip (the section at the rotor): chord and t/c of

@@ -27,7 +27,9 @@ void Diagnostics::set_origin(std::string key_prefix, std::string file, int line)
   origins_.push_back({std::move(key_prefix), std::move(file), line});
 }
 
-void Diagnostics::add(InputIssue issue) {
+void Diagnostics::add(InputIssue issue) { issues_.push_back(located(std::move(issue))); }
+
+InputIssue Diagnostics::located(InputIssue issue) const {
   std::size_t best = 0;
   const bool no_line = issue.line == 0;
   for (const auto& [prefix, file, line] : origins_) {
@@ -41,7 +43,7 @@ void Diagnostics::add(InputIssue issue) {
       if (no_line || line > 0) issue.line = line;
     }
   }
-  issues_.push_back(std::move(issue));
+  return issue;
 }
 
 void Diagnostics::throw_if_any() const {

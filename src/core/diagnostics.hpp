@@ -37,6 +37,9 @@ class Diagnostics {
   /// when it is given (an override: the key it replaces may carry the line of another file) or when they
   /// carry none.
   void set_origin(std::string key_prefix, std::string file, int line = 0);
+  /// The issue with the file (and line) that add() would give it, not recorded: where a key was typed, for a
+  /// problem found later (when the case is assembled).
+  [[nodiscard]] InputIssue located(InputIssue issue) const;
   [[nodiscard]] bool empty() const { return issues_.empty(); }
   [[nodiscard]] const std::vector<InputIssue>& issues() const { return issues_; }
   /// Throws InputError if any issue was recorded.

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aero/airfoil_table.hpp"
-#include "analysis/airfoil/airfoil_report.hpp"
+#include "data/airfoil_report.hpp"
 
 namespace ff::io {
 

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "analysis/modes/blade_modes.hpp"
 #include "core/input.hpp"
 #include "core/units.hpp"
+#include "data/blade_modes.hpp"
 #include "rotor/rotor_model.hpp"
 #include "structure/blade_structure.hpp"
 

@@ -10,8 +10,8 @@
 #include <fmt/format.h>
 
 #include "aero/airfoil_set.hpp"
-#include "assembly/featherstop_inputs.hpp"
 #include "airframe/airframe_modes.hpp"
+#include "data/featherstop_inputs.hpp"
 #include "io/airfoil_input.hpp"
 #include "io/airframe_input.hpp"
 #include "io/blade_input.hpp"
@@ -165,7 +165,9 @@ struct Reader {
     if (root.has("airfoils")) {
       if (r.has("airfoil")) r.problem("airfoil", "either a top-level airfoils: list or featherstop.rotor.airfoil", "both");
       try {
-        R.airfoils = std::make_shared<const aero::AirfoilSet>(read_airfoil_set(root, dir));
+        auto list = read_airfoils(root, dir, R.radius);
+        c.inputs.airfoils = std::move(list.airfoils);
+        c.inputs.airfoils_at = std::move(list.at);
       } catch (const InputError&) {
         // recorded in the diagnostics already
       }

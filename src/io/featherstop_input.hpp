@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/featherstop/featherstop_case.hpp"  // FeatherStopCase: the model inputs (assembly/featherstop_inputs.hpp) and run options
 #include "core/input.hpp"
+#include "data/featherstop_case.hpp"
 
 namespace ff::io {
 

@@ -6,11 +6,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/featherstop/featherstop_harmonics.hpp"
-#include "analysis/featherstop/featherstop_simulation.hpp"
-#include "assembly/featherstop_model.hpp"
 #include "core/output.hpp"
 #include "core/units.hpp"
+#include "data/featherstop_model.hpp"
+#include "data/featherstop_run.hpp"
 
 namespace ff::io {
 

@@ -3,8 +3,9 @@
 
 #include <string>
 
-#include "analysis/flutter/folding_flutter.hpp"
 #include "core/input.hpp"
+#include "data/flutter.hpp"
+#include "data/folding_model.hpp"
 
 namespace ff::io {
 

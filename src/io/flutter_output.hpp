@@ -5,11 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/flutter/divergence.hpp"
-#include "analysis/flutter/flutter_result.hpp"
-#include "analysis/flutter/folding_flutter.hpp"
 #include "core/output.hpp"
 #include "core/units.hpp"
+#include "data/flutter.hpp"
 
 namespace ff::io {
 

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "assembly/folding_model.hpp"
 #include "core/input.hpp"
 #include "core/units.hpp"
+#include "data/folding_model.hpp"
 
 namespace ff::io {
 

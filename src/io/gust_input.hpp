@@ -4,8 +4,8 @@
 #include <memory>
 #include <string>
 
-#include "analysis/response/folding_response.hpp"
 #include "core/input.hpp"
+#include "data/gust.hpp"
 
 namespace ff::io {
 

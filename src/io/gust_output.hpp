@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/response/folding_response.hpp"
 #include "core/units.hpp"
+#include "data/gust.hpp"
 
 namespace ff::io {
 

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/modes/blade_modes.hpp"
 #include "core/units.hpp"
+#include "data/blade_modes.hpp"
 #include "rotor/rotor_model.hpp"
 
 namespace ff::io {

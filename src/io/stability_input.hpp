@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/stability/stability_case.hpp"
+#include "data/stability_case.hpp"
 #include "io/featherstop_input.hpp"
 
 namespace ff::io {

@@ -51,6 +51,7 @@ struct AirfoilAssignment {
   std::string table;      ///< a bundled table name (e.g. report_fig11) or a file path
   double from_radius = 0; ///< [m]
   double to_radius = 0;   ///< [m]
+  std::string name;       ///< the section's name (e.g. root); empty: the table's
 };
 
 /// The rotor: hub, blades (one spanwise table), airfoils, the rotor group lumped for airframe modes.

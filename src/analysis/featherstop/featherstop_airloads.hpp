@@ -11,8 +11,8 @@
 
 #include "aero/airloads_generic.hpp"
 #include "analysis/featherstop/featherstop_jet.hpp"
-#include "assembly/featherstop_model.hpp"
 #include "core/dual.hpp"
+#include "data/featherstop_model.hpp"
 
 namespace ff::featherstop {
 

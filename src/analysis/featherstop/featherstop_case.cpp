@@ -20,9 +20,4 @@ void assemble(FeatherStopCase& c) {
   c.assembled = true;
 }
 
-FeatherStopCase assembled(FeatherStopCase c) {
-  assemble(c);
-  return c;
-}
-
 }  // namespace ff::featherstop

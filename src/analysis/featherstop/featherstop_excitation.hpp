@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "assembly/featherstop_model.hpp"
+#include "data/featherstop_model.hpp"
 
 namespace ff::featherstop {
 

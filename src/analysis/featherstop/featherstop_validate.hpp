@@ -1,7 +1,7 @@
 // Consistency checks of a feather-stop model against what the simulation can run (sizes, orderings, limits).
 #pragma once
 
-#include "assembly/featherstop_model.hpp"
+#include "data/featherstop_model.hpp"
 
 namespace ff::featherstop {
 

@@ -1,5 +1,5 @@
 // Wing-pylon-three-blade finite-element beam structure of the report's folding flutter analysis DFAL17
-// (AFFDL-TR-71-7 II.B.1, Figures 19-23) built from a FoldingModel (assembly/folding_model.hpp): assembly with
+// (AFFDL-TR-71-7 II.B.1, Figures 19-23) built from a FoldingModel (data/folding_model.hpp): assembly with
 // the fold angle as input, condensation to the retained coordinates (eq. 180), flexibility and dumbbell forms
 // (eqs. 181-186), dumbbell mass (eqs. 156-162), strips.
 //
@@ -18,57 +18,14 @@
 
 #include <Eigen/Dense>
 
-#include "assembly/folding_model.hpp"
+#include "data/flutter.hpp"  // FoldingStrip, FoldingModes
+#include "data/folding_model.hpp"
 #include "structure/beam_element.hpp"
 
 namespace ff::analysis {
 
 /// Why the folding analyses (DFAL17 flutter, DFAL18 gust) leave the rotor's delta-3 out (their summary note).
 [[nodiscard]] const char* folding_delta3_note();
-
-enum class StripKind { wing, blade, pylon };
-
-/// Aerodynamic strip in its normal-section axes: span axis s (the beam's elastic axis), chord axis
-/// c = n x s (aft: y for the unswept wing and the spread blades), normal n (z for the wing and blade 1;
-/// eq. 177's z^IV for blades 2 and 3). Swept strips are normal sections (see docs: the report's streamwise
-/// dumbbells coincide with these at zero sweep and fold).
-struct FoldingStrip {
-  std::string name;
-  StripKind kind = StripKind::wing;
-  int blade = -1;        ///< 0-based blade index for blade strips
-  int station = -1;      ///< 0-based station along the wing / blade
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m] strip reference point (elastic axis)
-  Eigen::Vector3d span_axis = Eigen::Vector3d::UnitX();
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
-  double semichord = 0;  ///< [m] section semichord normal to the beam axis (as tabulated)
-  double width = 0;      ///< [m] strip length along the beam axis
-  double sweep = 0;      ///< [rad] beam axis from the cross-stream direction (wing sweep; blade: fold angle)
-  double streamwise_semichord = 0;  ///< [m] semichord / cos(sweep) (0 when the strip lies along the stream)
-  double streamwise_width = 0;      ///< [m] width * cos(sweep), cross-stream extent
-  double a = 0;          ///< elastic axis aft of mid-chord in semichords (Theodorsen a)
-  double lift_curve_slope = 0;
-  /// Vertical-gust share of the strip (the z component of its normal): 1 for the wing and blade 1, 1/2 for
-  /// blades 2 and 3 -- the report's "1/2 Delta Y_i" input for blades 2 and 3 (note to eq. 214).
-  double gust_width_factor = 1;
-  /// (h, alpha) = to_retained * q: h the normal deflection (positive along n, "down") at the reference point,
-  /// alpha the nose-up pitch about the span axis s (normal-section angle of attack change).
-  Eigen::MatrixXd to_retained;
-  /// Streamwise pitch axis of the strip: (free stream y) x n, the cross-stream direction in the strip plane
-  /// (x for the wing and blade 1). The report's retained theta_x is the rotation about it.
-  Eigen::Vector3d cross_stream_axis = Eigen::Vector3d::UnitX();
-  /// dh/ds, the bending slope of the normal deflection along s per unit retained coordinate (1 x n): minus
-  /// the rotation about c, recovered statically from the condensed coordinates (eq. 180).
-  Eigen::RowVectorXd bending_slope;
-  /// (h, alpha_s) = streamwise_motion * q: h as in to_retained; alpha_s the streamwise angle of attack (nose
-  /// up), the rotation about cross_stream_axis: alpha_s = cos(Lambda) theta + sin(Lambda) dh/ds (h down;
-  /// with an upward deflection w this is the swept-wing cos(Lambda) theta - sin(Lambda) w'). Used with the
-  /// streamwise semichord and width, as the report's strips "parallel to the freestream" (eq. 166).
-  Eigen::MatrixXd streamwise_motion;
-  int plunge_index = -1;  ///< retained index of h (wing and blade strips)
-  int pitch_index = -1;   ///< retained index of alpha (wing and blade strips)
-  double dumbbell_d = 0;     ///< [m] dumbbell length (eq. 157): quarter to three-quarter chord, = b
-  double dumbbell_xbar = 0;  ///< [m] h1 (quarter chord) to the elastic axis, aft positive (eq. 156)
-};
 
 /// Dumbbell (eq. 161) of a mass station: the 2x2 mass on (delta, xi) and the chordwise/spanwise mass.
 struct Dumbbell {
@@ -124,27 +81,8 @@ struct FoldingStructure {
 /// Eq. 162: dumbbell-coordinate mass U1^T [[m, S], [S, I_e]] U1.
 [[nodiscard]] Eigen::Matrix2d dumbbell_mass_matrix(const Dumbbell& db, double d, double xbar);
 
-/// Strain-energy groups used to name the modes.
-enum class FoldingEnergyGroup {
-  wing_beam, wing_chord, wing_torsion, wing_axial, pylon_pitch, pylon_yaw, mast_torsion, mast_bending, hub,
-  blade_beam, blade_chord, blade_torsion, blade_axial, inboard_feathering, fold_hinge, outboard_feathering,
-  count
-};
 [[nodiscard]] const char* folding_energy_group_name(FoldingEnergyGroup g);
 
-struct FoldingMode {
-  double frequency = 0;  ///< [rad/s]
-  std::string name;      ///< dominant strain-energy group ("wing beam", "blade chord", "fold hinge", ...)
-  std::array<double, static_cast<int>(FoldingEnergyGroup::count)> energy_share{};
-  std::vector<double> blade_energy_share;  ///< share of the strain energy in each blade (incl. its joint)
-  Eigen::VectorXd shape;  ///< on the retained coordinates, unit modal mass
-};
-struct FoldingModes {
-  double fold_angle = 0;
-  int retained_count = 0;
-  int full_count = 0;
-  std::vector<FoldingMode> modes;
-};
 /// In-vacuo modes of the condensed model.
 [[nodiscard]] FoldingModes folding_normal_modes(const FoldingStructure& s, int count);
 /// Modes versus fold angle (the report's Figures 40-41, Table IV).

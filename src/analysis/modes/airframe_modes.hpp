@@ -1,18 +1,11 @@
 // The airframe normal-mode analysis (`modes airframe`): wing-pylon-hub modes at each conversion angle.
 #pragma once
 
-#include <vector>
-
 #include "airframe/airframe_model.hpp"
 #include "airframe/airframe_modes.hpp"
-#include "core/summary.hpp"
+#include "data/airframe_modes.hpp"  // AirframeModesResult
 
 namespace ff::analysis {
-
-struct AirframeModesResult {
-  Summary summary;  ///< counters.points: conversion angles solved (a solver failure throws SolverError)
-  std::vector<airframe::AirframeModes> conversion_angles;  ///< in the order of options.conversion_angles
-};
 
 /// The airframe modes analysis entry point: airframe::airframe_modes at every conversion angle.
 /// The conversion angles on `jobs` threads (the result is the same for any value).

@@ -18,8 +18,8 @@
 #include "core/derived_store.hpp"
 #include "core/diagnostics.hpp"
 #include "core/eigen_solvers.hpp"
-#include "core/thread_pool.hpp"
 #include "core/interpolation.hpp"
+#include "core/thread_pool.hpp"
 
 namespace ff::analysis {
 namespace {
@@ -128,43 +128,6 @@ double gust_amplitude(const DiscreteGust& g) {
   for (double v : g.velocities) a = std::max(a, std::abs(v));
   return a;
 }
-
-}  // namespace
-
-const char* to_string(LoadStation::Quantity q) {
-  switch (q) {
-    case LoadStation::Quantity::axial: return "axial";
-    case LoadStation::Quantity::shear_chord: return "shear_chord";
-    case LoadStation::Quantity::shear_normal: return "shear_normal";
-    case LoadStation::Quantity::torque: return "torque";
-    case LoadStation::Quantity::bending_normal: return "bending_normal";
-    case LoadStation::Quantity::bending_chord: return "bending_chord";
-    case LoadStation::Quantity::bending: return "bending";
-    case LoadStation::Quantity::shear: return "shear";
-  }
-  return "?";
-}
-
-bool is_moment(LoadStation::Quantity q) {
-  return q == LoadStation::Quantity::torque || q == LoadStation::Quantity::bending_normal ||
-         q == LoadStation::Quantity::bending_chord || q == LoadStation::Quantity::bending;
-}
-
-double station_load(LoadStation::Quantity q, const Eigen::Ref<const Eigen::VectorXd>& c) {
-  switch (q) {
-    case LoadStation::Quantity::axial: return c(0);
-    case LoadStation::Quantity::shear_chord: return c(1);
-    case LoadStation::Quantity::shear_normal: return c(2);
-    case LoadStation::Quantity::torque: return c(3);
-    case LoadStation::Quantity::bending_normal: return c(4);
-    case LoadStation::Quantity::bending_chord: return c(5);
-    case LoadStation::Quantity::bending: return std::hypot(c(4), c(5));
-    case LoadStation::Quantity::shear: return std::hypot(c(1), c(2));
-  }
-  return 0.0;
-}
-
-namespace {
 
 // The response system without its airspeed and density (not validated): the modal model, gust data and load rows
 // depend on neither.

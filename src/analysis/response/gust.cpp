@@ -1,4 +1,4 @@
-// Discrete gust shapes and penetration delay.
+// Gust velocity at a station (penetration delay) and the time a gust acts.
 #include "analysis/response/gust.hpp"
 
 #include <cmath>
@@ -14,53 +14,12 @@ namespace ff::analysis {
 
 namespace {
 
-void check_gust(const DiscreteGust& g) {
-  if (!std::isfinite(g.amplitude)) throw std::invalid_argument("gust: amplitude must be finite");
-  if (g.shape == GustShape::one_minus_cosine && !(g.length > 0.0 && std::isfinite(g.length)))
-    throw std::invalid_argument("1-cosine gust: length must be > 0, found " + std::to_string(g.length));
-  if (g.shape == GustShape::time_history) {
-    if (g.times.empty() || g.times.size() != g.velocities.size())
-      throw std::invalid_argument("gust time history: need as many velocities as times (" +
-                                  std::to_string(g.times.size()) + " times, " + std::to_string(g.velocities.size()) +
-                                  " velocities)");
-    if (!strictly_increasing(g.times))
-      throw std::invalid_argument("gust time history: times must be strictly increasing");
-  }
-}
-
 void check_speed(double speed) {
   if (!(speed > 0.0 && std::isfinite(speed)))
     throw std::invalid_argument("gust: flight speed must be > 0, found " + std::to_string(speed));
 }
 
 }  // namespace
-
-DiscreteGust one_minus_cosine_gust(double amplitude, double chords, double wing_chord) {
-  if (!(chords > 0.0) || !(wing_chord > 0.0))
-    throw std::invalid_argument("1-cosine gust: length in chords and the wing chord must be > 0, found " +
-                                std::to_string(chords) + " chords of " + std::to_string(wing_chord) + " m");
-  DiscreteGust g;
-  g.shape = GustShape::one_minus_cosine;
-  g.amplitude = amplitude;
-  g.length = chords * wing_chord;
-  return g;
-}
-
-DiscreteGust sharp_edged_gust(double amplitude) {
-  DiscreteGust g;
-  g.shape = GustShape::sharp_edged;
-  g.amplitude = amplitude;
-  return g;
-}
-
-DiscreteGust gust_time_history(std::vector<double> times, std::vector<double> velocities) {
-  DiscreteGust g;
-  g.shape = GustShape::time_history;
-  g.times = std::move(times);
-  g.velocities = std::move(velocities);
-  check_gust(g);
-  return g;
-}
 
 double gust_velocity(const DiscreteGust& gust, double t, double x_station, double speed) {
   check_gust(gust);

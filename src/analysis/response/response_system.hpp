@@ -10,6 +10,7 @@
 #include "analysis/flutter/flutter_model.hpp"
 #include "analysis/response/gust.hpp"
 #include "core/units.hpp"
+#include "data/gust.hpp"  // TimeGrid, ResponseHistory
 
 namespace ff::analysis {
 
@@ -67,13 +68,6 @@ struct Excitation {
   std::vector<ForceInput> forces;
 };
 
-/// Uniform time grid t_k = k dt, k = 0..steps.
-struct TimeGrid {
-  double dt = 0.0;
-  int steps = 0;
-  [[nodiscard]] double time(int k) const { return k * dt; }
-};
-
 /// Inputs of both methods: one per gust strip (the gust velocity w_g [m/s] reaching that strip, positive
 /// up) when the excitation has a gust, then one per force input (its time function).
 struct SampledInputs {
@@ -86,13 +80,5 @@ struct SampledInputs {
 /// rho V a b dY cos(sweep) (gust factor) per unit w_g, at the quarter chord (the steady strip matrix's alpha
 /// column times q / V); for a force input its shape.
 [[nodiscard]] Eigen::MatrixXd quasi_steady_input_forces(const ResponseSystem& s, const Excitation& e);
-
-/// Time histories of a response: the coordinates q and the output channels.
-struct ResponseHistory {
-  std::string method;
-  std::vector<double> time;
-  Eigen::MatrixXd coordinates;  ///< n x (steps + 1)
-  Eigen::MatrixXd outputs;      ///< n_out x (steps + 1)
-};
 
 }  // namespace ff::analysis

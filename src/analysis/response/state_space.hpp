@@ -5,13 +5,9 @@
 #include <Eigen/Dense>
 
 #include "analysis/response/response_system.hpp"
+#include "data/gust.hpp"  // StateSpaceOptions
 
 namespace ff::analysis {
-
-struct StateSpaceOptions {
-  bool wagner_lag = true;   ///< false: quasi-steady circulation (C(k) = 1)
-  bool kussner_lag = true;  ///< false: quasi-steady gust lift (eq. 214 at once)
-};
 
 /// x' = A x + B u, y = C x (+ D u). States: q, q', then 2 Wagner lag states per strip (wagner_lag), then 2
 /// Kussner lag states per gust strip (kussner_lag and a gust). Inputs as SampledInputs (gust strips, forces).

@@ -143,15 +143,6 @@ std::vector<ModalTerm> quasi_steady_terms(const ResponseSystem& s, const Eigen::
 }
 }  // namespace
 
-const char* to_string(RootSource s) {
-  switch (s) {
-    case RootSource::pk: return "pk";
-    case RootSource::k_method: return "k_method";
-    case RootSource::quasi_steady: return "quasi_steady";
-  }
-  return "?";
-}
-
 std::vector<PkRoot> pk_roots_at_speed(const ResponseSystem& s) {
   validate(s);
   PkOptions po;

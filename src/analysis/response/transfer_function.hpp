@@ -9,26 +9,9 @@
 #include <Eigen/Dense>
 
 #include "analysis/response/response_system.hpp"
+#include "data/gust.hpp"  // RootSource, TransferFunctionOptions
 
 namespace ff::analysis {
-
-/// Where the roots and their residues come from.
-enum class RootSource {
-  pk,            ///< p-k roots at the flight speed (true damping), residues of the p-k system at each root's k
-  k_method,      ///< the report's: k-method roots matched to the flight speed (eq. 192), damping from g (eqs. 202-208)
-  quasi_steady,  ///< exact partial fractions of the quasi-steady (C = 1) model
-  // pk and k_method take their aperiodic roots (rigid-body freedoms) from the quasi-steady model.
-};
-[[nodiscard]] const char* to_string(RootSource s);
-
-struct TransferFunctionOptions {
-  RootSource source = RootSource::pk;
-  double cutoff_frequency = 2.0 * kPi * 200.0;  ///< [rad/s] roots above are dropped (the report's 200 Hz)
-  double pole_zero_tolerance = 0.01;            ///< a pole within this fraction of a zero cancels; <= 0: off
-  bool frueh_miller = false;                    ///< eq. 213 damping for k-method roots
-  /// k-method sweep (descending); empty: 120 values from 3 down to 0.002.
-  std::vector<double> reduced_frequencies;
-};
 
 /// One root's contribution, per output channel c and input j (eq. 209 generalised):
 ///   second order  Y(s) = (n1 s + n0) / (s^2 + d1 s + d0) U(s),   first order  Y(s) = n0 / (s - pole) U(s).

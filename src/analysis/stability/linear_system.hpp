@@ -17,18 +17,10 @@
 #include <vector>
 
 #include "analysis/featherstop/featherstop_dynamics.hpp"
-#include "assembly/featherstop_model.hpp"
+#include "data/featherstop_model.hpp"
+#include "data/stability.hpp"  // DerivativeAerodynamics, TrimSettings
 
 namespace ff::stability {
-
-/// Rotor aerodynamics given as derivatives instead of blade strips ("derivative" rotor aerodynamics,
-/// report section I.B.1): generalized forces on the wing-pylon coordinates Q = -(K q + C q_dot), per
-/// unit dynamic-pressure-independent form as given (the case reader scales them to the flight condition).
-struct DerivativeAerodynamics {
-  bool enabled = false;
-  Eigen::MatrixXd stiffness;  ///< K, wing-pylon modes x modes [N m per unit q]
-  Eigen::MatrixXd damping;    ///< C [N m s per unit q]
-};
 
 /// The equilibrium the linearisation is taken about.
 struct Equilibrium {
@@ -41,28 +33,6 @@ struct Equilibrium {
   int iterations = 0;                   ///< Newton iterations of the coordinates at the trim collective
   int torque_evaluations = 0;           ///< collectives tried by the windmilling trim (0: not windmilling)
   bool gimbal_locked = false;
-};
-
-struct TrimSettings {
-  bool windmilling = true;   ///< collective for zero rotor torque; otherwise the model's collective
-  double tolerance = 1e-10;  ///< relative Newton step
-  int max_iterations = 40;   ///< Newton iterations of the coordinates
-  /// The coordinates' equilibrium is accepted when the Newton step meets the tolerance and |q_ddot| has
-  /// fallen to this fraction of its undeflected-start value (or to zero).
-  double residual_reduction = 1e-8;
-  /// Windmilling: first guess of the collective [rad]; NaN: zero angle of attack at 3/4 R.
-  double initial_collective = std::numeric_limits<double>::quiet_NaN();
-  double collective_search = 20.0 * 0.017453292519943295;  ///< bracket search half-width about the guess [rad]
-  int max_torque_evaluations = 80;
-  /// A neighbouring operating point's equilibrium (full first-order state): a start of the coordinates'
-  /// Newton where the undeflected start fails (continuation along the sweep); empty: none.
-  Eigen::VectorXd start_state;
-  /// Windmilling: collectives of the continuation walk from the nearest converged collective toward one
-  /// where Newton fails from every start (steps halved on failure, at most this many solves per walk).
-  int max_continuation_steps = 24;
-  /// false: none of the continuation (neighbouring point's start, walk, second search): Newton from the
-  /// nearest collective's equilibrium and the undeflected state only.
-  bool continuation = true;
 };
 
 /// The model at a constant rotor speed and airspeed: prescribed speed (the rotor speed is not a degree

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "analysis/stability/linear_system.hpp"
-#include "assembly/featherstop_model.hpp"
+#include "data/featherstop_model.hpp"
 
 namespace ff::stability {
 

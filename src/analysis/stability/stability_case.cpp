@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/featherstop/featherstop_case.hpp"
 #include "core/diagnostics.hpp"
 
 namespace ff::stability {

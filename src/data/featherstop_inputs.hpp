@@ -15,8 +15,9 @@
 #include "aero/wing_strip.hpp"
 #include "airframe/airframe_model.hpp"
 #include "airframe/airframe_modes.hpp"
-#include "assembly/featherstop_model.hpp"
 #include "core/diagnostics.hpp"
+#include "data/featherstop_model.hpp"
+#include "model/aircraft.hpp"
 #include "rotor/rotor_model.hpp"
 
 namespace ff::assembly {
@@ -78,6 +79,12 @@ struct FeatherStopInputs {
   /// standard atmosphere (model::standard_atmosphere) instead of given.flight's.
   std::optional<double> altitude;
   bool speed_of_sound_given = false;
+
+  /// The blade's airfoils by radius, resolved into given.rotor.airfoils by assembly::rotor_airfoils (a case
+  /// file's `airfoils:` list, the aircraft's rotor.airfoils); empty: given.rotor.airfoils as it is.
+  /// `airfoils_at`: where each was typed (empty from C++).
+  std::vector<model::AirfoilAssignment> airfoils;
+  std::vector<InputIssue> airfoils_at;
 
   /// The blade hardware (strips and computed modes); none: the stations and modes are as given.
   std::optional<rotor::RotorModel> rotor;
