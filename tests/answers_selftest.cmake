@@ -49,3 +49,18 @@ endfunction()
 expect_update("${nudged}" TRUE "first frequency moved by ~1e-10: answer file unchanged")
 expect_update("${changed}" FALSE "first frequency moved beyond its tolerance: written")
 expect_rc("${changed}" 0 "the written answer passes against its run")
+
+# update, then compare, on a column whose largest value moved beyond its tolerance while a small value moved
+# within the tolerance of the OLD peak: the compare measures against the written table's peak, so update must
+# not keep the small stored value (0 kept against 5e-7 would fail: allowed 1e-6 x 0.001).
+set(peak_dir ${WORK}/peak)
+file(MAKE_DIRECTORY ${peak_dir}/ans/modes_airframe ${peak_dir}/out/modes_airframe)
+file(COPY ${EXAMPLE_DIR}/answers/tolerances.txt DESTINATION ${peak_dir}/ans)
+file(WRITE ${peak_dir}/ans/modes_airframe/peak.csv "row,x [-]\n0,1\n1,0\n")
+file(WRITE ${peak_dir}/out/modes_airframe/peak.csv "x [-]\n0.001\n5e-07\n")
+execute_process(COMMAND ${ANSWERS_TOOL} update ${peak_dir}/out ${peak_dir}/ans RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+execute_process(COMMAND ${ANSWERS_TOOL} compare ${peak_dir}/out ${peak_dir}/ans RESULT_VARIABLE rc2 OUTPUT_VARIABLE out2)
+if(NOT rc EQUAL 0 OR NOT rc2 EQUAL 0)
+  message(FATAL_ERROR "update then compare with a shrunken peak: update exit ${rc}, compare exit ${rc2}\n${out}${out2}")
+endif()
+message(STATUS "update then compare with a shrunken peak: ${out2}")

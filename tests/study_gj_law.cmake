@@ -52,10 +52,10 @@ foreach(i 0 2 3)
                     "V_D proportional to sqrt(GJ) exactly, report IV.B.3")
 endforeach()
 
-# D270A, GJ x 0.5, 1, 2, 4: divergence at fold 0 and p-k flutter at fold 30 deg.
+# D270A, GJ x 0.5, 1, 2, 4: divergence at fold 0 and p-k flutter at fold 60 deg (the report's flutter case).
 run_study(d270a/study_wing_torsion.yaml d270a)
 string(JSON v1 GET "${doc}" cases 1 values divergence_0)
-string(JSON f1 GET "${doc}" cases 1 values pk_flutter_30)
+string(JSON f1 GET "${doc}" cases 1 values pk_flutter_60)
 string(JSON v_half GET "${doc}" cases 0 values divergence_0)
 # The deviation from the square-root law (stated, docs/VALIDATION.md): a torsional flexibility outside the wing's
 # GJ, in series with it and not scaled, gives q_D(s) / q_D(1) = (1 + phi) / (1/s + phi). phi from GJ x 0.5,
@@ -89,8 +89,8 @@ foreach(i 0 2 3)
   ff_ratio(${v} ${v1} ratio)
   ff_ratio(${ratio} ${r} dev)
   message(STATUS "D270A, GJ x ${s}: V_D / V_D(x 1) / sqrt(${s}) = ${dev} (the deviation from the square-root law)")
-  string(JSON f GET "${doc}" cases ${i} values pk_flutter_30)
+  string(JSON f GET "${doc}" cases ${i} values pk_flutter_60)
   ff_ratio(${f} ${f1} fr)
-  ff_expect_between("D270A, GJ x ${s}: p-k flutter speed at fold 30 deg / GJ x 1's" ${fr} 0.99 1.01
+  ff_expect_between("D270A, GJ x ${s}: p-k flutter speed at fold 60 deg / GJ x 1's" ${fr} 0.99 1.01
                     "flutter insensitive, report IV.B.3; the divergence speed moves 26 % at GJ x 0.5")
 endforeach()

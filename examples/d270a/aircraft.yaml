@@ -141,17 +141,22 @@
 # Hub mass: rotor 3760.5 lb minus three blades outboard of the fold hinge (577.4 lb each from the blade
 #   table, of 783.1 lb shaft to tip) = 2028.4 lb at the hub centre; hub inertias not included (assumed).
 # NOT GIVEN in the report, assumed (say so in any result):
-#   inboard feathering spring 1.6321e6 in-lb/rad = blade.yaml's pitch_control_stiffness (its assumption);
+#   outboard feathering spring 1.6321e6 in-lb/rad = blade.yaml's pitch_control_stiffness (its assumption),
+#     inboard feathering rigid: the D270A folds inboard of the pitch-change spindle (l. 3255, l. 4050), so
+#     the control flexibility lies outboard of the fold hinge (docs/THEORY.md, D270A example; the other
+#     arrangement, control spring inboard and rigid outboard as the semispan fold tests, is Figure 108's
+#     alternate configuration: set `folding.hub.inboard_feathering_spring` and `outboard_feathering_spring`);
 #   fold hinge spring 1.80e7 in-lb/rad: the semispan model's 2000 in-lb/rad Froude-scaled (Table I-I torsional
 #     spring factor 3.16e-4 lb-ft/deg, then (50 / 38.5)^4 from the 38.5-ft to the 50-ft rotor);
-#   outboard feathering element rigid (as the semispan fold tests);
 #   mast bending rigid; mast torsion GJ 3.5e9 lb-in^2: the semispan example's placement (3200 in-lb/rad)
 #     Froude-scaled the same way (2.88e7 in-lb/rad over 122 in);
 #   hub elements rigid; lift-curve slopes 2 pi (wing) and 5.7 (blade); no pylon strips.
 # Review: the wing-tip torsional rate is read as 6.25e6 ft-lb/rad (airframe.yaml gives the evidence; with
 #   the printed in-lb/rad the zero-fold divergence falls to 153 kt, below the 175-kt folding speed). The fold-hinge, feathering and Figure 77 deck data
 #   are not in Volume I: the Froude-scaled fold hinge is kept; its influence (10x stiffer, rigid) is tabulated
-#   in the docs, not used to choose it. Figure 77's 890-kt wing-chord flutter is not reproduced.
+#   in the docs, not used to choose it. Figure 77's weak flutter near 890 kt at 60 deg fold: the deck gives
+#   923 kt there (p-k), blade beam frequencies rising with airspeed into the wing torsion mode (the report's
+#   partner is the second wing chord mode with nacelle yaw; the pylon attachment is rigid here).
 units: in-lbf-s
 title: D270A folding proprotor aircraft (DL 16.8), reconstructed
 rotor:
@@ -260,9 +265,9 @@ folding:
     weight: 2028.4
     fold_hinge_radius: 26.75
     hub_element: rigid
-    inboard_feathering_spring: *pitch_control_stiffness
+    inboard_feathering_spring: rigid
     fold_spring: 1.80e7
-    outboard_feathering_spring: rigid
+    outboard_feathering_spring: *pitch_control_stiffness
   blades:
     count: *blade_count
     radius: *rotor_radius

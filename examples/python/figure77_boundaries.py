@@ -7,7 +7,7 @@ fold angle (DFAL17; examples/d270a/folding.yaml), and the same with the wing's t
 Writes DIR/figure77.csv (the curves, speeds in kt) and, where matplotlib is installed (python3-matplotlib),
 DIR/figure77.png. --quick runs two fold angles on a coarse sweep (the test of this script). The report's
 curves are lost (docs/VALIDATION.md, Folding flutter): on the reconstructed deck the rising divergence
-speed is reproduced, the flutter boundary is not.
+speed is reproduced, and the flutter near 890 kt at 60 deg fold comes out at 923 kt (with another partner mode).
 """
 
 import argparse

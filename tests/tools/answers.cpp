@@ -454,13 +454,18 @@ int update(const fs::path& out, const fs::path& ans) {
               if (const auto v = number(old_rows[r][c]); v && std::isfinite(*v)) peak[c] = std::max(peak[c], std::abs(*v));
           }
       }
-      std::ofstream o(ans / rel);
-      o << "row";
-      for (const auto& h : rows[0]) o << "," << csv_cell(h);
-      o << "\n";
-      for (std::size_t r = 0; r < n; ++r) {
-        if (r % stride != 0 && r + 1 != n) continue;
-        o << r;
+      // The table written: each cell the new value, or the stored one where the new passes against it. The
+      // check compares against the peak of the stored table, which the kept cells change: a kept cell that would
+      // fail against the written table's own peak is replaced by the new value, until none does (each pass only
+      // removes keeps, so this ends).
+      std::vector<std::size_t> written;
+      for (std::size_t r = 0; r < n; ++r)
+        if (r % stride == 0 || r + 1 == n) written.push_back(r);
+      std::vector<std::vector<std::string>> table;
+      std::vector<std::vector<bool>> from_old;
+      for (const std::size_t r : written) {
+        table.emplace_back();
+        from_old.emplace_back();
         for (std::size_t c = 0; c < rows[r + 1].size(); ++c) {
           const std::string& cell = rows[r + 1][c];
           const std::string channel = c < rows[0].size() ? rows[0][c] : "";
@@ -470,13 +475,39 @@ int update(const fs::path& out, const fs::path& ans) {
             ++bad;
           }
           const Row* old = old_row[r];
-          if (old != nullptr && c + 1 < old->size() && (*old)[c + 1] != cell &&
-              within_tolerance(rules, name, channel, cell, (*old)[c + 1], peak[c + 1])) {
-            o << "," << csv_cell((*old)[c + 1]);
-            ++kept;
-          } else {
-            o << "," << csv_cell(cell);
+          const bool keep = old != nullptr && c + 1 < old->size() && (*old)[c + 1] != cell &&
+                            within_tolerance(rules, name, channel, cell, (*old)[c + 1], peak[c + 1]);
+          table.back().push_back(keep ? (*old)[c + 1] : cell);
+          from_old.back().push_back(keep);
+        }
+      }
+      for (bool changed = true; changed;) {
+        changed = false;
+        std::vector<double> written_peak(rows[0].size() + 1, 0.0);
+        for (const auto& row : table)
+          for (std::size_t c = 0; c < row.size() && c + 1 < written_peak.size(); ++c)
+            if (const auto v = number(row[c]); v && std::isfinite(*v))
+              written_peak[c + 1] = std::max(written_peak[c + 1], std::abs(*v));
+        for (std::size_t i = 0; i < table.size(); ++i)
+          for (std::size_t c = 0; c < table[i].size(); ++c) {
+            if (!from_old[i][c]) continue;
+            const std::string& cell = rows[written[i] + 1][c];
+            const std::string channel = c < rows[0].size() ? rows[0][c] : "";
+            if (within_tolerance(rules, name, channel, cell, table[i][c], written_peak[c + 1])) continue;
+            table[i][c] = cell;
+            from_old[i][c] = false;
+            changed = true;
           }
+      }
+      std::ofstream o(ans / rel);
+      o << "row";
+      for (const auto& h : rows[0]) o << "," << csv_cell(h);
+      o << "\n";
+      for (std::size_t i = 0; i < table.size(); ++i) {
+        o << written[i];
+        for (std::size_t c = 0; c < table[i].size(); ++c) {
+          o << "," << csv_cell(table[i][c]);
+          if (from_old[i][c]) ++kept;
         }
         o << "\n";
       }
