@@ -34,7 +34,7 @@ TEST(CsvOutput, TextCellsWithCommasAndQuotesAreQuotedFields) {
             "residual [-],reason\n1.5,\"not evaluable inside the bracket [1.86661, 1.88407]\"\n2,\n");
 }
 
-// The CSV cell of a number (std::to_chars) against the two formatters it replaces or is specified by: fmt's
+// The CSV cell of a number (written out for 1e-10 <= |x| < 1e10, else std::to_chars) against the two formatters it replaces or is specified by: fmt's
 // "{:.10g}" (the writer's previous formatting) and C's printf "%.10g" (C++ [charconv.to.chars]: to_chars with
 // a precision prints as printf with that precision). Byte equality, so the example answers stay the same files.
 TEST(CsvOutput, NumberCellsAreTheBytesOfPercentTenG) {
@@ -48,7 +48,16 @@ TEST(CsvOutput, NumberCellsAreTheBytesOfPercentTenG) {
                                 1.23456789049999, 1.2345678905, 1.23456789050001, 9.9999999995, 9.99999999949999,
                                 99999999995.0, 9999999999.0, 9999999999.5, 12345678905.0, 0.00012345678905,
                                 1e-5, 1e-4, 0.0001234567891, 1e9, 1e10, 123456789012.0, 1e15, 1e16, 1e21, 1e22,
-                                0.5, 2.5e-5, 4.999999999999999e-5, 8.5, 1.0e-7, 299792458.0, 6.02214076e23};
+                                0.5, 2.5e-5, 4.999999999999999e-5, 8.5, 1.0e-7, 299792458.0, 6.02214076e23,
+                                // exact ties at the 11th digit (dyadic values): printf's rounding mode decides
+                                12345678.125, -12345678.125, 1234567.0625, 0.0001220703125 * 3.0,
+                                // the written-out range's ends, 1e-10 and 1e10, and the %f / %e switch at 1e-4
+                                1e-10, 9.99999999e-11, 1e10, 9999999999.4, 9.99999999949e-5, 9.9999999995e-5};
+  for (double x : {1e-10, 1e-5, 1e-4, 1e-3, 1.0, 1e5, 1e9, 1e10})
+    for (double toward : {0.0, 1e300}) {
+      double y = x;
+      for (int i = 0; i < 3; ++i) values.push_back(y = std::nextafter(y, toward));
+    }
   std::mt19937_64 gen(14);
   std::uniform_int_distribution<std::uint64_t> bits;
   std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
@@ -59,6 +68,7 @@ TEST(CsvOutput, NumberCellsAreTheBytesOfPercentTenG) {
     std::memcpy(&x, &b, sizeof x);  // any bit pattern: every exponent, denormals, nan payloads
     values.push_back(x);
     values.push_back(std::ldexp(mantissa(gen), 3 * exponent(gen)));  // the values the files hold
+    values.push_back(std::ldexp(mantissa(gen), exponent(gen)));      // inside the written-out range
   }
   for (double x : values) {
     std::string cell;

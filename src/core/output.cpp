@@ -6,6 +6,8 @@
 
 #include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 
@@ -29,10 +31,112 @@ std::string csv_field(const std::string& text) {
   return q + "\"";
 }
 
+namespace {
+
+__extension__ typedef unsigned __int128 Uint128;
+
+// printf's %.10g of a value 1e-10 <= |x| < 1e10 (not a tie), into buf; returns the end, or nullptr when
+// the value is outside that range or its 11th significant digit is an exact tie (the caller then uses
+// std::to_chars). x = m 2^-s exactly, so N = round(x 10^p) is the integer part of the exact product
+// m 10^p / 2^s and the remainder decides the rounding; the exponent X of %e is 9 - p for the p that puts
+// N in [1e9, 1e10) (after the rounding, as printf's).
+char* ten_significant_digits(double value, char* buf) {
+  static constexpr std::uint64_t kPow10[20] = {1ULL, 10ULL, 100ULL, 1000ULL, 10000ULL, 100000ULL, 1000000ULL,
+                                               10000000ULL, 100000000ULL, 1000000000ULL, 10000000000ULL,
+                                               100000000000ULL, 1000000000000ULL, 10000000000000ULL,
+                                               100000000000000ULL, 1000000000000000ULL, 10000000000000000ULL,
+                                               100000000000000000ULL, 1000000000000000000ULL,
+                                               10000000000000000000ULL};
+  std::uint64_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  const int biased = static_cast<int>((bits >> 52) & 0x7ff);
+  if (biased == 0 || biased == 0x7ff) return nullptr;  // zero, denormal, inf, nan
+  const std::uint64_t m = (bits & ((1ULL << 52) - 1)) | (1ULL << 52);
+  const int s = 1075 - biased;  // |x| = m 2^-s
+  // floor(log10 |x|) is floor((biased - 1023) log10 2) or one more.
+  int p = 9 - (((biased - 1023) * 78913) >> 18);  // floor(e log10 2) for |e| < 1650
+  std::uint64_t n = 0;
+  for (int tries = 0;; ++tries) {
+    if (tries == 3 || p < 0 || p > 19 || s <= 0 || s >= 128) return nullptr;
+    const Uint128 prod = static_cast<Uint128>(m) * kPow10[p];
+    const Uint128 rem = prod & ((static_cast<Uint128>(1) << s) - 1), half = static_cast<Uint128>(1) << (s - 1);
+    const Uint128 q = prod >> s;
+    if (q >= kPow10[10]) {
+      --p;
+      continue;
+    }
+    n = static_cast<std::uint64_t>(q);
+    if (rem == half) return nullptr;  // an exact tie: printf's rounding mode decides
+    if (rem > half) ++n;
+    if (n >= kPow10[10]) {
+      --p;
+      continue;
+    }
+    if (n < kPow10[9]) {
+      ++p;
+      continue;
+    }
+    break;
+  }
+  static constexpr char kPairs[] =
+      "00010203040506070809101112131415161718192021222324252627282930313233343536373839404142434445464748495051525354"
+      "555657585960616263646566676869707172737475767778798081828384858687888990919293949596979899";
+  char d[10];
+  auto halves = [&](std::uint32_t v, char* at) {  // five digits of v < 100000
+    at[0] = static_cast<char>('0' + v / 10000);
+    const std::uint32_t r = v % 10000, a = r / 100, b = r % 100;
+    std::memcpy(at + 1, kPairs + 2 * a, 2);
+    std::memcpy(at + 3, kPairs + 2 * b, 2);
+  };
+  halves(static_cast<std::uint32_t>(n / 100000), d);
+  halves(static_cast<std::uint32_t>(n % 100000), d + 5);
+  int nd = 10;
+  while (nd > 1 && d[nd - 1] == '0') --nd;  // %g drops trailing zeros
+  const int X = 9 - p;
+  char* o = buf;
+  if (bits >> 63) *o++ = '-';
+  if (X >= -4) {  // %f with 9 - X decimals (X <= 9 here)
+    if (X >= 0) {
+      for (int i = 0; i <= X; ++i) *o++ = d[i];
+      if (nd > X + 1) {
+        *o++ = '.';
+        for (int i = X + 1; i < nd; ++i) *o++ = d[i];
+      }
+    } else {
+      *o++ = '0';
+      *o++ = '.';
+      for (int i = 0; i < -X - 1; ++i) *o++ = '0';
+      for (int i = 0; i < nd; ++i) *o++ = d[i];
+    }
+  } else {  // %e: X in [-10, -5]
+    *o++ = d[0];
+    if (nd > 1) {
+      *o++ = '.';
+      for (int i = 1; i < nd; ++i) *o++ = d[i];
+    }
+    *o++ = 'e';
+    *o++ = '-';
+    *o++ = static_cast<char>('0' + (-X) / 10);
+    *o++ = static_cast<char>('0' + (-X) % 10);
+  }
+  return o;
+}
+
+}  // namespace
+
 void append_csv_number(std::string& out, double value) {
-  // std::to_chars with a precision is specified as printf's %.10g (fmt's "{:.10g}" before: the same bytes,
-  // tests/test_output.cpp); nan and inf print as nan, -nan, inf, -inf either way.
+  // printf's %.10g (fmt's "{:.10g}" before: the same bytes, tests/test_output.cpp): written out for the
+  // values histories hold (about 200 instructions a number), else std::to_chars with a precision (specified
+  // as printf's, about 700); nan and inf print as nan, -nan, inf, -inf either way.
   char buf[32];
+  if (value == 0.0) {
+    out.append(std::signbit(value) ? "-0" : "0");
+    return;
+  }
+  if (const char* end = ten_significant_digits(value, buf)) {
+    out.append(buf, static_cast<std::size_t>(end - buf));
+    return;
+  }
   const auto r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 10);
   FF_ASSERT(r.ec == std::errc(), "CSV number does not fit its buffer");
   out.append(buf, r.ptr);
