@@ -35,6 +35,14 @@ T wrapped_deg(const T& a_deg) {
   else return a_deg + (wrap_alpha_deg(value_of(a_deg)) - value_of(a_deg));
 }
 
+/// |(x, y)| of a velocity (eqs. 66, 100): the square root of the sum of squares for doubles (no overflow at
+/// airspeeds; libm's hypot costs several times more), hypot for duals (its derivative is defined at rest).
+template <class T>
+T magnitude(const T& x, const T& y) {
+  if constexpr (std::is_same_v<T, double>) return std::sqrt(x * x + y * y);
+  else return hypot(x, y);
+}
+
 /// Where a point sits on one axis of a grid: the interval i (x[i] <= x < x[i+1]) and the fraction t in it,
 /// the query clamped to the axis's range (its derivative dropped outside). A one-entry axis has i = 0, t = 0.
 template <class T>
@@ -113,7 +121,7 @@ template <class T>
 BladeLoads<T> blade_strip_loads(const BladeStripSection& s, const AirfoilTable& table, const BladeFlow<T>& flow,
                                 const T& theta_bar, const PitchDampingOptions& damping, bool hub_terms = true) {
   BladeLoads<T> r;
-  r.speed = hypot(flow.v_T, flow.v_P);           // eq. 66
+  r.speed = magnitude(flow.v_T, flow.v_P);       // eq. 66
   r.inflow_angle = atan2(flow.v_P, flow.v_T);    // eq. 67 over the full circle
   r.mach = r.speed / flow.speed_of_sound;        // eq. 68
   r.alpha = theta_bar + r.inflow_angle;          // eq. 69
@@ -137,7 +145,9 @@ BladeLoads<T> blade_strip_loads(const BladeStripSection& s, const AirfoilTable& 
   }
   if (s.torsion_frequency > 0.0) r.reduced_velocity = 2.0 * r.speed / (s.torsion_frequency * s.chord);  // eq. 75
 
-  const T cphi = cos(r.inflow_angle), sphi = sin(r.inflow_angle);
+  // cos and sin of eq. 67's angle are the velocity's direction (at rest: phi = atan2(0, 0) = 0).
+  const bool at_rest = value_of(r.speed) == 0.0;
+  const T cphi = at_rest ? T(1.0) : flow.v_T / r.speed, sphi = at_rest ? T(0.0) : flow.v_P / r.speed;
   r.cos_inflow = cphi;
   r.sin_inflow = sphi;
   if (!hub_terms) return r;
@@ -170,13 +180,14 @@ WingLoads<T> wing_strip_loads(const WingStripSection& s, const WingMotion<T>& m)
   r.v_T = m.airspeed + m.chord_rate - y * m.torsion_rate * std::sin(m.wing_alpha);  // eq. 97
   r.inflow_angle = atan2(r.v_P, r.v_T);                                               // eq. 98
   r.alpha = m.torsion + r.inflow_angle + m.wing_alpha;                                // eq. 99
-  r.speed = hypot(r.v_P, r.v_T);                                                      // eq. 100
+  r.speed = magnitude(r.v_P, r.v_T);                                                  // eq. 100
   r.cl = s.lift_slope * r.alpha;                                                      // eq. 103
   r.cd = s.drag_b1 + s.drag_b2 * r.alpha + s.drag_b3 * r.alpha * r.alpha;             // eq. 104
   const T q_area = 0.5 * m.density * r.speed * r.speed * s.chord * s.length;
   r.lift = r.cl * q_area;  // eq. 101
   r.drag = r.cd * q_area;  // eq. 102
-  const T cphi = cos(r.inflow_angle), sphi = sin(r.inflow_angle);
+  const bool at_rest = value_of(r.speed) == 0.0;  // cos, sin of eq. 98's angle: the velocity's direction
+  const T cphi = at_rest ? T(1.0) : r.v_T / r.speed, sphi = at_rest ? T(0.0) : r.v_P / r.speed;
   r.thrust = r.lift * cphi + r.drag * sphi;       // eq. 105
   r.inplane = -r.lift * sphi + r.drag * cphi;      // eq. 106
   r.pitching = s.ac_ahead_of_elastic_axis * (r.lift * cos(r.alpha) + r.drag * sin(r.alpha));  // eq. 107

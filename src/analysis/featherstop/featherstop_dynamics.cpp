@@ -1368,12 +1368,16 @@ void FeatherStopDynamics::fill_outputs(const double* xp, const Evaluation<double
     root = hub_centre + st.front().radius * e7;
   }
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLocalCoordinates> udd(nu);
+  int udd_blade = -1;  // the points come blade by blade: u_ddot = L_k q_ddot once per blade
   for (const auto& p : e.points) {
-    const std::vector<double>& Lk = local_map_rows_[0][static_cast<std::size_t>(p.blade)];
-    for (int c = 0; c < nu; ++c) {
-      double a = 0.0;
-      for (int j = 0; j < n; ++j) a += Lk[static_cast<std::size_t>(c * n + j)] * qdd(j);
-      udd(c) = a;
+    if (p.blade != udd_blade) {
+      udd_blade = p.blade;
+      const std::vector<double>& Lk = local_map_rows_[0][static_cast<std::size_t>(p.blade)];
+      for (int c = 0; c < nu; ++c) {
+        double a = 0.0;
+        for (int j = 0; j < n; ++j) a += Lk[static_cast<std::size_t>(c * n + j)] * qdd(j);
+        udd(c) = a;
+      }
     }
     const Vector3d acc = p.J * udd + p.bias;
     const Vector3d f = p.force - p.mass * acc;
