@@ -28,6 +28,9 @@ option(FEATHERFOLD_NATIVE "Compile for this machine's vector instructions (-marc
 # libFuzzer targets of the input readers (fuzz/; clang only, a build folder of its own: scripts/fuzz.sh). Off: the
 # same targets build as replay executables of the kept regression inputs (tests).
 option(FEATHERFOLD_FUZZ "Build the fuzz targets with clang's libFuzzer, AddressSanitizer and UBSan" OFF)
+# Off: UBSan only (no AddressSanitizer, no leak check), for throughput: AddressSanitizer's allocator is most of a
+# case-file run; its corpus is then replayed by the AddressSanitizer build (scripts/fuzz.sh, docs/VALIDATION.md).
+option(FEATHERFOLD_FUZZ_ASAN "With FEATHERFOLD_FUZZ: AddressSanitizer in the fuzz targets" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -76,10 +79,14 @@ if(FEATHERFOLD_FUZZ)
     message(FATAL_ERROR "FEATHERFOLD_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
   endif()
   # every file with coverage instrumentation for libFuzzer; the sanitizer checks as in FEATHERFOLD_SANITIZE
-  set(FEATHERFOLD_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined
+  set(FEATHERFOLD_FUZZ_SANITIZERS undefined)
+  if(FEATHERFOLD_FUZZ_ASAN)
+    set(FEATHERFOLD_FUZZ_SANITIZERS address,undefined)
+  endif()
+  set(FEATHERFOLD_FUZZ_FLAGS -fsanitize=fuzzer-no-link,${FEATHERFOLD_FUZZ_SANITIZERS}
       -fno-sanitize=alignment,null,vptr,object-size,pointer-overflow -fno-sanitize-recover=all)
   add_compile_options(${FEATHERFOLD_FUZZ_FLAGS} -fno-omit-frame-pointer -gline-tables-only)
-  add_link_options(-fsanitize=address,undefined)
+  add_link_options(-fsanitize=${FEATHERFOLD_FUZZ_SANITIZERS})
 endif()
 
 # The library: every source below src/, grouped by physical subsystem and analysis.

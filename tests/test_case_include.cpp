@@ -9,6 +9,7 @@
 #include "core/input.hpp"
 #include "core/units.hpp"
 #include "io/airframe_input.hpp"
+#include "io/case_root.hpp"
 #include "io/case_show.hpp"
 #include "io/featherstop_input.hpp"
 #include "test_support.hpp"
@@ -79,6 +80,15 @@ TEST(CaseInclude, OverridesSetAndScaleByKeyPath) {
   const auto shown = io::resolved_aircraft_yaml(path);
   EXPECT_NE(shown.find("mast_length: 0.5"), std::string::npos) << shown;
   EXPECT_NE(shown.find("360000"), std::string::npos) << shown;
+}
+
+TEST(CaseInclude, ShowOfAnOpenedCaseIsShowOfItsPath) {
+  // the example feather-stop case: an aircraft include with a rotor, so the rotor summary is read from the
+  // one open too (the fuzz target's use of the overload)
+  const auto path = (fs::path(FEATHERFOLD_EXAMPLES_DIR) / "semispan" / "featherstop_feather.yaml").string();
+  const auto shown = io::resolved_aircraft_yaml(path);
+  EXPECT_NE(shown.find("# rotor summary"), std::string::npos) << shown;
+  EXPECT_EQ(io::resolved_aircraft_yaml(io::open_case(path), path), shown);
 }
 
 TEST(CaseInclude, ErrorsNameTheFileLineAndKeyPath) {

@@ -32,8 +32,7 @@ std::vector<double> listed_rotor_speeds(const YAML::Node& root) {
 }
 
 // The rotor summary of the case's `rotor:` (read and checked like every command reads it), sea level.
-std::string rotor_summary_text(const std::string& case_path, const YAML::Node& raw) {
-  auto oc = open_case(case_path);
+std::string rotor_summary_text(const OpenCase& oc) {
   rotor::RotorModel rotor;
   {
     CaseNode root = oc.root();
@@ -42,12 +41,16 @@ std::string rotor_summary_text(const std::string& case_path, const YAML::Node& r
     accept_other_sections(root);
   }
   oc.diagnostics().throw_if_any();
-  return rotor_summary_comment(rotor::summarize(rotor, 0.0, listed_rotor_speeds(raw)), oc.units());
+  return rotor_summary_comment(rotor::summarize(rotor, 0.0, listed_rotor_speeds(oc.file.root)), oc.units());
 }
 }  // namespace
 
 std::string resolved_aircraft_yaml(const std::string& case_path) {
-  const auto f = open_case_file(case_path);
+  return resolved_aircraft_yaml(open_case(case_path), case_path);
+}
+
+std::string resolved_aircraft_yaml(const OpenCase& oc, const std::string& case_path) {
+  const CaseFile& f = oc.file;  // parsed once: the emitted sections, then the rotor summary
   std::vector<std::string> sections = f.aircraft_sections;
   if (sections.empty())
     for (const char* s : {"rotor", "airfoils", "airframe", "folding"})
@@ -65,7 +68,7 @@ std::string resolved_aircraft_yaml(const std::string& case_path) {
   text += "\n";
   text += out.c_str();
   text += "\n";
-  if (f.root["rotor"].IsDefined()) text += rotor_summary_text(case_path, f.root);
+  if (f.root["rotor"].IsDefined()) text += rotor_summary_text(oc);
   return text;
 }
 
