@@ -91,6 +91,19 @@ TEST(CaseInclude, ShowOfAnOpenedCaseIsShowOfItsPath) {
   EXPECT_EQ(io::resolved_aircraft_yaml(io::open_case(path), path), shown);
 }
 
+TEST(CaseInclude, AircraftPathThatIsAFolderOrEmptyIsAnInputError) {
+  // fuzz finding: `aircraft: !ircraft.yaml` (a tag, an empty path) named the case's own folder, and yaml-cpp's
+  // reader threw std::ios_base::failure out of the loader (fuzz/regressions/case_yaml/aircraft_*.yaml)
+  Folder f("featherfold_include_folder");
+  fs::create_directories(f.dir / "sub");
+  auto msg = issues_of(f.write("case.yaml", "units: SI\naircraft: sub\n"));
+  EXPECT_NE(msg.find((f.dir / "case.yaml").string() + ":2: aircraft: expected a readable aircraft file, found " +
+                     (f.dir / "sub").string() + " is a folder"), std::string::npos) << msg;
+  msg = issues_of(f.write("case.yaml", "units: SI\naircraft: !ircraft.yaml\n"));
+  EXPECT_NE(msg.find((f.dir / "case.yaml").string() + ":2: aircraft: expected the path of an aircraft file, found an empty text"),
+            std::string::npos) << msg;
+}
+
 TEST(CaseInclude, ErrorsNameTheFileLineAndKeyPath) {
   Folder f("featherfold_include_errors");
   // a bad value in the aircraft file: reported at the aircraft file's line

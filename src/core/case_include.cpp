@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -64,8 +65,18 @@ struct Includer {
       issues.push_back({case_name, line_of(inc), "aircraft", "the path of an aircraft file", "not a text"});
       return;
     }
+    if (inc.Scalar().empty()) {
+      issues.push_back({case_name, line_of(inc), "aircraft", "the path of an aircraft file", "an empty text"});
+      return;
+    }
     const auto path = (dir / inc.Scalar()).lexically_normal();
     aircraft_name = path.string();
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {  // (yaml-cpp throws std::ios_base::failure on a folder)
+      issues.push_back({case_name, line_of(inc), "aircraft", "a readable aircraft file",
+                        fmt::format("{} is a folder", aircraft_name)});
+      return;
+    }
     YAML::Node a;
     try {
       a = YAML::LoadFile(aircraft_name);

@@ -1,0 +1,2 @@
+units: in-lbf-s
+aircraft: !ircraft.yaml
