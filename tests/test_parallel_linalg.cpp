@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -83,6 +84,18 @@ TEST(EigenSolvers, LapackRealPairsAreTrueEigenvectors) {
     EXPECT_NEAR(v.norm(), 1.0, 1e-12);
     EXPECT_LT((ac * v - le.eigenvalues()(j) * v).norm(), 1e-11 * a.norm());
   }
+}
+
+// OpenBLAS on one thread after the first LAPACK solve (core/eigen_solvers.cpp: the pool of independent points is
+// the parallelism; BLAS threads would oversubscribe the cores). OpenBLAS's default is the core count, so on this
+// 2-core machine the test fails without the call (checked); on one core it cannot fail.
+TEST(EigenSolvers, LapackRunsOpenBlasOnOneThread) {
+  if (!ff::lapack_available()) GTEST_SKIP() << "built without LAPACK";
+  for (const char* v : {"OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS"})
+    if (std::getenv(v) != nullptr) GTEST_SKIP() << v << " is set: OpenBLAS keeps it";
+  ff::ComplexEigenSolve le(ff::EigenBackend::lapack);
+  ASSERT_TRUE(le.compute(random_complex(30, 5), false));
+  EXPECT_EQ(ff::blas_thread_count(), 1);
 }
 
 TEST(EigenSolvers, LapackAndEigenPencilsAgree) {

@@ -2,6 +2,8 @@
 #include "core/eigen_solvers.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <mutex>
 
 #ifdef FEATHERFOLD_HAVE_LAPACK
 #include <complex>
@@ -9,6 +11,9 @@
 #define lapack_complex_float std::complex<float>
 #define lapack_complex_double std::complex<double>
 #include <lapacke.h>
+// OpenBLAS's thread control (every OpenBLAS build has it; declared here rather than through the variant's cblas.h)
+extern "C" void openblas_set_num_threads(int num_threads);
+extern "C" int openblas_get_num_threads(void);
 #endif
 
 namespace ff {
@@ -21,10 +26,26 @@ constexpr Eigen::Index kComplexFrom = 24;
 constexpr Eigen::Index kRealFrom = 16;
 constexpr Eigen::Index kPencilFrom = 8;
 
+// OpenBLAS runs on one thread unless the environment says otherwise (OPENBLAS_NUM_THREADS, GOTO_NUM_THREADS or
+// OMP_NUM_THREADS, the variables OpenBLAS reads). featherfold runs independent points on its own pool (--jobs),
+// and its matrices (tens to a few hundred) gain nothing from BLAS threads, whose idle threads spin in sched_yield:
+// on the shared 2-core machine that made a k-method sweep 4.3x slower in wall time (docs/VALIDATION.md).
+void blas_threads_once() {
+#ifdef FEATHERFOLD_HAVE_LAPACK
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (const char* v : {"OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS"})
+      if (std::getenv(v) != nullptr) return;
+    openblas_set_num_threads(1);
+  });
+#endif
+}
+
 bool use_lapack(EigenBackend b, Eigen::Index n, Eigen::Index from) {
   if (!lapack_available()) return false;
-  if (b == EigenBackend::lapack) return true;
-  return b == EigenBackend::automatic && n >= from;
+  const bool lapack = b == EigenBackend::lapack || (b == EigenBackend::automatic && n >= from);
+  if (lapack) blas_threads_once();
+  return lapack;
 }
 
 }  // namespace
@@ -34,6 +55,13 @@ bool lapack_available() {
   return true;
 #else
   return false;
+#endif
+}
+int blas_thread_count() {
+#ifdef FEATHERFOLD_HAVE_LAPACK
+  return openblas_get_num_threads();
+#else
+  return 1;
 #endif
 }
 Eigen::Index lapack_from_size_complex() { return kComplexFrom; }

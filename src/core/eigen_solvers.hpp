@@ -12,6 +12,9 @@ enum class EigenBackend { automatic, eigen, lapack };
 
 /// True when the library was built with LAPACK (LAPACKE over OpenBLAS); otherwise every solve uses Eigen.
 [[nodiscard]] bool lapack_available();
+/// Threads OpenBLAS uses (1 without LAPACK). The first LAPACK solve sets it to 1 unless OPENBLAS_NUM_THREADS,
+/// GOTO_NUM_THREADS or OMP_NUM_THREADS is set: featherfold's parallelism is its own pool of independent points.
+[[nodiscard]] int blas_thread_count();
 /// Smallest order at which `automatic` uses LAPACK for a complex general matrix (zgeev), a real general matrix
 /// (dgeev) and a real pencil (dggev). Measured on the benchmark models (docs/VALIDATION.md, benchmarks).
 [[nodiscard]] Eigen::Index lapack_from_size_complex();
