@@ -10,6 +10,7 @@
 #include "core/input.hpp"
 #include "core/units.hpp"
 #include "io/airframe_input.hpp"
+#include "io/case_root.hpp"
 #include "io/case_show.hpp"
 #include "io/featherstop_input.hpp"
 #include "test_support.hpp"
@@ -80,6 +81,28 @@ TEST(CaseInclude, OverridesSetAndScaleByKeyPath) {
   const auto shown = io::resolved_aircraft_yaml(path);
   EXPECT_NE(shown.find("mast_length: 0.5"), std::string::npos) << shown;
   EXPECT_NE(shown.find("360000"), std::string::npos) << shown;
+}
+
+TEST(CaseInclude, ShowOfAnOpenedCaseIsShowOfItsPath) {
+  // the example feather-stop case: an aircraft include with a rotor, so the rotor summary is read from the
+  // one open too (the fuzz target's use of the overload)
+  const auto path = (fs::path(FEATHERFOLD_EXAMPLES_DIR) / "semispan" / "featherstop_feather.yaml").string();
+  const auto shown = io::resolved_aircraft_yaml(path);
+  EXPECT_NE(shown.find("# rotor summary"), std::string::npos) << shown;
+  EXPECT_EQ(io::resolved_aircraft_yaml(io::open_case(path), path), shown);
+}
+
+TEST(CaseInclude, AircraftPathThatIsAFolderOrEmptyIsAnInputError) {
+  // fuzz finding: `aircraft: !ircraft.yaml` (a tag, an empty path) named the case's own folder, and yaml-cpp's
+  // reader threw std::ios_base::failure out of the loader (fuzz/regressions/case_yaml/aircraft_*.yaml)
+  Folder f("featherfold_include_folder");
+  fs::create_directories(f.dir / "sub");
+  auto msg = issues_of(f.write("case.yaml", "units: SI\naircraft: sub\n"));
+  EXPECT_NE(msg.find((f.dir / "case.yaml").string() + ":2: aircraft: expected a readable aircraft file, found " +
+                     (f.dir / "sub").string() + " is a folder"), std::string::npos) << msg;
+  msg = issues_of(f.write("case.yaml", "units: SI\naircraft: !ircraft.yaml\n"));
+  EXPECT_NE(msg.find((f.dir / "case.yaml").string() + ":2: aircraft: expected the path of an aircraft file, found an empty text"),
+            std::string::npos) << msg;
 }
 
 TEST(CaseInclude, ErrorsNameTheFileLineAndKeyPath) {
