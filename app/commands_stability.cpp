@@ -11,7 +11,6 @@
 #include "analysis/identification/modal_identification.hpp"
 #include "analysis/stability/stability_analysis.hpp"
 #include "analysis/stability/stability_case.hpp"
-#include "analysis/stability/stability_output.hpp"
 #include "command.hpp"
 #include "core/diagnostics.hpp"
 #include "core/output.hpp"
@@ -19,6 +18,7 @@
 #include "io/history_csv.hpp"
 #include "io/rotor_summary_output.hpp"
 #include "io/stability_input.hpp"
+#include "io/stability_output.hpp"
 #include "rotor/rotor_summary.hpp"
 
 namespace ff::app {
@@ -47,7 +47,7 @@ int run_stability(const std::string& case_path, const std::filesystem::path& out
     extra["rotor_summary"] = io::rotor_summary_json(
         rotor::summarize(*c.featherstop.inputs.rotor, c.featherstop.model.flight.density, c.options.rotor_speeds),
         *c.featherstop.units);
-  stability::write_stability(result, c.options, out, *c.featherstop.units, extra);
+  io::write_stability(result, c.options, out, *c.featherstop.units, extra);
   std::cout << fmt::format("stability: {} rotor speeds x {} airspeeds in {:.2f} s\n", c.options.rotor_speeds.size(),
                            c.options.airspeeds.size(), result.wall_time);
   const bool scaled = c.velocity_scale != 1.0 || c.rotor_speed_scale != 1.0;

@@ -6,11 +6,13 @@
 
 #include "aero/airfoil_set.hpp"
 #include "airframe/airframe_modes.hpp"
+#include "analysis/airfoil/airfoil_report.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "analysis/flutter/folding_flutter.hpp"
 #include "analysis/modes/blade_modes.hpp"
 #include "analysis/response/folding_response.hpp"
 #include "analysis/response/gust.hpp"
+#include "analysis/stability/stability_analysis.hpp"
 #include "assembly/aircraft_models.hpp"
 #include "assembly/airframe_basis.hpp"
 #include "assembly/blade_basis.hpp"
@@ -229,8 +231,9 @@ TEST(AssemblyAirframeBasis, BladeMassPolicies) {
   EXPECT_NEAR(h.pylon.mass, 5.0, 0.0);  // unchanged on failure
 }
 
-// Every analysis from an Aircraft built in C++: blade modes, fan, airframe modes, folding flutter and a short
-// feather-stop run. The assertions are the physics each must show on this aircraft (closed forms above).
+// Every analysis from an Aircraft built in C++: blade modes, fan, airframe modes, folding flutter, a short
+// feather-stop run, a folding gust response, a stability point and an airfoil report. The assertions are the
+// physics each must show on this aircraft (closed forms above).
 TEST(AssemblySmallAircraft, EveryAnalysisRunsWithoutACaseFile) {
   const auto a = small_aircraft();
   const auto rotor = assembly::rotor_model(a);
@@ -273,6 +276,32 @@ TEST(AssemblySmallAircraft, EveryAnalysisRunsWithoutACaseFile) {
   run.sample_rate = 500.0;
   const auto res = featherstop::simulate(fs, run);
   EXPECT_TRUE(res.summary.ok()) << res.summary.message;
+  analysis::FoldingGustRequest gr;
+  gr.fold_angles = {0.0};
+  gr.airspeeds = {20.0};
+  gr.modal_basis = 4;
+  gr.gusts = {analysis::sharp_edged_gust(1.0)};
+  gr.gust_names = {"sharp_edged"};
+  gr.transfer_function = false;
+  gr.maneuver = false;
+  gr.duration = 0.1;
+  const auto gust = analysis::run_folding_gust(assembly::folding_model(a, {}), gr, nullptr);
+  EXPECT_TRUE(gust.summary.ok()) << gust.summary.message;
+  ASSERT_EQ(gust.points.size(), 1u);
+  EXPECT_FALSE(gust.points.front().runs.empty());
+  stability::StabilityOptions so;
+  so.rotor_speeds = {40.0};
+  so.airspeeds = {10.0};
+  so.trim.windmilling = false;
+  so.locate_boundary = false;
+  const auto st = stability::analyse_stability(fs, so);
+  ASSERT_EQ(st.sweeps.size(), 1u);
+  ASSERT_EQ(st.sweeps.front().points.size(), 1u);
+  EXPECT_TRUE(st.sweeps.front().points.front().ok) << st.sweeps.front().points.front().message;
+  EXPECT_FALSE(st.sweeps.front().points.front().modes.empty());
+  const auto table = analysis::run(*aero::bundled_airfoil("report_fig11"), analysis::AirfoilReportOptions{});
+  EXPECT_TRUE(table.summary.ok()) << table.summary.message;
+  EXPECT_FALSE(table.by_mach.empty());
 }
 
 // A feather-stop model with wing strips, a pylon vane, response points on the pylon and the wing, and the

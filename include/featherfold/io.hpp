@@ -15,3 +15,5 @@
 #include "io/gust_input.hpp"
 #include "io/gust_output.hpp"
 #include "io/modes_output.hpp"
+#include "io/stability_input.hpp"
+#include "io/stability_output.hpp"

@@ -1,9 +1,12 @@
-#include "analysis/stability/stability_output.hpp"
+// The stability result files (stability_output.hpp).
+#include "io/stability_output.hpp"
 
 #include <algorithm>
 #include <map>
 
-namespace ff::stability {
+namespace ff::io {
+
+using namespace ff::stability;
 
 namespace {
 
@@ -172,4 +175,4 @@ void write_stability(const StabilityResult& r, const StabilityOptions& o, const 
   write_json(dir / "summary.json", stability_summary(r, o, u, extra));
 }
 
-}  // namespace ff::stability
+}  // namespace ff::io

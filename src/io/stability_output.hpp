@@ -6,26 +6,26 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/stability/stability_analysis.hpp"
 #include "core/output.hpp"
 #include "core/units.hpp"
+#include "data/stability.hpp"
 
-namespace ff::stability {
+namespace ff::io {
 
 /// Every mode at every point: rpm, airspeed, track, eigenvalue, frequency, damping, dominant coordinate.
-[[nodiscard]] CsvTable eigenvalue_table(const StabilityResult& result);
+[[nodiscard]] CsvTable eigenvalue_table(const stability::StabilityResult& result);
 /// One row per track and point (the root locus of each named mode).
-[[nodiscard]] CsvTable root_locus_table(const StabilityResult& result);
+[[nodiscard]] CsvTable root_locus_table(const stability::StabilityResult& result);
 /// One row per operating point: trimmed or not (with the reason), collective, torque, the coordinates'
 /// equilibrium residual and iterations, the method.
-[[nodiscard]] CsvTable point_table(const StabilityResult& result);
+[[nodiscard]] CsvTable point_table(const stability::StabilityResult& result);
 /// Boundary airspeed per rotor speed, critical mode, kind, margin against limit_factor x V_L.
-[[nodiscard]] CsvTable boundary_table(const StabilityResult& result);
+[[nodiscard]] CsvTable boundary_table(const stability::StabilityResult& result);
 /// Options, methods used and why, periodic residuals, boundaries, status.
-[[nodiscard]] nlohmann::json stability_summary(const StabilityResult& result, const StabilityOptions& options,
+[[nodiscard]] nlohmann::json stability_summary(const stability::StabilityResult& result, const stability::StabilityOptions& options,
                                                const UnitSystem& units, const nlohmann::json& extra = nlohmann::json::object());
 /// Writes the five files into out_dir (whatever was computed).
-void write_stability(const StabilityResult& result, const StabilityOptions& options, const std::filesystem::path& out_dir,
+void write_stability(const stability::StabilityResult& result, const stability::StabilityOptions& options, const std::filesystem::path& out_dir,
                      const UnitSystem& units, const nlohmann::json& extra = nlohmann::json::object());
 
-}  // namespace ff::stability
+}  // namespace ff::io
