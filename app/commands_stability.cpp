@@ -70,9 +70,9 @@ int run_stability(const std::string& case_path, const std::filesystem::path& out
     }
   }
   std::cout << "results written to " << out.string() << "\n";
-  if (!result.ok) {
-    std::cerr << "featherfold: some stability points failed (first: " << result.message << "); the rest is in "
-              << out.string() << "\n";
+  if (!result.ok()) {
+    std::cerr << "featherfold: some stability points failed (first: " << to_string(result.summary.status) << ", "
+              << result.summary.message << "); the rest is in " << out.string() << "\n";
     return kIncompleteRun;
   }
   return 0;
@@ -137,8 +137,14 @@ int run_identify(const IdentifyArgs& a, const std::filesystem::path& out) {
   tab.write(out / "modes.csv", unit_system_si());
   write_json(out / "summary.json", {{"history", a.history}, {"channels", a.channels}, {"method", r.method}, {"order", r.order},
                                     {"window_s", {time[rows.front()], time[rows.back()]}}, {"sample_interval_s", r.sample_interval},
-                                    {"singular_values", r.singular_values}, {"fit_residual", r.fit_residual}, {"modes", modes}});
+                                    {"singular_values", r.singular_values}, {"fit_residual", r.fit_residual}, {"modes", modes},
+                                    {"status", to_string(r.summary.status)}, {"message", r.summary.message},
+                                    {"iterations", r.summary.counters.iterations}});
   std::cout << "results written to " << out.string() << "\n";
+  if (!r.summary.ok()) {
+    std::cerr << "featherfold: identify: " << to_string(r.summary.status) << ": " << r.summary.message << "\n";
+    return kIncompleteRun;
+  }
   return 0;
 }
 
@@ -153,7 +159,8 @@ Command stability_command() {
            "linearises the feather-stop equations about the equilibrium, and computes the modes in multiblade "
            "coordinates (constant coefficients) or by Floquet analysis (periodic ones); tracks each named mode "
            "across airspeed and locates the stability boundary. Writes eigenvalues.csv, root_loci.csv, "
-           "boundary.csv and summary.json. Exit code 5 when some points failed (the rest is written).";
+           "boundary.csv and summary.json. Exit code 5 when some points failed (the rest is written; summary.json "
+           "has the first failed point's status: not_converged, not_finite or failed).";
   c.footer = "Case file: a feather-stop case plus `stability:` (docs/CASE_FILES.md, Stability).";
   c.default_out = case_out("stability");
   c.default_out_help = "out/<case>/stability";
@@ -166,7 +173,8 @@ Command identify_command() {
   c.name = "identify";
   c.help = "Frequencies and damping ratios from a free-decay time history (the report's correlation method): "
            "matrix pencil for one channel, ERA for several, model order from the singular values, a "
-           "stabilisation check over higher orders, energy share and fit residual. Writes modes.csv and summary.json.";
+           "stabilisation check over higher orders, energy share and fit residual. Writes modes.csv and summary.json. "
+           "Exit code 5 when the signals allow no identification (zero or not finite; status in summary.json).";
   c.input_name = "history";
   c.input_help = "time-history CSV (a header row of \"name [unit]\", a time column)";
   c.default_out = case_out("identify");

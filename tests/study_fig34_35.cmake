@@ -92,7 +92,7 @@ row("${study_fig34_hub_restraint_doc}" 0 k0)
 message(STATUS "Figure 34, hub restraint 0 (reported, not asserted: the text says nothing of it): ${k0_kind}, ${k0_mode}")
 
 # Figure 35: delta-3 0, -22.5, -39 deg at 338 in-lb/rad. Exit code 7: delta-3 -39 deg keeps its row with
-# status points_failed (the trim fails at one point next to its boundary, as its case file's answer says).
+# status not_converged (the trim fails at one point next to its boundary, as its case file's answer says).
 run_study(study_fig35_delta3 7)
 set(d_cases _d3_0 _d3_39)
 list(INSERT d_cases 1 "")
@@ -106,4 +106,4 @@ row("${study_fig35_delta3_doc}" 2 d39)
 ff_expect_match("Figure 35, delta-3 0: boundary" "${d0_kind}" "^none$" "delta-3 destabilizing, l. 2432")
 ff_expect_match("Figure 35, delta-3 0: status" "${d0_status}" "^completed$" "every point trimmed")
 ff_expect_between("Figure 35, delta-3 -39 deg: boundary [kt full scale]" ${d39_kt} 40 360 "destabilizing, l. 2432")
-ff_expect_match("Figure 35, delta-3 -39 deg: status" "${d39_status}" "^points_failed$" "as its case file's answer")
+ff_expect_match("Figure 35, delta-3 -39 deg: status" "${d39_status}" "^not_converged$" "the failed trim point, as its case file's answer")

@@ -297,7 +297,7 @@ TEST(AssemblySmallAircraft, EveryAnalysisRunsWithoutACaseFile) {
   const auto st = stability::analyse_stability(fs, so);
   ASSERT_EQ(st.sweeps.size(), 1u);
   ASSERT_EQ(st.sweeps.front().points.size(), 1u);
-  EXPECT_TRUE(st.sweeps.front().points.front().ok) << st.sweeps.front().points.front().message;
+  EXPECT_TRUE(st.sweeps.front().points.front().ok()) << st.sweeps.front().points.front().summary.message;
   EXPECT_FALSE(st.sweeps.front().points.front().modes.empty());
   const auto table = analysis::run(*aero::bundled_airfoil("report_fig11"), analysis::AirfoilReportOptions{});
   EXPECT_TRUE(table.summary.ok()) << table.summary.message;

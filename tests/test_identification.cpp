@@ -97,6 +97,24 @@ TEST(Identification, NoiseFreeSignalGivesTheModesToRoundOff) {
   EXPECT_NEAR(r.modes[0].damping_ratio, 0.02, 1e-8);
   EXPECT_NEAR(r.modes[1].damping_ratio, -0.01, 1e-8);
   EXPECT_TRUE(r.modes[0].stable);
+  EXPECT_EQ(r.summary.status, Status::ok) << r.summary.message;
+  EXPECT_EQ(r.summary.counters.iterations, 5);  // order 4 and the 4 stabilisation orders
+  EXPECT_EQ(r.summary.counters.points, 600);
+}
+
+TEST(Identification, ZeroOrNonFiniteSignalsAreTheSummarysStatusNotModes) {
+  // A signal that is zero in the window has no decay to fit (every singular value of its Hankel matrix is
+  // 0): singular, no modes. A NaN sample (a diverged simulation's history): not_finite, no modes.
+  const std::vector<double> zero(200, 0.0);
+  const auto z = identify({zero}, 0.005);
+  EXPECT_EQ(z.summary.status, Status::singular) << z.summary.message;
+  EXPECT_TRUE(z.modes.empty());
+  auto ch = synthetic({{3.0, 0.02}}, 0.005, 200, 0.0, 1u);
+  ch[0][50] = std::nan("");
+  const auto n = identify({ch[0]}, 0.005);
+  EXPECT_EQ(n.summary.status, Status::not_finite) << n.summary.message;
+  EXPECT_TRUE(n.modes.empty());
+  EXPECT_STREQ(to_string(n.summary.status), "not_finite");
 }
 
 TEST(Identification, LinearEigenvaluesAgreeWithTheNonlinearTimeHistory) {
@@ -120,7 +138,7 @@ TEST(Identification, LinearEigenvaluesAgreeWithTheNonlinearTimeHistory) {
     m = stability_test::strip_rotor(spec, 0.0, omega);
     stability_test::pivoted_pylon(m, 30.0, wp, wp, 1.0, 0.005);
     const auto sweep = stability::analyse_stability(m, o);
-    ASSERT_TRUE(sweep.ok) << sweep.message;
+    ASSERT_TRUE(sweep.ok()) << sweep.summary.message;
     b = sweep.sweeps[0].boundary;
     std::printf("pylon %.0f rad/s: boundary %s at %.2f m/s (%s, %.3f Hz)\n", wp, b.kind.c_str(), b.airspeed, b.mode.c_str(),
                 b.frequency / (2 * kPi));
@@ -129,7 +147,7 @@ TEST(Identification, LinearEigenvaluesAgreeWithTheNonlinearTimeHistory) {
   ASSERT_EQ(b.kind, "flutter") << "the test model should whirl-flutter in the range";
   for (double U : {0.85 * b.airspeed, 1.03 * b.airspeed}) {
     const auto p = stability::analyse_point(m, omega, U, o);
-    ASSERT_TRUE(p.ok);
+    ASSERT_TRUE(p.ok()) << p.summary.message;
     auto run = stability::operating_model(m, omega, U);
     run.rotor.controls.collective = rotor::CollectiveSchedule::constant(p.collective);
     featherstop::RunOptions ro;

@@ -10,6 +10,7 @@
 #include "analysis/featherstop/featherstop_dynamics.hpp"
 #include "analysis/stability/linear_system.hpp"
 #include "analysis/stability/root_bracket.hpp"
+#include "analysis/stability/stability_analysis.hpp"
 #include "analysis/stability/stability_case.hpp"
 #include "core/diagnostics.hpp"
 #include "core/units.hpp"
@@ -123,6 +124,39 @@ TEST(StabilityTrim, NoWindmillingCollectiveWithDragInStillAirIsReportedWithTheRe
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("no sign change"), std::string::npos) << e.what();
   }
+}
+
+TEST(StabilityTrim, AStillAirWindmillingPointFailsAsNotConvergedAndTheSweepSaysSo) {
+  // The still-air rotor above (drag absorbs torque at every collective) as a sweep point: the trim's
+  // search ends without a root, so the point's status is not_converged (not failed or not_finite), the
+  // sweep's summary takes it (first failed point) and counts the point.
+  const stability_test::RotorSpec spec;
+  const double omega = 30.0;
+  auto m = stability_test::strip_rotor(spec, 0.0, omega);
+  m.rotor.airfoils = stability_test::lift_only_set(0.01);
+  m.rotor.flapping = featherstop::FlappingModel::gimbal;
+  StabilityOptions o;
+  o.rotor_speeds = {omega};
+  o.airspeeds = {0.0};
+  o.trim.windmilling = true;
+  o.trim.collective_search = 10.0 * kDegToRad;
+  o.locate_boundary = false;
+  try {
+    (void)analyse_point(m, omega, 0.0, o);
+    FAIL() << "a windmilling collective was found in still air with drag";
+  } catch (const PointError& e) {
+    EXPECT_EQ(e.status, Status::not_converged) << e.what();
+  }
+  const auto r = analyse_stability(m, o);
+  ASSERT_EQ(r.sweeps.size(), 1U);
+  ASSERT_EQ(r.sweeps[0].points.size(), 1U);
+  const auto& p = r.sweeps[0].points[0];
+  EXPECT_FALSE(p.ok());
+  EXPECT_EQ(p.summary.status, Status::not_converged) << p.summary.message;
+  EXPECT_EQ(r.summary.status, Status::not_converged);
+  EXPECT_EQ(r.summary.message, p.summary.message);
+  EXPECT_EQ(r.summary.counters.points, 1);
+  EXPECT_STREQ(to_string(r.summary.status), "not_converged");
 }
 
 TEST(StabilityTrim, ContinuationTrimsTheSemispanPointWhereNewtonFromEveryStartFails) {

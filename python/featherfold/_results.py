@@ -213,4 +213,4 @@ def load_results(folder: Union[str, "os.PathLike[str]"], command: str = "") -> R
                 documents[name] = json.load(f)
     summary = documents.get("summary.json") or {}
     status = summary.get("status", "ok") if isinstance(summary, dict) else "ok"
-    return Result(command, folder, folder, 0 if status == "ok" else 5, tables, documents)
+    return Result(command, folder, folder, 0 if status in ("ok", "completed") else 5, tables, documents)

@@ -10,6 +10,8 @@
 
 #include <Eigen/Dense>
 
+#include "core/summary.hpp"
+
 namespace ff::stability {
 
 /// Rotor aerodynamics given as derivatives instead of blade strips ("derivative" rotor aerodynamics,
@@ -120,8 +122,10 @@ struct PointResult {
   double min_harmonic_share = 1;   ///< Floquet: smallest energy share of the chosen harmonic
   std::vector<std::string> coordinates;  ///< fixed-frame coordinate names of the participations
   std::vector<Mode> modes;
-  bool ok = true;
-  std::string message;
+  /// not_converged: no trim (Newton or the windmilling collective search); not_finite: the equations of
+  /// motion at the point; failed: an eigen-solution. Counters: trim iterations, torque evaluations, points 1.
+  Summary summary;
+  [[nodiscard]] bool ok() const { return summary.ok(); }
 };
 
 struct Boundary {
@@ -147,8 +151,10 @@ struct RpmSweep {
 struct StabilityResult {
   std::vector<RpmSweep> sweeps;
   std::vector<std::string> coordinate_names;  ///< of the first point (gimbal lockout by rpm may change them)
-  bool ok = true;
-  std::string message;
+  /// The first failed point's status and message (the other points are results all the same); counters
+  /// summed over the grid points (not the boundary root finder's).
+  Summary summary;
+  [[nodiscard]] bool ok() const { return summary.ok(); }
   double wall_time = 0;  ///< [s]
 };
 

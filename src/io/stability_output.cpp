@@ -73,10 +73,10 @@ CsvTable point_table(const StabilityResult& r) {
               CsvColumn::plain("torque_evaluations"), CsvColumn::text("method"), CsvColumn::text("reason")});
   for (const auto& s : r.sweeps)
     for (const auto& p : s.points)
-      t.add_row({p.rotor_speed, p.airspeed, p.airspeed, std::string(p.ok ? "yes" : "no"), p.collective, p.torque,
+      t.add_row({p.rotor_speed, p.airspeed, p.airspeed, std::string(p.ok() ? "yes" : "no"), p.collective, p.torque,
                  p.trim_residual, p.trim_initial_residual, static_cast<double>(p.trim_iterations),
-                 static_cast<double>(p.torque_evaluations), p.ok ? p.method : std::string(""),
-                 p.ok ? std::string("") : p.message});
+                 static_cast<double>(p.torque_evaluations), p.ok() ? p.method : std::string(""),
+                 p.ok() ? std::string("") : p.summary.message});
   return t;
 }
 
@@ -95,8 +95,10 @@ CsvTable boundary_table(const StabilityResult& r) {
 nlohmann::json stability_summary(const StabilityResult& r, const StabilityOptions& o, const UnitSystem& u,
                                  const nlohmann::json& extra) {
   nlohmann::json j = extra;
-  j["status"] = r.ok ? "completed" : "points_failed";
-  if (!r.ok) j["message"] = r.message;
+  j["status"] = r.ok() ? "completed" : to_string(r.summary.status);  // "completed" as the feather-stop run's
+  j["message"] = r.summary.message;
+  j["newton_iterations"] = r.summary.counters.iterations;   // trim Newton iterations of the grid points
+  j["torque_evaluations"] = r.summary.counters.evaluations;  // windmilling collectives tried
   j["wall_time_s"] = r.wall_time;
   j["coordinates"] = r.coordinate_names;
   j["options"] = {{"damping_threshold", o.damping_threshold},
@@ -114,9 +116,10 @@ nlohmann::json stability_summary(const StabilityResult& r, const StabilityOption
     sj["rotor_speed_rpm"] = s.rotor_speed / kRpmToRadPerSec;
     nlohmann::json pts = nlohmann::json::array();
     for (const auto& p : s.points) {
-      nlohmann::json pj = {{"airspeed_kt", p.airspeed / kMetresPerKnot}, {"ok", p.ok}};
-      if (!p.ok) {
-        pj["message"] = p.message;
+      nlohmann::json pj = {{"airspeed_kt", p.airspeed / kMetresPerKnot}, {"ok", p.ok()}};
+      if (!p.ok()) {
+        pj["status"] = to_string(p.summary.status);
+        pj["message"] = p.summary.message;
       } else {
         ++methods[p.method];
         worst_residual = std::max(worst_residual, p.method == "floquet" ? 0.0 : p.periodic_residual);
@@ -151,13 +154,11 @@ nlohmann::json stability_summary(const StabilityResult& r, const StabilityOption
     sweeps.push_back(sj);
   }
   j["methods_used"] = methods;
-  int failed = 0, points = 0;
+  int failed = 0;
   for (const auto& s : r.sweeps)
-    for (const auto& p : s.points) {
-      ++points;
-      if (!p.ok) ++failed;
-    }
-  j["points"] = points;
+    for (const auto& p : s.points)
+      if (!p.ok()) ++failed;
+  j["points"] = r.summary.counters.points;
   j["points_failed"] = failed;
   j["largest_multiblade_periodic_residual"] = worst_residual;
   j["largest_base_state_acceleration"] = worst_drift;

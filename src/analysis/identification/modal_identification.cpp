@@ -4,6 +4,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <stdexcept>
 
 #include "core/eigen_solvers.hpp"
@@ -22,7 +23,7 @@ Eigen::VectorXcd pencil_poles(const MatrixXd& U, const Eigen::VectorXd& s, const
   Eigen::VectorXd si = s.head(order).cwiseSqrt().cwiseInverse();
   const MatrixXd A = si.asDiagonal() * (Un.transpose() * H1 * Vn) * si.asDiagonal();
   RealEigenSolve es(EigenBackend::eigen);  // instantiated once, in core/eigen_solvers.cpp
-  if (!es.compute(A, false)) throw std::runtime_error("identify: the pencil's eigen-solution did not converge");
+  if (!es.compute(A, false)) return {};  // empty: the eigen-solution did not converge
   return es.eigenvalues();
 }
 
@@ -54,12 +55,23 @@ IdentificationResult identify(const std::vector<std::vector<double>>& channels, 
       H0.block(i * p, j, p, 1) = y.col(i + j);
       H1.block(i * p, j, p, 1) = y.col(i + j + 1);
     }
-  Eigen::BDCSVD<MatrixXd> svd(H0, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const Eigen::VectorXd s = svd.singularValues();
   IdentificationResult res;
   res.method = p == 1 ? "matrix_pencil" : "era";
   res.sample_interval = h;
-  const double s0 = s(0) > 0 ? s(0) : 1.0;
+  res.summary.counters.points = N;
+  if (!y.allFinite()) {
+    res.summary.status = Status::not_finite;
+    res.summary.message = "identify: a sample in the window is not finite";
+    return res;
+  }
+  Eigen::BDCSVD<MatrixXd> svd(H0, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd s = svd.singularValues();
+  if (!(s(0) > 0.0)) {
+    res.summary.status = Status::singular;
+    res.summary.message = "identify: the signals are zero in the window (no mode to identify)";
+    return res;
+  }
+  const double s0 = s(0);
   const int shown = std::min<int>(static_cast<int>(s.size()), 2 * o.max_order + 10);
   for (int i = 0; i < shown; ++i) res.singular_values.push_back(s(i) / s0);
   int order = o.order;
@@ -73,6 +85,12 @@ IdentificationResult identify(const std::vector<std::vector<double>>& channels, 
   res.order = order;
   const MatrixXd U = svd.matrixU(), V = svd.matrixV();
   const Eigen::VectorXcd z = pencil_poles(U, s, V, H1, order);
+  ++res.summary.counters.iterations;
+  if (z.size() == 0) {
+    res.summary.status = Status::failed;
+    res.summary.message = fmt::format("identify: the pencil's eigen-solution at order {} did not converge", order);
+    return res;
+  }
   // Residues by least squares on all samples: y_c(k) = sum_i R_ci z_i^k.
   Eigen::MatrixXcd Z(N, order);
   for (int i = 0; i < order; ++i) {
@@ -95,6 +113,11 @@ IdentificationResult identify(const std::vector<std::vector<double>>& channels, 
     for (int i = 0; i < order; ++i) energy[static_cast<std::size_t>(i)] += (Z.col(i) * R(i, c)).squaredNorm();
   }
   res.fit_residual = tot > 0 ? std::sqrt(err / tot) : 0.0;
+  if (!std::isfinite(res.fit_residual)) {
+    res.summary.status = Status::not_finite;
+    res.summary.message = fmt::format("identify: the fit at order {} is not finite (poles of |z| >> 1)", order);
+    return res;
+  }
   double etot = 0;
   for (double e : energy) etot += e;
   // Stabilisation: the same pole at higher orders.
@@ -102,7 +125,8 @@ IdentificationResult identify(const std::vector<std::vector<double>>& channels, 
   for (int k = 1; k <= o.stabilisation_orders; ++k) {
     const int ord = order + 2 * k;
     if (ord >= s.size()) break;
-    higher.push_back(pencil_poles(U, s, V, H1, ord));
+    higher.push_back(pencil_poles(U, s, V, H1, ord));  // empty when not converged: that order finds no pole
+    ++res.summary.counters.iterations;
   }
   auto continuous = [&](cd zz) { return std::log(zz) / h; };
   for (int i = 0; i < order; ++i) {

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/summary.hpp"
+
 namespace ff::identification {
 
 struct IdentificationOptions {
@@ -38,12 +40,16 @@ struct IdentificationResult {
   double fit_residual = 0;               ///< rms(signal - fit) / rms(signal), all channels
   double sample_interval = 0;            ///< after decimation [s]
   std::string method;                    ///< "matrix_pencil" or "era"
+  /// singular: the signals are zero (no mode to identify); not_finite: a sample or the fit is NaN or
+  /// infinite; failed: the pencil's eigen-solution (modes left empty). Counters: iterations = pencil
+  /// eigen-solutions (the model order and the stabilisation orders), points = samples used.
+  Summary summary;
 };
 
 /// Identifies the modes of uniformly sampled free-decay signals (one row per channel, equal lengths,
 /// interval dt [s]). One channel: matrix pencil (total least squares, Hua & Sarkar 1990); several: ERA
 /// (Juang & Pappa 1985) on the block Hankel matrix of the channels. Throws std::invalid_argument for
-/// too few samples or inconsistent channels.
+/// too few samples or inconsistent channels; what the signals do not allow is the result's summary.
 [[nodiscard]] IdentificationResult identify(const std::vector<std::vector<double>>& channels, double dt,
                                             const IdentificationOptions& options = {});
 

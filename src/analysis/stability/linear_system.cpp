@@ -70,7 +70,7 @@ InnerTrim solve_coordinates(const FeatherStopModel& m, const TrimSettings& s, co
   r.x = dyn.undeflected_state();
   auto residual = [&](const VectorXd& x, featherstop::DynamicsOutputs* o) {
     VectorXd xd;
-    if (!dyn.rhs(0.0, x, locked, xd, o)) throw SolverError("stability trim: the equations of motion are not finite");
+    if (!dyn.rhs(0.0, x, locked, xd, o)) throw PointError(Status::not_finite, "stability trim: the equations of motion are not finite");
     VectorXd res(nu);
     for (int k = 0; k < nc; ++k) res(k) = xd(sel.states[static_cast<std::size_t>(nc + k)]);
     if (sel.inflow >= 0) res(nc) = xd(sel.states[static_cast<std::size_t>(sel.inflow)]);
@@ -121,7 +121,7 @@ InnerTrim solve_coordinates(const FeatherStopModel& m, const TrimSettings& s, co
   res = residual(r.x, &o);
   r.residual = res.norm();
   r.torque = -o.drive_torque;  // torque the rotor absorbs at the held speed (negative: it drives)
-  if (!std::isfinite(r.residual)) throw SolverError("stability trim: no static equilibrium (residual not finite)");
+  if (!std::isfinite(r.residual)) throw PointError(Status::not_finite, "stability trim: no static equilibrium (residual not finite)");
   r.converged = step_met && (r.residual <= s.residual_reduction * r.initial_residual || r.residual <= 1e-10);
   return r;
 }
@@ -197,7 +197,7 @@ Equilibrium trim_equilibrium(const FeatherStopModel& model, const TrimSettings& 
   if (!wind) {
     in = solve_coordinates(model, settings);
     if (!in.converged && neighbour != nullptr) in = solve_coordinates(model, settings, neighbour);
-    if (!in.converged) throw SolverError("stability trim at " + where + ": " + in.failure());
+    if (!in.converged) throw PointError(Status::not_converged, "stability trim at " + where + ": " + in.failure());
   } else {
     // Holding torque against collective: bracketed and solved by Illinois steps; first guess zero angle
     // of attack at 3/4 R (the eq. 134 idea) or the caller's (a neighbouring point's) collective.
@@ -309,14 +309,15 @@ Equilibrium trim_equilibrium(const FeatherStopModel& model, const TrimSettings& 
                             converged.size(), lo, hi, best->first / kDegToRad, best->second.torque,
                             static_state(with_collective(model, best->first), best->second.x));
       }
-      throw SolverError(fmt::format("stability trim: no windmilling collective (zero rotor torque) at {}: {}; {}", where,
-                                    "rotor torque [N m] against collective [rad]: " + br.reason, found));
+      throw PointError(Status::not_converged,
+                       fmt::format("stability trim: no windmilling collective (zero rotor torque) at {}: {}; {}", where,
+                                   "rotor torque [N m] against collective [rad]: " + br.reason, found));
     }
     c = br.x;
     for (const auto& e : converged)
       if (e.first == c) in = e.second;
     if (!in.converged) in = solve_at(c);
-    if (!in.converged) throw SolverError("stability trim at " + where + ": " + in.failure());
+    if (!in.converged) throw PointError(Status::not_converged, "stability trim at " + where + ": " + in.failure());
   }
   eq.model = with_collective(model, c);
   eq.collective = c;
@@ -349,7 +350,7 @@ MatrixXd state_jacobian(const FeatherStopDynamics& dyn, const StateSelection& se
                         bool gimbal_locked) {
   // The exact (forward-mode) Jacobian of the feather-stop system, restricted to the kept states.
   const MatrixXd J = dyn.jacobian(t, x, gimbal_locked);
-  if (!J.allFinite()) throw SolverError("stability: the equations of motion are not finite near the equilibrium");
+  if (!J.allFinite()) throw PointError(Status::not_finite, "stability: the equations of motion are not finite near the equilibrium");
   const int m = sel.size();
   MatrixXd A(m, m);
   for (int r = 0; r < m; ++r)
@@ -617,7 +618,7 @@ FloquetResult floquet(const LinearModel& model, int steps) {
   }
   res.monodromy = phi.back();
   RealEigenSolve es(EigenBackend::eigen);  // instantiated once, in core/eigen_solvers.cpp
-  if (!es.compute(res.monodromy, true)) throw std::runtime_error("Floquet: the monodromy matrix's eigen-solution did not converge");
+  if (!es.compute(res.monodromy, true)) throw PointError(Status::failed, "Floquet: the monodromy matrix's eigen-solution did not converge");
   const Eigen::VectorXcd mu = es.eigenvalues();
   const Eigen::MatrixXcd V = es.eigenvectors();
   // Fixed-frame periodic part of every Floquet mode at the step instants: y_k = S_k^-1 Phi_k V e^{-lambda0 t_k}.

@@ -17,10 +17,20 @@
 #include <vector>
 
 #include "analysis/featherstop/featherstop_dynamics.hpp"
+#include "core/diagnostics.hpp"
+#include "core/summary.hpp"
 #include "data/featherstop_model.hpp"
 #include "data/stability.hpp"  // DerivativeAerodynamics, TrimSettings
 
 namespace ff::stability {
+
+/// Why an operating point has no result (trim not converged, equations not finite, eigen-solution failed):
+/// its status goes into the point's Summary as thrown.
+class PointError : public SolverError {
+ public:
+  PointError(Status s, const std::string& what) : SolverError(what), status(s) {}
+  Status status;
+};
 
 /// The equilibrium the linearisation is taken about.
 struct Equilibrium {

@@ -39,6 +39,9 @@ PointResult analyse_point(const featherstop::FeatherStopModel& base, double omeg
   r.trim_initial_residual = eq.initial_residual;
   r.trim_iterations = eq.iterations;
   r.torque_evaluations = eq.torque_evaluations;
+  r.summary.counters.iterations = eq.iterations;
+  r.summary.counters.evaluations = eq.torque_evaluations;
+  r.summary.counters.points = 1;
   r.trim_state = eq.x;
   DerivativeAerodynamics aero = o.derivative_law ? o.derivative_law(omega, airspeed) : o.derivative_aero;
   const LinearModel lm(std::move(eq), std::move(aero));
@@ -49,7 +52,7 @@ PointResult analyse_point(const featherstop::FeatherStopModel& base, double omeg
   Eigen::MatrixXcd vec;
   auto eigen_of = [&](const MatrixXd& A) {
     Eigen::EigenSolver<MatrixXd> es(A);
-    if (es.info() != Eigen::Success) throw SolverError("stability: eigen-solution failed");
+    if (es.info() != Eigen::Success) throw PointError(Status::failed, "stability: eigen-solution failed");
     ev = es.eigenvalues();
     vec = es.eigenvectors();
   };
@@ -104,16 +107,22 @@ double margin_of(const Mode& m, double threshold) {
 }
 
 PointResult safe_point(const featherstop::FeatherStopModel& base, double omega, double U, const StabilityOptions& o) {
+  PointResult r;
   try {
-    return analyse_point(base, omega, U, o);
+    r = analyse_point(base, omega, U, o);
+  } catch (const PointError& e) {
+    r = PointResult{};
+    r.summary.status = e.status;
+    r.summary.message = e.what();
   } catch (const std::exception& e) {
-    PointResult r;
-    r.rotor_speed = omega;
-    r.airspeed = U;
-    r.ok = false;
-    r.message = e.what();
-    return r;
+    r = PointResult{};
+    r.summary.status = Status::failed;
+    r.summary.message = e.what();
   }
+  r.rotor_speed = omega;
+  r.airspeed = U;
+  r.summary.counters.points = 1;
+  return r;
 }
 
 // Trim first guess from a neighbouring trimmed point: its equilibrium state (a continuation start) and, windmilling,
@@ -122,7 +131,7 @@ PointResult safe_point(const featherstop::FeatherStopModel& base, double omega, 
 StabilityOptions warm_started(const StabilityOptions& o, const featherstop::FeatherStopModel& base,
                               const PointResult* near, double omega, double U) {
   StabilityOptions w = o;
-  if (near == nullptr || !near->ok) return w;
+  if (near == nullptr || !near->ok()) return w;
   w.trim.start_state = near->trim_state;
   if (!o.trim.windmilling) return w;
   const double r75 = 0.75 * base.rotor.radius;
@@ -149,8 +158,8 @@ Crossing refine(const featherstop::FeatherStopModel& base, double omega, double 
     const double m = 0.5 * (a + b);
     const PointResult p = safe_point(base, omega, m, warm_started(o, base, &lo_point, omega, m));
     ++c.evaluations;
-    if (!p.ok) ++c.failed;
-    const int k = p.ok ? continue_mode(lo, p.modes, o.tracking) : -1;
+    if (!p.ok()) ++c.failed;
+    const int k = p.ok() ? continue_mode(lo, p.modes, o.tracking) : -1;
     if (k < 0) {  // lost the mode: treat the point as the unstable side (conservative)
       b = m;
       continue;
@@ -179,7 +188,7 @@ Boundary locate_boundary(const featherstop::FeatherStopModel& base, RpmSweep& s,
   Boundary bd;
   const auto& pts = s.points;
   for (std::size_t j = 0; j < pts.size(); ++j) {
-    if (!pts[j].ok) continue;
+    if (!pts[j].ok()) continue;
     std::vector<std::size_t> unstable;
     for (std::size_t t = 0; t < s.tracks.size(); ++t) {
       const int k = s.tracks[t].index[j];
@@ -199,10 +208,10 @@ Boundary locate_boundary(const featherstop::FeatherStopModel& base, RpmSweep& s,
     for (std::size_t t : unstable) {
       // The stable side: the last trimmed point below j on which the track exists (failed points stepped over).
       std::size_t jp = j - 1;
-      while (jp > 0 && (!pts[jp].ok || s.tracks[t].index[jp] < 0)) --jp;
+      while (jp > 0 && (!pts[jp].ok() || s.tracks[t].index[jp] < 0)) --jp;
       const int k0 = s.tracks[t].index[jp], k1 = s.tracks[t].index[j];
       Crossing c;
-      if (k0 >= 0 && pts[jp].ok && o.locate_boundary) {
+      if (k0 >= 0 && pts[jp].ok() && o.locate_boundary) {
         c = refine(base, s.rotor_speed, pts[jp].airspeed, pts[j].airspeed, pts[jp].modes[static_cast<std::size_t>(k0)],
                    pts[j].modes[static_cast<std::size_t>(k1)], pts[jp], o);
         bd.skipped = static_cast<int>(j - jp - 1);
@@ -250,21 +259,18 @@ StabilityResult analyse_stability(const featherstop::FeatherStopModel& base, con
       const PointResult* near = warm >= 0 ? &s.points[static_cast<std::size_t>(warm)] : nullptr;
       PointResult p = safe_point(base, omega, U, warm_started(o, base, near, omega, U));
       s.points.push_back(std::move(p));
-      if (s.points.back().ok) warm = static_cast<std::ptrdiff_t>(s.points.size()) - 1;
+      if (s.points.back().ok()) warm = static_cast<std::ptrdiff_t>(s.points.size()) - 1;
       ++done;
       if (o.progress)
         o.progress(fmt::format("stability: {:.1f} rpm, {:.2f} m/s ({} of {}){}", omega / kRpmToRadPerSec, U, done, total,
-                               s.points.back().ok ? "" : ": " + s.points.back().message));
-      if (!s.points.back().ok && res.ok) {
-        res.ok = false;
-        res.message = s.points.back().message;
-      }
+                               s.points.back().ok() ? "" : ": " + s.points.back().summary.message));
+      absorb(res.summary, s.points.back().summary);
     }
     std::vector<std::vector<Mode>> modes;
     std::vector<bool> failed;
     for (const auto& p : s.points) {
       modes.push_back(p.modes);
-      failed.push_back(!p.ok);
+      failed.push_back(!p.ok());
     }
     s.tracks = track_modes(modes, o.tracking, failed);
     s.boundary = locate_boundary(base, s, o);
@@ -282,7 +288,7 @@ StabilityResult analyse_stability(const featherstop::FeatherStopModel& base, con
   }
   for (const auto& sw : res.sweeps)
     for (const auto& p : sw.points)
-      if (p.ok && res.coordinate_names.empty()) res.coordinate_names = p.coordinates;
+      if (p.ok() && res.coordinate_names.empty()) res.coordinate_names = p.coordinates;
   res.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }
