@@ -43,6 +43,20 @@ analysis::FoldingFlutterRequest small_flutter_request() {
   return fr;
 }
 
+/// A sharp-edged gust at 20 m/s, fold 0, state space on 4 modes, no maneuver, for `duration` seconds.
+analysis::FoldingGustRequest small_gust_request(double duration) {
+  analysis::FoldingGustRequest gr;
+  gr.fold_angles = {0.0};
+  gr.airspeeds = {20.0};
+  gr.modal_basis = 4;
+  gr.gusts = {analysis::sharp_edged_gust(1.0)};
+  gr.gust_names = {"sharp_edged"};
+  gr.transfer_function = false;
+  gr.maneuver = false;
+  gr.duration = duration;
+  return gr;
+}
+
 constexpr double kRoundoff = 1e-12;
 
 /// A small uniform aircraft: 3 hingeless blades of 1 m, a 2-m cantilever wing, a pylon 0.3 m mast.
@@ -276,15 +290,7 @@ TEST(AssemblySmallAircraft, EveryAnalysisRunsWithoutACaseFile) {
   run.sample_rate = 500.0;
   const auto res = featherstop::simulate(fs, run);
   EXPECT_TRUE(res.summary.ok()) << res.summary.message;
-  analysis::FoldingGustRequest gr;
-  gr.fold_angles = {0.0};
-  gr.airspeeds = {20.0};
-  gr.modal_basis = 4;
-  gr.gusts = {analysis::sharp_edged_gust(1.0)};
-  gr.gust_names = {"sharp_edged"};
-  gr.transfer_function = false;
-  gr.maneuver = false;
-  gr.duration = 0.1;
+  const analysis::FoldingGustRequest gr = small_gust_request(0.1);
   const auto gust = analysis::run_folding_gust(assembly::folding_model(a, {}), gr, nullptr);
   EXPECT_TRUE(gust.summary.ok()) << gust.summary.message;
   ASSERT_EQ(gust.points.size(), 1u);
@@ -550,15 +556,7 @@ TEST(AssemblySmallAircraft, Delta3ReachesEveryAnalysisOrItsSummarySaysWhyNot) {
   ASSERT_EQ(fla.points.front().in_vacuo.modes.size(), flb.points.front().in_vacuo.modes.size());
   for (std::size_t k = 0; k < fla.points.front().in_vacuo.modes.size(); ++k)
     EXPECT_EQ(fla.points.front().in_vacuo.modes[k].frequency, flb.points.front().in_vacuo.modes[k].frequency);
-  analysis::FoldingGustRequest gr;
-  gr.fold_angles = {0.0};
-  gr.airspeeds = {20.0};
-  gr.modal_basis = 4;
-  gr.gusts = {analysis::sharp_edged_gust(1.0)};
-  gr.gust_names = {"sharp_edged"};
-  gr.transfer_function = false;
-  gr.maneuver = false;
-  gr.duration = 0.2;
+  const analysis::FoldingGustRequest gr = small_gust_request(0.2);
   const auto gust_b = analysis::run_folding_gust(gb, gr, nullptr);
   for (const auto* notes : {&flb.notes, &gust_b.notes}) {
     ASSERT_EQ(notes->size(), 1u);
