@@ -107,14 +107,21 @@ TEST(StabilityTrim, WindmillingTrimFromAFarGuessFindsTheIdealTwistsZeroCollectiv
   EXPECT_LE(eq.residual, 1e-8 * eq.initial_residual + 1e-10);
 }
 
-TEST(StabilityTrim, NoWindmillingCollectiveWithDragInStillAirIsReportedWithTheReason) {
-  // At zero airspeed lift is normal to the disc and drag (cd0 0.01) always absorbs torque: no collective
-  // gives zero torque (windmilling needs an axial flow), so the trim fails with the search's reason.
+// A gimballed strip rotor at zero airspeed with profile drag (cd0 0.01): drag absorbs torque at every
+// collective, so no windmilling equilibrium exists.
+featherstop::FeatherStopModel still_air_gimbal_rotor_with_drag(double omega) {
   const stability_test::RotorSpec spec;
-  const double omega = 30.0;
   auto m = stability_test::strip_rotor(spec, 0.0, omega);
   m.rotor.airfoils = stability_test::lift_only_set(0.01);
   m.rotor.flapping = featherstop::FlappingModel::gimbal;
+  return m;
+}
+
+TEST(StabilityTrim, NoWindmillingCollectiveWithDragInStillAirIsReportedWithTheReason) {
+  // At zero airspeed lift is normal to the disc and drag (cd0 0.01) always absorbs torque: no collective
+  // gives zero torque (windmilling needs an axial flow), so the trim fails with the search's reason.
+  const double omega = 30.0;
+  const auto m = still_air_gimbal_rotor_with_drag(omega);
   TrimSettings t;
   t.windmilling = true;
   t.collective_search = 10.0 * kDegToRad;
@@ -130,11 +137,8 @@ TEST(StabilityTrim, AStillAirWindmillingPointFailsAsNotConvergedAndTheSweepSaysS
   // The still-air rotor above (drag absorbs torque at every collective) as a sweep point: the trim's
   // search ends without a root, so the point's status is not_converged (not failed or not_finite), the
   // sweep's summary takes it (first failed point) and counts the point.
-  const stability_test::RotorSpec spec;
   const double omega = 30.0;
-  auto m = stability_test::strip_rotor(spec, 0.0, omega);
-  m.rotor.airfoils = stability_test::lift_only_set(0.01);
-  m.rotor.flapping = featherstop::FlappingModel::gimbal;
+  const auto m = still_air_gimbal_rotor_with_drag(omega);
   StabilityOptions o;
   o.rotor_speeds = {omega};
   o.airspeeds = {0.0};
