@@ -61,7 +61,7 @@ AirfoilList read_airfoils(CaseNode& parent, const std::filesystem::path& case_di
       const std::string expected = "an existing C81 (.c81) or CSV (.csv) airfoil table file, relative to the case file";
       if (!aero::is_airfoil_file(path)) {
         item.problem("file", expected, fmt::format("'{}' (extension '{}')", f, path.extension().string()));
-      } else if (!std::filesystem::is_regular_file(path)) {
+      } else if (std::error_code no_file; !std::filesystem::is_regular_file(path, no_file)) {  // (too long: no file)
         item.problem("file", expected, fmt::format("'{}' (no such file: {})", f, path.string()));
       } else {
         s.airfoil.table = path.string();

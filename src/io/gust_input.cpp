@@ -142,7 +142,8 @@ FoldingGustCase read_case(const OpenCase& oc, const std::filesystem::path& dir) 
     CaseNode root = oc.root();
     CaseNode g = root.child("gust");
     std::optional<OpenCase> ref;
-    if (auto fc = g.optional_text("folding_case"); fc && !std::filesystem::is_regular_file(dir / *fc)) {
+    std::error_code no_file;  // the non-throwing overload: a name the system cannot look up (too long) is no file
+    if (auto fc = g.optional_text("folding_case"); fc && !std::filesystem::is_regular_file(dir / *fc, no_file)) {
       g.problem("folding_case", "a readable case file (relative to this file's folder)", "'" + *fc + "': no such file");
     } else if (fc) {
       ref.emplace(open_case(dir / *fc));
