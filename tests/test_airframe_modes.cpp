@@ -4,16 +4,21 @@
 
 #include "test_support.hpp"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "airframe/airframe_modes.hpp"
+#include "assembly/aircraft_models.hpp"
 #include "core/diagnostics.hpp"
 #include "core/units.hpp"
 #include "io/airframe_input.hpp"
 #include "io/airframe_output.hpp"
+#include "model/validate.hpp"
 #include "structure/beam_element.hpp"
 
 // File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
@@ -297,6 +302,229 @@ TEST(AirframeModes, WritesCsvWithUnitsAndJson) {
 }
 
 // ---------------------------------------------------------------------------------------------------------
+// Elastic fuselage (report IV.A.3.a: beam fuselage, empennage and proprotor lumped rigid masses)
+
+namespace {
+
+// Uniform fuselage beam: length 12 m, stations 2..14 m (any origin), wing at 6.8 m.
+constexpr double kFusLength = 12.0, kFusFront = 2.0;
+constexpr double kEiVertical = 2.0e8, kEiLateral = 3.5e8, kFusMassPerLength = 250.0;
+
+ElasticFuselage uniform_fuselage() {
+  ElasticFuselage f;
+  f.stations = {kFusFront, kFusFront + kFusLength};
+  FuselageSection c;
+  c.ei_vertical = kEiVertical;
+  c.ei_lateral = kEiLateral;
+  c.mass_per_length = kFusMassPerLength;
+  c.roll_inertia = 10.0;
+  f.sections = {c, c};
+  f.wing_station = kFusFront + 0.4 * kFusLength;
+  f.empennage_station = f.crew_station = f.cg_station = f.wing_station;
+  return f;
+}
+
+// A wing that adds neither mass nor compliance where it matters: 0.1 m long, 1e-6 kg/m, EI = GJ = 1e11 N m^2
+// (tip stiffness 3e14 N/m), a pylon of `pylon_mass` on rigid springs at its tip, no hub or rotor mass. Model
+// it with one wing element (stiffer elements only worsen the conditioning of the eigenproblem).
+AirframeModel wing_on_fuselage(double pylon_mass, RootCondition root) {
+  AirframeModel m;
+  m.name = "beam fuselage";
+  m.wing_length = 0.1;
+  WingSection s;
+  s.ei_beam = s.ei_chord = s.gj = 1e11;
+  s.mass_per_length = 1e-6;
+  m.wing.span = {0.0, 0.1};
+  m.wing.sections = {s, s};
+  m.root = root;
+  m.elastic_fuselage = uniform_fuselage();
+  m.pylon.mass = pylon_mass;
+  m.attachment = {kRigid, kRigid};
+  return m;
+}
+
+// Free-free Euler-Bernoulli beam: beta_n L (Blevins, Formulas for Natural Frequency and Mode Shape, Table 8-1).
+constexpr double kFreeFreeBetaL[2] = {4.7300407, 7.8532046};
+double free_free_omega(int n, double ei) {
+  const double bl = kFreeFreeBetaL[n];
+  return bl * bl * std::sqrt(ei / (kFusMassPerLength * std::pow(kFusLength, 4)));
+}
+
+// Free-free uniform beam (EI, m, L) with a point mass M at x = a, by the exact frequency equation: two segments
+// of w = A cos + B sin + C cosh + D sinh (beta x); free ends (w'' = w''' = 0); w, w', w'' continuous at a and
+// the shear jump EI (w'''(a+) - w'''(a-)) = M omega^2 w(a); the determinant's roots in beta by a scan and
+// bisection. Independent of the finite elements.
+std::vector<double> point_mass_beam_omegas(double ei, double mpl, double len, double a, double point_mass,
+                                           int count) {
+  auto f = [](double z, int d) {  // d-th derivative / beta^d of the four functions at z = beta x
+    const double c = std::cos(z), sn = std::sin(z), ch = std::cosh(z), sh = std::sinh(z);
+    switch (d) {
+      case 0: return Eigen::RowVector4d(c, sn, ch, sh);
+      case 1: return Eigen::RowVector4d(-sn, c, sh, ch);
+      case 2: return Eigen::RowVector4d(-c, -sn, ch, sh);
+      default: return Eigen::RowVector4d(sn, -c, sh, ch);
+    }
+  };
+  auto det = [&](double beta) {
+    Eigen::Matrix<double, 8, 8> k = Eigen::Matrix<double, 8, 8>::Zero();
+    const double za = beta * a, zb = beta * (len - a);
+    k.block<1, 4>(0, 0) = f(0, 2);
+    k.block<1, 4>(1, 0) = f(0, 3);
+    k.block<1, 4>(2, 4) = f(zb, 2);
+    k.block<1, 4>(3, 4) = f(zb, 3);
+    for (int d = 0; d < 3; ++d) {
+      k.block<1, 4>(4 + d, 0) = f(za, d);
+      k.block<1, 4>(4 + d, 4) = -f(0, d);
+    }
+    k.block<1, 4>(7, 0) = -f(za, 3) - point_mass / mpl * beta * f(za, 0);
+    k.block<1, 4>(7, 4) = f(0, 3);
+    return k.determinant();
+  };
+  std::vector<double> out;
+  const double step = 0.002 / len;
+  double lo = 1.0 / len, dlo = det(lo);
+  while (static_cast<int>(out.size()) < count && lo < 100.0 / len) {
+    const double hi = lo + step, dhi = det(hi);
+    if ((dlo < 0) != (dhi < 0)) {
+      double x0 = lo, x1 = hi, d0 = dlo;
+      for (int it = 0; it < 200 && x1 - x0 > 1e-14 * x1; ++it) {
+        const double xm = 0.5 * (x0 + x1), dm = det(xm);
+        if ((dm < 0) == (d0 < 0)) {
+          x0 = xm;
+          d0 = dm;
+        } else {
+          x1 = xm;
+        }
+      }
+      const double beta = 0.5 * (x0 + x1);
+      out.push_back(beta * beta * std::sqrt(ei / mpl));
+    }
+    lo = hi;
+    dlo = dhi;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(AirframeFuselage, FreeFreeUniformBeamMatchesClosedFormVerticalAndLateral) {
+  // The fuselage alone (wing and pylon 1e-6 kg): the symmetric modes are its vertical bending (EI_vertical),
+  // the antisymmetric its lateral bending (EI_lateral), omega = (beta L)^2 sqrt(EI / (m L^4)).
+  // Consistent mass, 40 elements: the cubic element's error is O(h^4), measured 1.5e-7 .. 1.05e-6, so 2e-6.
+  // Lumped mass (the report's strip model), 40 elements: O(h^2), measured 1.9e-3 (1st) and 3.3e-3 (2nd), so
+  // 5e-3; 80 elements cut the error by 4 +- 0.4 (the O(h^2) rate).
+  constexpr double kConsistentTolerance = 2e-6, kLumpedTolerance = 5e-3;
+  for (auto root : {RootCondition::free_free_symmetric, RootCondition::free_free_antisymmetric}) {
+    const double ei = root == RootCondition::free_free_symmetric ? kEiVertical : kEiLateral;
+    const std::string kind = root == RootCondition::free_free_symmetric ? "vertical" : "lateral";
+    const AirframeModel m = wing_on_fuselage(1e-6, root);
+    AirframeOptions opt;
+    opt.mode_count = 2;
+    opt.element_count = 1;
+    opt.fuselage_element_count = 40;
+    opt.mass_model = structure::MassModel::consistent;
+    auto r = airframe_modes_at(m, opt, 0.0);
+    EXPECT_EQ(r.rigid_body_modes_removed, 3);
+    ASSERT_EQ(r.modes.size(), 2u);
+    EXPECT_TRUE(r.elastic_fuselage);
+    for (int n = 0; n < 2; ++n) {
+      EXPECT_NEAR(r.modes[n].frequency, free_free_omega(n, ei), kConsistentTolerance * free_free_omega(n, ei)) << kind;
+      EXPECT_EQ(r.modes[n].name, n == 0 ? "fuselage " + kind : "fuselage 2nd " + kind);
+    }
+    opt.mass_model = structure::MassModel::lumped;
+    std::array<double, 2> err40{};
+    r = airframe_modes_at(m, opt, 0.0);
+    for (int n = 0; n < 2; ++n) {
+      err40[n] = std::abs(r.modes[n].frequency / free_free_omega(n, ei) - 1.0);
+      EXPECT_LT(err40[n], kLumpedTolerance) << kind << " mode " << n + 1;
+    }
+    opt.fuselage_element_count = 80;
+    r = airframe_modes_at(m, opt, 0.0);
+    for (int n = 0; n < 2; ++n) {
+      const double err80 = std::abs(r.modes[n].frequency / free_free_omega(n, ei) - 1.0);
+      EXPECT_NEAR(err40[n] / err80, 4.0, 0.4) << kind << " mode " << n + 1;  // O(h^2) convergence
+    }
+  }
+}
+
+TEST(AirframeFuselage, RigidWingMassAtItsStationMatchesTheExactPointMassBeam) {
+  // A stiff wing with a 600 kg pylon at its tip is, for vertical bending, a point mass at the wing station
+  // (its offset is along Y_F, the pitch axis). Against the exact two-segment solution above: consistent mass,
+  // 60 elements (O(h^4)) and the wing's compliance ((omega / omega_wing)^2 <= 1e-6): measured 1.7e-8, 1.4e-7,
+  // 6.7e-7 for the first three, so 2e-6.
+  constexpr double kPointMass = 600.0, kTolerance = 2e-6;
+  const AirframeModel m = wing_on_fuselage(kPointMass, RootCondition::free_free_symmetric);
+  AirframeOptions opt;
+  opt.mode_count = 3;
+  opt.element_count = 1;
+  opt.fuselage_element_count = 60;
+  opt.mass_model = structure::MassModel::consistent;
+  const auto r = airframe_modes_at(m, opt, 0.0);
+  // the half model carries half the beam and the pylon: the same M / (m L) as the whole beam with twice M
+  const auto exact = point_mass_beam_omegas(0.5 * kEiVertical, 0.5 * kFusMassPerLength, kFusLength,
+                                            0.4 * kFusLength, kPointMass, 3);
+  ASSERT_EQ(r.modes.size(), 3u);
+  ASSERT_EQ(exact.size(), 3u);
+  for (int n = 0; n < 3; ++n) {
+    EXPECT_NEAR(r.modes[n].frequency, exact[n], kTolerance * exact[n]) << "mode " << n + 1;
+    EXPECT_NE(r.modes[n].name.find("fuselage"), std::string::npos) << r.modes[n].name;
+  }
+  // the mass lowers the first two frequencies below the bare beam's: the sign of the shear jump
+  for (int n = 0; n < 2; ++n) EXPECT_LT(exact[n], free_free_omega(n, kEiVertical));
+}
+
+TEST(AirframeFuselage, ResponsePointsFollowTheBeamAndOutputsNameTheModes) {
+  // Crew station at the nose, cg at mid-length: the first free-free bending mode is largest at the ends (the
+  // normalisation makes the largest translation 1) and its mid-length deflection is shape(L/2) / shape(0) of the closed-form shape
+  // (Blevins Table 8-1); lumped mass, 20 elements: within 1 %.
+  AirframeModel m = wing_on_fuselage(1e-6, RootCondition::free_free_symmetric);
+  m.elastic_fuselage.crew_station = kFusFront;
+  m.elastic_fuselage.cg_station = kFusFront + 0.5 * kFusLength;
+  AirframeOptions opt;
+  opt.mode_count = 1;
+  opt.element_count = 1;
+  const auto r = airframe_modes_at(m, opt, 0.0);
+  ASSERT_EQ(r.modes.size(), 1u);
+  const auto& md = r.modes[0];
+  EXPECT_LE(std::abs(md.crew_station[2]), 1.0 + 1e-12);
+  const double bl = kFreeFreeBetaL[0], sigma = (std::cosh(bl) - std::cos(bl)) / (std::sinh(bl) - std::sin(bl));
+  auto shape = [&](double x) {
+    const double z = bl * x;
+    return std::cosh(z) + std::cos(z) - sigma * (std::sinh(z) + std::sin(z));
+  };
+  const double ratio = shape(0.5) / shape(0.0);
+  EXPECT_NEAR(md.cg_station[2] / md.crew_station[2], ratio, 0.01 * std::abs(ratio));
+  EXPECT_NEAR(md.fuselage_strain_energy_share[0], 1.0, 1e-6);
+  const auto dir = std::filesystem::temp_directory_path() / "ff_airframe_fuselage_out";
+  io::write_airframe_modes({r}, dir, unit_system_si());
+  EXPECT_NE(read_text(dir / "summary.json").find("fuselage vertical"), std::string::npos);
+  EXPECT_NE(read_text(dir / "airframe_frequencies.csv").find("share_fuselage_vertical"), std::string::npos);
+  EXPECT_NE(read_text(dir / "airframe_fuselage_points.csv").find("crew_phi_Z"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AirframeFuselage, WingPylonOnASoftFuselageNamesTableVModes) {
+  // Mode identification with the wing and pylon of the closed-form tests on the uniform fuselage with an
+  // empennage: the symmetric set names a 'fuselage vertical' mode, the antisymmetric a 'fuselage lateral'.
+  AirframeModel m = pylon_on_wing();
+  for (auto& s : m.wing.sections) s.mass_per_length = 8.0, s.torsional_inertia = 0.2;
+  m.elastic_fuselage = uniform_fuselage();
+  m.elastic_fuselage.empennage_station = kFusFront + kFusLength;
+  m.elastic_fuselage.empennage_mass = 150.0;
+  m.elastic_fuselage.empennage_pitch_inertia = m.elastic_fuselage.empennage_yaw_inertia = 40.0;
+  AirframeOptions opt;
+  opt.mode_count = 6;
+  for (auto root : {RootCondition::free_free_symmetric, RootCondition::free_free_antisymmetric}) {
+    m.root = root;
+    const auto r = airframe_modes_at(m, opt, 0.0);
+    std::string names;
+    for (const auto& md : r.modes) names += md.name + fmt::format(" {:.3f} Hz; ", md.frequency / (2 * kPi));
+    const std::string want = root == RootCondition::free_free_symmetric ? "fuselage vertical" : "fuselage lateral";
+    EXPECT_NE(names.find(want), std::string::npos) << names;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------------
 // Bad input
 
 namespace {
@@ -376,6 +604,111 @@ TEST(AirframeInput, WeightAndMassTogetherIsAnError) {
 TEST(AirframeInput, UnknownKeyIsReported) {
   const auto msg = input_error(with(with(kGoodCase, "PITCH", "rigid"), "z_p: 7.1", "zp: 7.1"));
   EXPECT_NE(msg.find("airframe.pylon.zp"), std::string::npos) << msg;
+}
+
+TEST(AirframeFuselage, AircraftModelCarriesTheElasticFuselageAndValidatesIt) {
+  // airframe model -> model::Aircraft -> airframe model: the same modes bit for bit; model::validate lists
+  // every problem of an elastic fuselage at once.
+  AirframeModel m = wing_on_fuselage(50.0, RootCondition::free_free_symmetric);
+  m.elastic_fuselage.empennage_mass = 80.0;
+  m.elastic_fuselage.empennage_station = kFusFront + kFusLength;
+  model::Aircraft a;
+  assembly::fill_from(a, m);
+  EXPECT_TRUE(a.fuselage.elastic.present());
+  EXPECT_EQ(model::validate(a).format().find("fuselage"), std::string::npos) << model::validate(a).format();  // (no rotor)
+  const AirframeModel back = assembly::airframe_model(a);
+  AirframeOptions opt;
+  opt.mode_count = 3;
+  opt.element_count = 1;
+  const auto r0 = airframe_modes_at(m, opt, 0.0), r1 = airframe_modes_at(back, opt, 0.0);
+  ASSERT_EQ(r0.modes.size(), r1.modes.size());
+  for (std::size_t k = 0; k < r0.modes.size(); ++k) EXPECT_EQ(r0.modes[k].frequency, r1.modes[k].frequency);
+  EXPECT_EQ(modes_key(m, opt, 0.0), modes_key(back, opt, 0.0));
+  a.fuselage.elastic.wing_station = 100.0;
+  a.fuselage.elastic.sections.column[model::column::ei_lateral][1] = -1.0;
+  a.fuselage.mass = 5.0;
+  const auto report = model::validate(a).format();
+  EXPECT_NE(report.find("fuselage.elastic.wing_station"), std::string::npos) << report;
+  EXPECT_NE(report.find("fuselage.elastic.sections.ei_lateral[1]"), std::string::npos) << report;
+  EXPECT_NE(report.find("fuselage.mass"), std::string::npos) << report;
+}
+
+namespace {
+// A free-free case with an elastic fuselage; U is the unit system, the numbers are in its units.
+std::string elastic_case(const std::string& units) {
+  return "units: " + units + R"(
+airframe:
+  wing:
+    length: 30
+    root: free_free_antisymmetric
+    sections:
+      columns: [span, ei_beam, ei_chord, gj, weight_per_length]
+      rows:
+        - [0, 400000, 1000000, 300000, 0.1]
+        - [30, 400000, 1000000, 300000, 0.1]
+  fuselage:
+    elastic:
+      sections:
+        columns: [station, ei_vertical, ei_lateral, weight_per_length, roll_inertia]
+        rows:
+          - [10, 2000000, 3000000, 0.5, 0.01]
+          - [110, 2000000, 3000000, 0.5, 0.01]
+      wing_station: 60
+      crew_station: 15
+      cg_station: 62
+      empennage: {station: 105, weight: 3, pitch_inertia: 0.2, yaw_inertia: 0.3}
+  pylon:
+    weight: 8.8
+    z_p: 7.1
+    pitch_inertia: 0.77
+    pitch_spring: rigid
+    yaw_spring: rigid
+  hub:
+    mast_length: 10
+)";
+}
+}  // namespace
+
+TEST(AirframeInput, ElasticFuselageReadsInEveryUnitSystem) {
+  // Length, stiffness, weight per length, roll inertia per length, weight and inertia converted by the unit
+  // system's factors (in-lbf-s: 0.0254 m, 4.4482216152605 N; ft-lbf-s: 0.3048 m; SI: as given).
+  for (const auto& [units, len] : {std::pair<std::string, double>{"in-lbf-s", 0.0254}, {"ft-lbf-s", 0.3048},
+                                   {"SI", 1.0}}) {
+    const double force = units == "SI" ? 1.0 : kNewtonsPerPoundForce;
+    const auto c = io::parse_airframe_case(elastic_case(units), "case.yaml");
+    const auto& f = c.model.elastic_fuselage;
+    ASSERT_TRUE(f.present()) << units;
+    ASSERT_EQ(f.stations.size(), 2u);
+    EXPECT_NEAR(f.stations[1], 110 * len, 1e-12) << units;
+    EXPECT_NEAR(f.wing_station, 60 * len, 1e-12) << units;
+    EXPECT_NEAR(f.crew_station, 15 * len, 1e-12) << units;
+    EXPECT_NEAR(f.cg_station, 62 * len, 1e-12) << units;
+    EXPECT_NEAR(f.empennage_station, 105 * len, 1e-12) << units;
+    EXPECT_NEAR(f.sections[0].ei_vertical / (2e6 * force * len * len), 1.0, 1e-12) << units;
+    EXPECT_NEAR(f.sections[0].ei_lateral / (3e6 * force * len * len), 1.0, 1e-12) << units;
+    EXPECT_NEAR(f.sections[0].mass_per_length / (0.5 * force / len / kStandardGravity), 1.0, 1e-12) << units;
+    EXPECT_NEAR(f.sections[0].roll_inertia / (0.01 * force), 1.0, 1e-12) << units;  // F s^2
+    EXPECT_NEAR(f.empennage_mass / (3 * force / kStandardGravity), 1.0, 1e-12) << units;
+    EXPECT_NEAR(f.empennage_yaw_inertia / (0.3 * force * len), 1.0, 1e-12) << units;  // F s^2 L
+    EXPECT_EQ(c.model.fuselage.mass, 0.0);
+  }
+}
+
+TEST(AirframeInput, ElasticFuselageProblemsAreAllNamed) {
+  // all at once: a station outside, an unknown key, a rigid key beside elastic, a negative stiffness
+  const auto msg = input_error(with(with(with(with(elastic_case("in-lbf-s"), "wing_station: 60", "wing_station: 250"),
+                                              "cg_station: 62", "cg_station: 62\n      crew_stn: 1"),
+                                         "  fuselage:\n", "  fuselage:\n    weight: 100\n"),
+                                    "[110, 2000000", "[110, -2000000"));
+  EXPECT_NE(msg.find("airframe.fuselage.elastic.wing_station"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("within the fuselage stations [10, 110]"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("airframe.fuselage.elastic.crew_stn"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("airframe.fuselage.weight"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("airframe.fuselage.elastic.sections.rows[1][1]"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("case.yaml:"), std::string::npos) << msg;
+  // a cantilevered wing has no fuselage at all
+  const auto cant = input_error(with(elastic_case("SI"), "root: free_free_antisymmetric", "root: cantilever"));
+  EXPECT_NE(cant.find("airframe.fuselage"), std::string::npos) << cant;
 }
 
 TEST(AirframeInput, FreePylonPitchIsAMechanismNamedInTheError) {

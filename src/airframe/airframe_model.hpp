@@ -63,6 +63,30 @@ struct Fuselage {
   double cg_z = 0;           ///< cg position from the centreline node, Z_F [m]
 };
 
+/// Fuselage section at one fuselage station (whole-aircraft values; the semispan model carries half).
+struct FuselageSection {
+  double ei_vertical = 0;       ///< EI for bending in the X_F-Z_F plane [N m^2]
+  double ei_lateral = 0;        ///< EI for bending in the X_F-Y_F plane [N m^2]
+  double gj = 0;                ///< [N m^2]; 0: torsionally rigid
+  double mass_per_length = 0;   ///< [kg/m]
+  double roll_inertia = 0;      ///< mass moment per length about the fuselage axis [kg m]
+};
+
+/// Elastic fuselage of a free-free model (report IV.A.3.a: beam elements, empennage lumped rigid): a beam on
+/// the X_F axis through the centreline node. Stations are fuselage stations (aft positive, any origin); the
+/// wing's elastic-axis origin is at `wing_station`. Replaces the rigid Fuselage when `stations` is not empty.
+struct ElasticFuselage {
+  std::vector<double> stations;  ///< strictly increasing, nose to tail [m]
+  std::vector<FuselageSection> sections;  ///< linear between stations
+  double wing_station = 0;       ///< [m], within the stations
+  double empennage_station = 0;  ///< [m], within the stations
+  double empennage_mass = 0;     ///< [kg]
+  double empennage_roll_inertia = 0, empennage_pitch_inertia = 0, empennage_yaw_inertia = 0;  ///< about its cg
+  double crew_station = 0;       ///< response point [m]
+  double cg_station = 0;         ///< response point [m]
+  [[nodiscard]] bool present() const { return !stations.empty(); }
+};
+
 inline constexpr double kRigid = std::numeric_limits<double>::infinity();
 
 /// Pylon to wing-tip attachment: pitch about the conversion axis (Y_F) and yaw about the pylon X axis
@@ -114,6 +138,7 @@ struct AirframeModel {
   std::vector<WingLumpedMass> lumped_masses;
   RootCondition root = RootCondition::cantilever;
   Fuselage fuselage;
+  ElasticFuselage elastic_fuselage;  ///< free-free models only; when present, `fuselage` must be all zero
   Pylon pylon;
   PylonAttachment attachment;
   Hub hub;

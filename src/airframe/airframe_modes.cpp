@@ -82,7 +82,96 @@ struct Built {
   // node-lumped strip masses (eq. 95 with strips at the nodes)
   std::vector<double> node_mass, node_moment, node_inertia;
   std::vector<std::pair<int, int>> root_free_dofs;  // root DOFs left free (free-free models)
+  std::vector<int> fuselage_nodes;                  // elastic fuselage, nose to tail (the root among them)
+  int fuselage_first_beam = -1;                     // beams from here on are fuselage elements
+  int crew_node = -1, cg_node = -1;
 };
+
+FuselageSection fuselage_section_at(const ElasticFuselage& f, double x) {
+  std::vector<double> v(f.stations.size());
+  auto field = [&](double FuselageSection::*m) {
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = f.sections[i].*m;
+    return interp_linear(f.stations, v, x);
+  };
+  return {field(&FuselageSection::ei_vertical), field(&FuselageSection::ei_lateral), field(&FuselageSection::gj),
+          field(&FuselageSection::mass_per_length), field(&FuselageSection::roll_inertia)};
+}
+
+// Uniform stations over [lo, hi] with n elements; each special station takes the nearest unclaimed interior
+// node, or a node of its own when none is free (as the wing's lumped masses do).
+std::vector<double> stations_with(double lo, double hi, int n, const std::vector<double>& special) {
+  std::vector<double> s;
+  for (int k = 0; k <= n; ++k) s.push_back(lo + (hi - lo) * k / n);
+  std::vector<bool> claimed(s.size(), false);
+  const double merge = 1e-6 * (hi - lo);
+  std::vector<double> extra;
+  for (double x : special) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < s.size(); ++k)
+      if (std::abs(s[k] - x) < std::abs(s[best] - x)) best = k;
+    if (std::abs(s[best] - x) < merge) {
+      claimed[best] = true;
+    } else if (!claimed[best] && best > 0 && best + 1 < s.size()) {
+      s[best] = x;
+      claimed[best] = true;
+    } else {
+      extra.push_back(x);
+    }
+  }
+  for (double x : extra) {
+    bool near = false;
+    for (double y : s) near = near || std::abs(x - y) < merge;
+    if (!near) s.push_back(x);
+  }
+  std::sort(s.begin(), s.end());
+  return s;
+}
+
+int nearest(const std::vector<double>& s, double x) {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < s.size(); ++k)
+    if (std::abs(s[k] - x) < std::abs(s[best] - x)) best = k;
+  return static_cast<int>(best);
+}
+
+// Half the elastic fuselage on the X_F axis (the semispan model's share, like the rigid fuselage's), the
+// root node at the wing station; the plane-of-symmetry DOFs of the root condition fixed at every node.
+void add_elastic_fuselage(const AirframeModel& m, const AirframeOptions& opt, Built& b,
+                          const std::array<int, 3>& fixed) {
+  const auto& f = m.elastic_fuselage;
+  const std::vector<double> st = stations_with(f.stations.front(), f.stations.back(), opt.fuselage_element_count,
+                                               {f.wing_station, f.empennage_station, f.crew_station, f.cg_station});
+  const int root = b.wing_nodes.front();
+  const int at_wing = nearest(st, f.wing_station);
+  for (std::size_t k = 0; k < st.size(); ++k)
+    b.fuselage_nodes.push_back(static_cast<int>(k) == at_wing
+                                   ? root
+                                   : b.frame.add_node(Vector3d(f.wing_station - st[k], 0, 0),
+                                                      fmt::format("fuselage station {:.4g} m", st[k])));
+  b.fuselage_first_beam = static_cast<int>(b.frame.beams().size());
+  for (std::size_t k = 0; k + 1 < st.size(); ++k) {
+    const double h = st[k + 1] - st[k];
+    const FuselageSection c = fuselage_section_at(f, 0.5 * (st[k] + st[k + 1]));
+    const double ei_max = std::max(c.ei_vertical, c.ei_lateral);
+    // local x aft, local y = Y_F: EI about local y is the vertical bending, about local z the lateral
+    structure::BeamStiffness bs{0.5 * 1e3 * ei_max / (h * h), 0.5 * (c.gj > 0 ? c.gj : 1e4 * ei_max),
+                                0.5 * c.ei_vertical, 0.5 * c.ei_lateral};  // EA, and GJ when 0: effectively rigid
+    const auto sm = structure::strip_section_mass(0.5 * c.mass_per_length, 0.0, 0.5 * c.roll_inertia);
+    b.frame.add_beam(b.fuselage_nodes[k], b.fuselage_nodes[k + 1], bs, sm, Vector3d(0, 1, 0), opt.mass_model,
+                     fmt::format("fuselage element {} ({:.4g} to {:.4g} m)", k + 1, st[k], st[k + 1]));
+  }
+  if (f.empennage_mass > 0.0) {
+    Matrix3d j = Matrix3d::Zero();
+    j.diagonal() << 0.5 * f.empennage_roll_inertia, 0.5 * f.empennage_pitch_inertia, 0.5 * f.empennage_yaw_inertia;
+    b.frame.add_point_mass(b.fuselage_nodes[nearest(st, f.empennage_station)], 0.5 * f.empennage_mass,
+                           Vector3d::Zero(), j);
+  }
+  b.crew_node = b.fuselage_nodes[nearest(st, f.crew_station)];
+  b.cg_node = b.fuselage_nodes[nearest(st, f.cg_station)];
+  for (int n : b.fuselage_nodes)
+    for (int d : fixed)
+      if (n != root) b.frame.fix(n, d);
+}
 
 std::vector<double> node_stations(const AirframeModel& m, int n) {
   // Uniform nodes; each lumped mass takes the nearest free interior node (so no element gets shorter than
@@ -155,12 +244,16 @@ Built build(const AirframeModel& m, const AirframeOptions& opt, double theta_pc,
   if (m.root == RootCondition::cantilever) {
     for (int d = 0; d < 6; ++d) b.frame.fix(root, d);
   } else {
-    const auto& f = m.fuselage;
-    Matrix3d j = Matrix3d::Zero();
-    j.diagonal() << 0.5 * f.roll_inertia, 0.5 * f.pitch_inertia, 0.5 * f.yaw_inertia;
-    b.frame.add_point_mass(root, 0.5 * f.mass, Vector3d(f.cg_x, 0, f.cg_z), j);
     const std::array<int, 3> fixed = m.root == RootCondition::free_free_symmetric ? std::array<int, 3>{1, 3, 5}
                                                                                   : std::array<int, 3>{0, 2, 4};
+    if (m.elastic_fuselage.present()) {
+      add_elastic_fuselage(m, opt, b, fixed);
+    } else {
+      const auto& f = m.fuselage;
+      Matrix3d j = Matrix3d::Zero();
+      j.diagonal() << 0.5 * f.roll_inertia, 0.5 * f.pitch_inertia, 0.5 * f.yaw_inertia;
+      b.frame.add_point_mass(root, 0.5 * f.mass, Vector3d(f.cg_x, 0, f.cg_z), j);
+    }
     for (int d = 0; d < 6; ++d) {
       if (std::find(fixed.begin(), fixed.end(), d) != fixed.end())
         b.frame.fix(root, d);
@@ -284,8 +377,33 @@ void validate(const AirframeModel& m) {
           fmt::format("pylon yaw spring must be >= 0 (or rigid), found {}", m.attachment.yaw_spring));
   require(m.hub.mass >= 0 && m.rotor.mass >= 0 && m.rotor.diametral_inertia >= 0, "hub and rotor masses must be >= 0");
   require(m.hub.mast_length >= 0, "mast length must be >= 0");
-  if (m.root != RootCondition::cantilever)
+  const auto& ef = m.elastic_fuselage;
+  if (m.root != RootCondition::cantilever && !ef.present())
     require(m.fuselage.mass > 0, "a free-free model needs a fuselage mass > 0");
+  if (ef.present()) {
+    require(m.root != RootCondition::cantilever, "an elastic fuselage needs a free-free root condition");
+    require(m.fuselage.mass == 0 && m.fuselage.roll_inertia == 0 && m.fuselage.pitch_inertia == 0 &&
+                m.fuselage.yaw_inertia == 0 && m.fuselage.cg_x == 0 && m.fuselage.cg_z == 0,
+            "an elastic fuselage replaces the rigid one: rigid fuselage mass, inertias and cg must be 0");
+    require(ef.stations.size() == ef.sections.size() && ef.stations.size() >= 2 && strictly_increasing(ef.stations),
+            "elastic fuselage stations: at least two, strictly increasing");
+    for (std::size_t i = 0; i < ef.stations.size(); ++i) {
+      const auto& c = ef.sections[i];
+      const std::string at = fmt::format("fuselage station {} ({} m)", i, ef.stations[i]);
+      require(c.ei_vertical > 0 && c.ei_lateral > 0,
+              at + fmt::format(": EI vertical and lateral must be > 0, found {} and {}", c.ei_vertical, c.ei_lateral));
+      require(c.gj >= 0, at + fmt::format(": GJ must be >= 0 (0: torsionally rigid), found {}", c.gj));
+      require(c.mass_per_length > 0, at + fmt::format(": mass per length must be > 0, found {}", c.mass_per_length));
+      require(c.roll_inertia >= 0, at + fmt::format(": roll inertia per length must be >= 0, found {}", c.roll_inertia));
+    }
+    const double lo = ef.stations.front(), hi = ef.stations.back();
+    for (const auto& [what, x] : {std::pair<const char*, double>{"wing", ef.wing_station},
+                                  {"empennage", ef.empennage_station}, {"crew", ef.crew_station}, {"cg", ef.cg_station}})
+      require(x >= lo && x <= hi, fmt::format("{} station {} m is outside the fuselage [{}, {}]", what, x, lo, hi));
+    require(ef.empennage_mass >= 0 && ef.empennage_roll_inertia >= 0 && ef.empennage_pitch_inertia >= 0 &&
+                ef.empennage_yaw_inertia >= 0,
+            "empennage mass and inertias must be >= 0");
+  }
   for (std::size_t k = 0; k < m.strip_span.size(); ++k)
     require(m.strip_span[k] >= 0 && m.strip_span[k] <= m.wing_length * (1 + 1e-12) &&
                 (k == 0 || m.strip_span[k] > m.strip_span[k - 1]),
@@ -333,6 +451,15 @@ std::string modes_key(const AirframeModel& m, const AirframeOptions& o, double t
     k.add(v);
   k.add(static_cast<int>(m.rotor.gimbal));
   k.add(m.strip_span);
+  if (const auto& ef = m.elastic_fuselage; ef.present()) {
+    k.add(ef.stations);
+    for (const auto& c : ef.sections)
+      for (double v : {c.ei_vertical, c.ei_lateral, c.gj, c.mass_per_length, c.roll_inertia}) k.add(v);
+    for (double v : {ef.wing_station, ef.empennage_station, ef.empennage_mass, ef.empennage_roll_inertia,
+                     ef.empennage_pitch_inertia, ef.empennage_yaw_inertia, ef.crew_station, ef.cg_station})
+      k.add(v);
+    k.add(o.fuselage_element_count);
+  }
   k.add(o.mode_count);
   k.add(o.element_count);
   k.add(static_cast<int>(o.mass_model));
@@ -356,6 +483,9 @@ AirframeModes compute_modes_at(const AirframeModel& m, const AirframeOptions& op
     throw std::invalid_argument(fmt::format("airframe options: element count must be in [1, 200], found {}",
                                             opt.element_count));
   if (opt.mode_count < 1) throw std::invalid_argument("airframe options: mode count must be >= 1");
+  if (m.elastic_fuselage.present() && (opt.fuselage_element_count < 1 || opt.fuselage_element_count > 200))
+    throw std::invalid_argument(fmt::format("airframe options: fuselage element count must be in [1, 200], found {}",
+                                            opt.fuselage_element_count));
   Built b = build(m, opt, theta_pc, true);
   const std::string where = fmt::format("airframe '{}' at conversion angle {:.4g} deg", m.name, theta_pc / kDegToRad);
   const int rigid = m.root == RootCondition::cantilever ? 0 : 3;
@@ -375,6 +505,7 @@ AirframeModes compute_modes_at(const AirframeModel& m, const AirframeOptions& op
   out.conversion_angle = theta_pc;
   out.rigid_body_modes_removed = rigid;
   out.dof_count = static_cast<int>(sys.stiffness.rows());
+  out.elastic_fuselage = m.elastic_fuselage.present();
   strip_masses(m, b, out);
   auto& e = out.eq95;
   e.pylon_mass = m.pylon.mass;
@@ -392,8 +523,9 @@ AirframeModes compute_modes_at(const AirframeModel& m, const AirframeOptions& op
   const Vector3d e_yaw = yaw_axis(theta_pc);
   const Vector3d hub_arm = pylon_axes(theta_pc).col(2) * m.hub.mast_length;
   const Eigen::MatrixXd phys_m = b.frame.physical_mass();
-  std::array<int, 6> counts{};
-  static const std::array<std::string, 6> kKinds{"beam", "chord", "torsion", "axial", "pitch", "yaw"};
+  std::array<int, 9> counts{};
+  static const std::array<std::string, 9> kKinds{"beam",  "chord",    "torsion", "axial",  "pitch",
+                                                 "yaw",   "vertical", "lateral", "torsion"};
   for (Eigen::Index k = rigid; k < fm.omega_squared.size(); ++k) {
     Eigen::VectorXd q = fm.shapes.col(k);
     Eigen::VectorXd u = sys.transformation * q;
@@ -407,6 +539,7 @@ AirframeModes compute_modes_at(const AirframeModel& m, const AirframeOptions& op
         }
     };
     for (int n : b.wing_nodes) consider(u.segment<3>(6 * n));
+    for (int n : b.fuselage_nodes) consider(u.segment<3>(6 * n));
     const Vector3d u_ca = u.segment<3>(6 * b.pylon_node);
     const Vector3d th_ca = u.segment<3>(6 * b.pylon_node + 3);
     consider(u_ca);
@@ -437,8 +570,16 @@ AirframeModes compute_modes_at(const AirframeModel& m, const AirframeOptions& op
     }
     mode.generalized_mass_eq95 = generalized_mass_eq95(mode.ca, mode.strips, e);
     // strain-energy shares
-    std::array<double, 6> en{};
-    for (const auto& be : b.frame.beam_strain_energy(u)) {
+    std::array<double, 9> en{};  // the six wing and pylon shares, then fuselage vertical, lateral, torsion
+    const auto beam_energy = b.frame.beam_strain_energy(u);
+    for (std::size_t i = 0; i < beam_energy.size(); ++i) {
+      const auto& be = beam_energy[i];
+      if (b.fuselage_first_beam >= 0 && static_cast<int>(i) >= b.fuselage_first_beam) {
+        en[6] += be[2];
+        en[7] += be[3];
+        en[8] += be[1];  // the (effectively rigid) axial share is left out
+        continue;
+      }
       en[0] += be[2];
       en[1] += be[3];
       en[2] += be[1];
@@ -455,16 +596,23 @@ AirframeModes compute_modes_at(const AirframeModel& m, const AirframeOptions& op
     double total = 0.0;
     for (double x : en) total += x;
     int dom = 0;
-    for (int i = 0; i < 6; ++i) {
-      mode.strain_energy_share[i] = total > 0 ? en[i] / total : 0.0;
+    for (int i = 0; i < 9; ++i) {
+      const double share = total > 0 ? en[i] / total : 0.0;
+      (i < 6 ? mode.strain_energy_share[i] : mode.fuselage_strain_energy_share[i - 6]) = share;
       if (en[i] > en[dom]) dom = i;
     }
     const int nth = ++counts[dom];
-    // "wing 2nd chord" by the dominant strain energy; "pylon pitch" (a second one: "pylon 2nd pitch").
+    // "wing 2nd chord" by the dominant strain energy; "pylon pitch" (a second one: "pylon 2nd pitch");
+    // "fuselage vertical" / "fuselage lateral" (Table V), "fuselage 2nd vertical".
     if (dom < 4)
       mode.name = "wing " + ordinal(nth) + " " + kKinds[dom];
     else
-      mode.name = nth == 1 ? "pylon " + kKinds[dom] : "pylon " + ordinal(nth) + " " + kKinds[dom];
+      mode.name = (dom < 6 ? "pylon " : "fuselage ") + (nth == 1 ? std::string() : ordinal(nth) + " ") + kKinds[dom];
+    if (b.crew_node >= 0)
+      for (int i = 0; i < 3; ++i) {
+        mode.crew_station[i] = u(6 * b.crew_node + i);
+        mode.cg_station[i] = u(6 * b.cg_node + i);
+      }
     out.modes.push_back(std::move(mode));
   }
   return out;

@@ -14,6 +14,7 @@ namespace ff::airframe {
 struct AirframeOptions {
   int mode_count = 6;         ///< elastic modes wanted, lowest first
   int element_count = 20;     ///< wing beam elements (nodes are added at lumped-mass stations)
+  int fuselage_element_count = 20;  ///< elastic fuselage beam elements (nodes added at its special stations)
   structure::MassModel mass_model = structure::MassModel::lumped;  ///< lumped: the report's strip model
   std::vector<double> conversion_angles{0.0};  ///< theta_pc values [rad] (0 = airplane mode)
 };
@@ -62,6 +63,10 @@ struct AirframeMode {
   std::string name;                   ///< e.g. "wing 1st beam", "pylon pitch"
   /// Strain-energy shares: wing beam, wing chord, wing torsion, wing axial, pylon pitch, pylon yaw springs.
   std::array<double, 6> strain_energy_share{};
+  /// Elastic fuselage only (else 0): strain-energy shares of its vertical and lateral bending and torsion
+  /// (the seven or nine shares sum to 1), and the mode's translations (X_F Y_F Z_F) at the crew station and cg.
+  std::array<double, 3> fuselage_strain_energy_share{};
+  std::array<double, 3> crew_station{}, cg_station{};
 };
 
 /// Modes at one conversion angle.
@@ -71,6 +76,7 @@ struct AirframeModes {
   Eq95Masses eq95;
   int rigid_body_modes_removed = 0;   ///< 3 for free-free, 0 for cantilever
   int dof_count = 0;                  ///< independent DOFs of the FE model
+  bool elastic_fuselage = false;      ///< the model had an elastic fuselage (fuselage shares and points filled)
   std::vector<AirframeMode> modes;
 };
 

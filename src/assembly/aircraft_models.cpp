@@ -105,6 +105,25 @@ airframe::AirframeModel airframe_model(const model::Aircraft& a) {
   m.strip_span = w.strip_stations;
   const auto& f = a.fuselage;
   m.fuselage = {f.mass, f.roll_inertia, f.pitch_inertia, f.yaw_inertia, f.cg_x, f.cg_z};
+  if (f.elastic.present()) {
+    const auto& e = f.elastic;
+    auto& ef = m.elastic_fuselage;
+    const auto& ft = e.sections;
+    auto fcol = [&](const char* name, std::size_t i) { return ft.has(name) ? ft.values(name)[i] : 0.0; };
+    for (std::size_t i = 0; i < ft.size(); ++i) {
+      ef.stations.push_back(ft.station[i]);
+      ef.sections.push_back({fcol(mc::ei_vertical, i), fcol(mc::ei_lateral, i), fcol(mc::gj, i),
+                             fcol(mc::mass_per_length, i), fcol(mc::roll_inertia, i)});
+    }
+    ef.wing_station = e.wing_station;
+    ef.empennage_station = e.empennage_station;
+    ef.empennage_mass = e.empennage_mass;
+    ef.empennage_roll_inertia = e.empennage_roll_inertia;
+    ef.empennage_pitch_inertia = e.empennage_pitch_inertia;
+    ef.empennage_yaw_inertia = e.empennage_yaw_inertia;
+    ef.crew_station = e.crew_station;
+    ef.cg_station = e.cg_station;
+  }
   const auto& p = a.pylon;
   m.pylon = {p.mass, p.x_p, p.y_p, p.z_p, p.pitch_inertia, p.yaw_inertia, p.roll_inertia, p.ca_x, p.ca_y, p.ca_z};
   m.attachment = {p.pitch_spring, p.yaw_spring};
@@ -275,6 +294,28 @@ void fill_from(model::Aircraft& a, const airframe::AirframeModel& m) {
   a.fuselage.yaw_inertia = f.yaw_inertia;
   a.fuselage.cg_x = f.cg_x;
   a.fuselage.cg_z = f.cg_z;
+  a.fuselage.elastic = {};
+  if (m.elastic_fuselage.present()) {
+    const auto& ef = m.elastic_fuselage;
+    auto& e = a.fuselage.elastic;
+    e.sections.interpolation = model::Interpolation::linear;
+    e.sections.station = ef.stations;
+    for (const auto& s : ef.sections) {
+      e.sections.column[mc::ei_vertical].push_back(s.ei_vertical);
+      e.sections.column[mc::ei_lateral].push_back(s.ei_lateral);
+      e.sections.column[mc::gj].push_back(s.gj);
+      e.sections.column[mc::mass_per_length].push_back(s.mass_per_length);
+      e.sections.column[mc::roll_inertia].push_back(s.roll_inertia);
+    }
+    e.wing_station = ef.wing_station;
+    e.empennage_station = ef.empennage_station;
+    e.empennage_mass = ef.empennage_mass;
+    e.empennage_roll_inertia = ef.empennage_roll_inertia;
+    e.empennage_pitch_inertia = ef.empennage_pitch_inertia;
+    e.empennage_yaw_inertia = ef.empennage_yaw_inertia;
+    e.crew_station = ef.crew_station;
+    e.cg_station = ef.cg_station;
+  }
   auto& p = a.pylon;
   p.mass = m.pylon.mass;
   p.x_p = m.pylon.x_p;

@@ -49,6 +49,66 @@ double spring_or_rigid(CaseNode& n, const std::string& key) {
   return n.number(key, dim::moment, Check::non_negative());
 }
 
+// fuselage.elastic: the beam fuselage (docs/CASE_FILES.md, Airframe).
+ElasticFuselage read_elastic_fuselage(CaseNode& e) {
+  ElasticFuselage ef;
+  const double len_f = e.units().to_si_factor(dim::length);
+  const auto t = e.table("sections", {{"station", dim::length, true, Check::any()},
+                                      {"ei_vertical", dim::bending_stiffness, true, Check::positive(), false, model::kStiffnessMinFraction},
+                                      {"ei_lateral", dim::bending_stiffness, true, Check::positive(), false, model::kStiffnessMinFraction},
+                                      {"gj", dim::bending_stiffness, false, Check::positive(), false, model::kStiffnessMinFraction},
+                                      {"weight_per_length", dim::force_per_length, false, Check::positive()},
+                                      {"mass_per_length", dim::mass_per_length, false, Check::positive()},
+                                      {"roll_inertia", dim::inertia_per_length, false, Check::non_negative()}});
+  const bool hw = t.has("weight_per_length"), hm = t.has("mass_per_length");
+  if (hw == hm)
+    e.problem("sections", "exactly one of the columns 'weight_per_length' or 'mass_per_length'", hw ? "both" : "neither");
+  const std::size_t n = t.rows();
+  bool ok = t.has("station") && t.at("station").size() == n;
+  for (const auto& [k, v] : t.columns) ok = ok && v.size() == n;
+  if (ok && hw != hm) {
+    const auto& st = t.at("station");
+    if (n < 2) e.problem("sections", "at least two stations (nose and tail)", fmt::format("{} row(s)", n));
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i > 0 && !(st[i] > st[i - 1]))
+        e.problem("sections", "stations strictly increasing (nose to tail)",
+                  fmt::format("row {} (line {}) not beyond the row before", i, t.row_lines[i]));
+      FuselageSection s;
+      s.ei_vertical = t.at("ei_vertical")[i];
+      s.ei_lateral = t.at("ei_lateral")[i];
+      s.gj = t.has("gj") ? t.at("gj")[i] : 0.0;
+      s.mass_per_length = hw ? t.at("weight_per_length")[i] / kStandardGravity : t.at("mass_per_length")[i];
+      s.roll_inertia = t.has("roll_inertia") ? t.at("roll_inertia")[i] : 0.0;
+      ef.stations.push_back(st[i]);
+      ef.sections.push_back(s);
+    }
+  }
+  const bool have = ef.stations.size() >= 2;
+  auto station = [&](CaseNode& node, const std::string& key) {
+    const double v = node.number(key, dim::length);
+    if (have && !(v >= ef.stations.front() && v <= ef.stations.back()))
+      node.problem(key, fmt::format("a station within the fuselage stations [{}, {}]", ef.stations.front() / len_f,
+                                    ef.stations.back() / len_f),
+                   fmt::format("{}", v / len_f));
+    return v;
+  };
+  ef.wing_station = station(e, "wing_station");
+  ef.crew_station = station(e, "crew_station");
+  ef.cg_station = station(e, "cg_station");
+  if (e.has("empennage")) {
+    CaseNode p = e.child("empennage");
+    ef.empennage_station = station(p, "station");
+    ef.empennage_mass = weight_or_mass(p, "", true);
+    ef.empennage_roll_inertia = p.number_or("roll_inertia", dim::mass_moment_of_inertia, 0.0, Check::non_negative());
+    ef.empennage_pitch_inertia = p.number_or("pitch_inertia", dim::mass_moment_of_inertia, 0.0, Check::non_negative());
+    ef.empennage_yaw_inertia = p.number_or("yaw_inertia", dim::mass_moment_of_inertia, 0.0, Check::non_negative());
+  } else {
+    e.mark_used("empennage");
+    if (have) ef.empennage_station = ef.stations.back();
+  }
+  return ef;
+}
+
 }  // namespace
 
 AirframeModel read_airframe(CaseNode& a) {
@@ -132,12 +192,24 @@ AirframeModel read_airframe(CaseNode& a) {
   }
   if (m.root != RootCondition::cantilever) {
     CaseNode f = a.child("fuselage");
-    m.fuselage.mass = weight_or_mass(f, "", true);
-    m.fuselage.roll_inertia = f.number("roll_inertia", dim::mass_moment_of_inertia, Check::non_negative());
-    m.fuselage.pitch_inertia = f.number("pitch_inertia", dim::mass_moment_of_inertia, Check::non_negative());
-    m.fuselage.yaw_inertia = f.number("yaw_inertia", dim::mass_moment_of_inertia, Check::non_negative());
-    m.fuselage.cg_x = f.number_or("cg_x", dim::length, 0.0);
-    m.fuselage.cg_z = f.number_or("cg_z", dim::length, 0.0);
+    if (f.has("elastic")) {
+      for (const char* k : {"weight", "mass", "roll_inertia", "pitch_inertia", "yaw_inertia", "cg_x", "cg_z"})
+        if (f.has(k)) {
+          f.mark_used(k);
+          f.problem(k, "no rigid-fuselage key beside 'elastic' (the beam and the empennage carry the mass)",
+                    "both given");
+        }
+      CaseNode e = f.child("elastic");
+      m.elastic_fuselage = read_elastic_fuselage(e);
+    } else {
+      f.mark_used("elastic");
+      m.fuselage.mass = weight_or_mass(f, "", true);
+      m.fuselage.roll_inertia = f.number("roll_inertia", dim::mass_moment_of_inertia, Check::non_negative());
+      m.fuselage.pitch_inertia = f.number("pitch_inertia", dim::mass_moment_of_inertia, Check::non_negative());
+      m.fuselage.yaw_inertia = f.number("yaw_inertia", dim::mass_moment_of_inertia, Check::non_negative());
+      m.fuselage.cg_x = f.number_or("cg_x", dim::length, 0.0);
+      m.fuselage.cg_z = f.number_or("cg_z", dim::length, 0.0);
+    }
   } else if (a.has("fuselage")) {
     a.mark_used("fuselage");
     a.problem("fuselage", "no fuselage for a cantilevered wing (wing.root: cantilever)", "a fuselage section");
@@ -180,6 +252,7 @@ AirframeOptions read_airframe_options(CaseNode& n) {
   AirframeOptions o;
   o.mode_count = n.integer_or("mode_count", o.mode_count, 1, 60);
   o.element_count = n.integer_or("element_count", o.element_count, 1, 200);
+  o.fuselage_element_count = n.integer_or("fuselage_element_count", o.fuselage_element_count, 1, 200);
   o.mass_model = n.choice_or("mass_model", {"lumped", "consistent"}, "lumped") == "lumped"
                      ? structure::MassModel::lumped
                      : structure::MassModel::consistent;

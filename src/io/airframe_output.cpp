@@ -11,11 +11,20 @@ void write_airframe_modes(const std::vector<AirframeModes>& result, const std::f
                           const UnitSystem& u) {
   begin_output(dir);
   const Dim per_length{-1, 0, 0};
-  CsvTable freq({CsvColumn::degrees("conversion_angle"), CsvColumn::plain("mode"), CsvColumn::hertz("frequency"),
-                 CsvColumn::fixed("frequency", "rad/s", 1.0), CsvColumn::plain("share_wing_beam"),
-                 CsvColumn::plain("share_wing_chord"), CsvColumn::plain("share_wing_torsion"),
-                 CsvColumn::plain("share_wing_axial"), CsvColumn::plain("share_pylon_pitch"),
-                 CsvColumn::plain("share_pylon_yaw")});
+  const bool elastic = !result.empty() && result.front().elastic_fuselage;
+  std::vector<CsvColumn> freq_columns{CsvColumn::degrees("conversion_angle"), CsvColumn::plain("mode"),
+                                      CsvColumn::hertz("frequency"), CsvColumn::fixed("frequency", "rad/s", 1.0),
+                                      CsvColumn::plain("share_wing_beam"), CsvColumn::plain("share_wing_chord"),
+                                      CsvColumn::plain("share_wing_torsion"), CsvColumn::plain("share_wing_axial"),
+                                      CsvColumn::plain("share_pylon_pitch"), CsvColumn::plain("share_pylon_yaw")};
+  if (elastic)
+    for (const char* c : {"share_fuselage_vertical", "share_fuselage_lateral", "share_fuselage_torsion"})
+      freq_columns.push_back(CsvColumn::plain(c));
+  CsvTable freq(freq_columns);
+  // elastic fuselage only: mode translations at the response points (per unit q)
+  CsvTable points({CsvColumn::degrees("conversion_angle"), CsvColumn::plain("mode"), CsvColumn::plain("crew_phi_X"),
+                   CsvColumn::plain("crew_phi_Y"), CsvColumn::plain("crew_phi_Z"), CsvColumn::plain("cg_phi_X"),
+                   CsvColumn::plain("cg_phi_Y"), CsvColumn::plain("cg_phi_Z")});
   CsvTable ca({CsvColumn::degrees("conversion_angle"), CsvColumn::plain("mode"), CsvColumn::plain("phi_XA"),
                CsvColumn::plain("phi_YA"), CsvColumn::plain("phi_ZA"), CsvColumn::quantity("phi_psiA", per_length),
                CsvColumn::quantity("phi_thetaA", per_length)});
@@ -41,6 +50,11 @@ void write_airframe_modes(const std::vector<AirframeModes>& result, const std::f
       const double n = static_cast<double>(k + 1);
       std::vector<double> row{r.conversion_angle, n, md.frequency, md.frequency};
       for (double s : md.strain_energy_share) row.push_back(s);
+      if (elastic) {
+        for (double s : md.fuselage_strain_energy_share) row.push_back(s);
+        points.add_row({r.conversion_angle, n, md.crew_station[0], md.crew_station[1], md.crew_station[2],
+                        md.cg_station[0], md.cg_station[1], md.cg_station[2]});
+      }
       freq.add_values(row);
       ca.add_row({r.conversion_angle, n, md.ca.phi_x, md.ca.phi_y, md.ca.phi_z, md.ca.phi_psi, md.ca.phi_theta});
       for (std::size_t s = 0; s < md.strips.phi_x.size(); ++s)
@@ -68,6 +82,7 @@ void write_airframe_modes(const std::vector<AirframeModes>& result, const std::f
   ca.write(dir / "airframe_ca_mode_data.csv", u);
   strips.write(dir / "airframe_strip_mode_data.csv", u);
   gm.write(dir / "airframe_generalized_mass.csv", u);
+  if (elastic) points.write(dir / "airframe_fuselage_points.csv", u);
   write_json(dir / "summary.json", doc);
 }
 

@@ -130,17 +130,27 @@ struct Pylon {
   Vane vane;
 };
 
-/// Rigid fuselage lumped at the centreline node (free-free models); whole-aircraft values.
+/// Optional elastic fuselage (free-free models): a beam on the X_F axis through the centreline node,
+/// report IV.A.3.a. Stations are fuselage stations [m], aft positive from any origin.
+struct ElasticFuselage {
+  /// Columns by fuselage station: ei_vertical, ei_lateral, mass_per_length, gj (optional, absent:
+  /// torsionally rigid), roll_inertia (optional, per length about the fuselage axis [kg m]). Whole aircraft.
+  SpanwiseTable sections;
+  double wing_station = 0;       ///< the wing elastic-axis origin (centreline node) [m]
+  double empennage_station = 0;  ///< empennage lumped rigid mass [m]
+  double empennage_mass = 0;
+  double empennage_roll_inertia = 0, empennage_pitch_inertia = 0, empennage_yaw_inertia = 0;  ///< about its cg
+  double crew_station = 0, cg_station = 0;  ///< response points [m]
+  [[nodiscard]] bool present() const { return sections.size() > 0; }
+};
+
+/// Fuselage of free-free models; whole-aircraft values. Rigid (lumped at the centreline node) unless
+/// `elastic` is present, in which case the rigid values are all zero.
 struct Fuselage {
   double mass = 0;
   double roll_inertia = 0, pitch_inertia = 0, yaw_inertia = 0;  ///< about its cg [kg m^2]
   double cg_x = 0, cg_z = 0;  ///< from the centreline node [m]
-  /// Room for elastic fuselage modes: none today (the fuselage is rigid in every analysis).
-  struct ElasticMode {
-    std::string name;
-    double frequency = 0, generalized_mass = 0;
-  };
-  std::vector<ElasticMode> elastic_modes;
+  ElasticFuselage elastic;
 };
 
 /// Drive train hardware (the operating schedule is part of each analysis case).

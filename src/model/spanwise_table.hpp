@@ -89,6 +89,9 @@ inline constexpr const char* twist = "twist";                          ///< buil
 inline constexpr const char* chord = "chord";                          ///< [m]
 inline constexpr const char* elastic_axis = "elastic_axis";            ///< fraction of chord aft of the LE
 inline constexpr const char* thickness_ratio = "thickness_ratio";      ///< wing: t/c (wing-rotor interference)
+inline constexpr const char* ei_vertical = "ei_vertical";              ///< fuselage: X_F-Z_F plane [N m^2]
+inline constexpr const char* ei_lateral = "ei_lateral";                ///< fuselage: X_F-Y_F plane [N m^2]
+inline constexpr const char* roll_inertia = "roll_inertia";            ///< fuselage: per length about its axis [kg m]
 }  // namespace column
 
 }  // namespace ff::model

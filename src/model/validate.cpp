@@ -153,7 +153,43 @@ ValidationReport validate(const Aircraft& a) {
       if (!(m.span >= 0 && m.span <= W.length * (1 + 1e-9)))
         c.add(fmt::format("wing.lumped_masses[{}].span", i), m.span, fmt::format("in [0, wing.length = {}]", W.length));
     }
-    if (W.root != RootCondition::cantilever) c.positive("fuselage.mass", a.fuselage.mass);
+    if (W.root != RootCondition::cantilever && !a.fuselage.elastic.present()) c.positive("fuselage.mass", a.fuselage.mass);
+    if (W.root == RootCondition::cantilever && a.fuselage.elastic.present())
+      c.add("fuselage.elastic", 1, "no elastic fuselage for a cantilevered wing");
+  }
+  // elastic fuselage (free-free models)
+  if (const auto& E = a.fuselage.elastic; E.present()) {
+    const auto& t = E.sections;
+    for (std::size_t i = 1; i < t.size(); ++i)
+      if (!(t.station[i] > t.station[i - 1]))
+        c.add(fmt::format("fuselage.elastic.sections.station[{}]", i), t.station[i], "stations strictly increasing");
+    for (const char* col : {column::ei_vertical, column::ei_lateral, column::mass_per_length}) {
+      if (!t.has(col)) {
+        c.add(fmt::format("fuselage.elastic.sections.{}", col), 0, "a column of the table");
+        continue;
+      }
+      for (std::size_t i = 0; i < t.size(); ++i) c.positive(fmt::format("fuselage.elastic.sections.{}[{}]", col, i), t.values(col)[i]);
+    }
+    for (const char* col : {column::gj, column::roll_inertia})
+      if (t.has(col))
+        for (std::size_t i = 0; i < t.size(); ++i)
+          c.non_negative(fmt::format("fuselage.elastic.sections.{}[{}]", col, i), t.values(col)[i]);
+    const double lo = t.size() ? t.station.front() : 0.0, hi = t.size() ? t.station.back() : 0.0;
+    const auto within = fmt::format("within the fuselage stations [{}, {}]", lo, hi);
+    for (const auto& [k, v] : {std::pair<const char*, double>{"wing_station", E.wing_station},
+                               {"empennage.station", E.empennage_station}, {"crew_station", E.crew_station},
+                               {"cg_station", E.cg_station}})
+      if (!(v >= lo && v <= hi)) c.add(std::string("fuselage.elastic.") + k, v, within);
+    if (t.size() < 2 || !(hi > lo)) c.add("fuselage.elastic.sections", static_cast<double>(t.size()), "at least two stations");
+    c.non_negative("fuselage.elastic.empennage.mass", E.empennage_mass);
+    c.non_negative("fuselage.elastic.empennage.roll_inertia", E.empennage_roll_inertia);
+    c.non_negative("fuselage.elastic.empennage.pitch_inertia", E.empennage_pitch_inertia);
+    c.non_negative("fuselage.elastic.empennage.yaw_inertia", E.empennage_yaw_inertia);
+    const auto& F = a.fuselage;
+    for (const auto& [k, v] : {std::pair<const char*, double>{"mass", F.mass}, {"roll_inertia", F.roll_inertia},
+                               {"pitch_inertia", F.pitch_inertia}, {"yaw_inertia", F.yaw_inertia},
+                               {"cg_x", F.cg_x}, {"cg_z", F.cg_z}})
+      if (v != 0.0) c.add(std::string("fuselage.") + k, v, "0 with an elastic fuselage (its beam and empennage carry the mass)");
   }
   // pylon
   const auto& P = a.pylon;
