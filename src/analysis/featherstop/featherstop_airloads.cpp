@@ -29,9 +29,26 @@ const aero::AirfoilTable& airfoil_at(const aero::AirfoilSet& set, double r_over_
 }  // namespace
 
 template <class S>
+Vec3S<S> wing_interference_velocity_of(const FeatherStopModel& model, const Vec3S<S>& offset_from_ca) {
+  using ff::value_of;
+  const Eigen::Vector3d off(value_of(offset_from_ca[0]), value_of(offset_from_ca[1]), value_of(offset_from_ca[2]));
+  constexpr bool is_double = std::is_same_v<S, double>;
+  Eigen::Matrix3d G;
+  const Eigen::Vector3d w = aero::wing_perturbation_and_gradient_fixed(
+      model.interference.section, model.interference.placement, model.flight.airspeed, off, is_double ? nullptr : &G);
+  Vec3S<S> out{S(w(0)), S(w(1)), S(w(2))};
+  if constexpr (!is_double)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) out[a] += G(a, b) * (offset_from_ca[b] - off(b));
+  return out;
+}
+template Vec3S<double> wing_interference_velocity_of(const FeatherStopModel&, const Vec3S<double>&);
+template Vec3S<JacobianDual> wing_interference_velocity_of(const FeatherStopModel&, const Vec3S<JacobianDual>&);
+
+template <class S>
 BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, const BladeStation& station,
                                               const BladeStripKinematicsOf<S>& k, const S& inflow,
-                                              bool want_pitching_moment) {
+                                              bool want_pitching_moment, const Vec3S<S>* interference) {
   using ff::value_of;
   BladeStripAirloadOf<S> out;
   const auto& flight = model.flight;
@@ -43,23 +60,10 @@ BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, con
   Vec3S<S> air{S(-flight.airspeed), S(0.0), S(0.0)};
   if (!k.gust.isZero(0.0))  // eq. 142 (skipped when zero: the no-gust sum stays bitwise)
     for (int a = 0; a < 3; ++a) air[a] = air[a] + k.gust(a);
-  if (model.interference.enabled) {
-    // The wing's perturbation at the element's position; for duals its gradient along the position.
-    const Eigen::Vector3d off(value_of(k.offset_from_ca[0]), value_of(k.offset_from_ca[1]), value_of(k.offset_from_ca[2]));
-    constexpr bool is_double = std::is_same_v<S, double>;
-    Eigen::Matrix3d G;
-    const Eigen::Vector3d w = aero::wing_perturbation_and_gradient_fixed(
-        model.interference.section, model.interference.placement, flight.airspeed, off, is_double ? nullptr : &G);
-    if constexpr (is_double) {
-      for (int a = 0; a < 3; ++a) air[a] = air[a] + w(a);
-    } else {
-      for (int a = 0; a < 3; ++a) {
-        S wa(w(a));
-        for (int b = 0; b < 3; ++b) wa += G(a, b) * (k.offset_from_ca[b] - off(b));
-        air[a] = air[a] + wa;
-      }
-    }
-    out.interference_velocity = w;
+  if (interference != nullptr) {  // the wing's perturbation at the element's position (eqs. 108-133)
+    for (int a = 0; a < 3; ++a) air[a] = air[a] + (*interference)[a];
+    out.interference_velocity = Eigen::Vector3d(value_of((*interference)[0]), value_of((*interference)[1]),
+                                                value_of((*interference)[2]));
   }
   for (int a = 0; a < 3; ++a) air[a] = air[a] - k.velocity[a];
   for (int a = 0; a < 3; ++a) air[a] = air[a] - inflow * k.shaft[a];
@@ -100,10 +104,11 @@ BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, con
   return out;
 }
 template BladeStripAirloadOf<double> blade_strip_airload_of(const FeatherStopModel&, const BladeStation&,
-                                                            const BladeStripKinematicsOf<double>&, const double&, bool);
+                                                            const BladeStripKinematicsOf<double>&, const double&, bool,
+                                                            const Vec3S<double>*);
 template BladeStripAirloadOf<JacobianDual> blade_strip_airload_of(const FeatherStopModel&, const BladeStation&,
                                                                   const BladeStripKinematicsOf<JacobianDual>&,
-                                                                  const JacobianDual&, bool);
+                                                                  const JacobianDual&, bool, const Vec3S<JacobianDual>*);
 
 BladeStripAirload blade_strip_airload(const FeatherStopModel& model, const BladeStation& station,
                                       const BladeStripKinematics& k, double inflow) {
@@ -120,7 +125,10 @@ BladeStripAirload blade_strip_airload(const FeatherStopModel& model, const Blade
   ks.pitch_rate = k.pitch_rate;
   ks.flap = k.flap;
   ks.gust = k.gust;
-  const BladeStripAirloadOf<double> a = blade_strip_airload_of(model, station, ks, inflow);
+  Vec3S<double> w{0.0, 0.0, 0.0};
+  if (model.interference.enabled) w = wing_interference_velocity_of(model, ks.offset_from_ca);
+  const BladeStripAirloadOf<double> a =
+      blade_strip_airload_of(model, station, ks, inflow, true, model.interference.enabled ? &w : nullptr);
   BladeStripAirload out;
   if (!a.loaded) return out;
   out.force = Eigen::Vector3d(a.force[0], a.force[1], a.force[2]);

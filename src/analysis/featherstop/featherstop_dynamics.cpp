@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 
@@ -326,6 +327,258 @@ MatrixXd FeatherStopDynamics::local_map(int k, bool gimbal_locked) const {
   return Lk;
 }
 
+// ------------------------------------------------------------------------------- blade kinematics
+
+// The kinematics one blade's subsystems share: the rotating frame A(theta_p, psi_p, psi_k) once per blade,
+// the flapped and pitched frame and modal offset once per station, and from these any point's partial
+// velocities, velocity and bias acceleration (eqs. 1-24 by the product rule on R = X0 + A b).
+template <class S>
+struct FeatherStopDynamics::BladeKinematics {
+  struct PointRot {
+    S b[3], v[3], acc[3];  // offset in the rotating frame, velocity and bias acceleration (rotating)
+  };
+  int blade = 0, nu = 0, nbd = 0;
+  // ---- the blade: u, u_dot (Evaluation::uv, ud), A (row-major) with A' A_dot, A' A_ddot, W_c = A' dA/du_c
+  std::array<S, 9> Av, M1, M2;
+  std::array<std::array<S, 9>, 3> W;
+  S X0v[3], X0d_rot[3], gz[3];  // X0, A' X0_dot, A' e_Z (gravity along +Z_F)
+  kin::Vec3<S> e5, e6, e3, hub_centre;
+  S bv{0.0}, bd{0.0}, bdd{0.0}, cb{0.0}, sb{0.0};  // flap beta_k: value, rate, acceleration, cos, sin
+  // eq. 70 without theta_f: its value, rate, acceleration and gradient on the blade's own coordinates.
+  S pc_v{0.0}, pc_d1{0.0}, pc_d2{0.0};
+  std::array<S, kMaxLocalCoordinates> pc_g;
+  double ca = 1, sa = 0;  // precone
+  // span = F e_x, chord = F e_y of F = flap(beta) pitch(theta_bar) (rotations (4), (5) of Figure 6):
+  // span = (cb, 0, sb), chord = (-sb st, ct, cb st).
+  S span[3], span_d1[3], span_d2[3], span_db[3];
+  // ---- the station: offset b0 = -xi e6 - (delta + epsilon) e7' + eta e8' + z_H e3 (eq. 3, rotating
+  // components; gradient gb0 on the zeta entries), total pitch theta + theta_f (eq. 70) and its gradient gp.
+  std::size_t station = 0;
+  double radius = 0;
+  std::size_t points_begin = 0, points_end = 0;  // the station's mass points (FeatherStopDynamics::points())
+  std::array<std::array<S, kMaxLocalCoordinates>, 3> gb0;
+  std::array<S, kMaxLocalCoordinates> gp;
+  S b0[3], b0d1[3], b0d2[3];
+  S pv{0.0}, pd1{0.0}, pd2{0.0};
+  S chord[3], chord_d1[3], chord_d2[3], chord_db[3], chord_dp[3];
+  // ---- the station's strip point (quarter chord), when it has a strip: its kinematics and J.
+  bool has_strip = false;
+  PointRot strip;
+  std::array<S, 3 * kMaxLocalCoordinates> J_strip;
+
+  void mul3(const std::array<S, 9>& Mx, const S* v, S* r) const {
+    for (std::size_t i = 0; i < 3; ++i) r[i] = Mx[3 * i] * v[0] + Mx[3 * i + 1] * v[1] + Mx[3 * i + 2] * v[2];
+  }
+  void mul3_t(const S* v, S* r) const {  // A' v
+    for (std::size_t i = 0; i < 3; ++i) r[i] = Av[i] * v[0] + Av[3 + i] * v[1] + Av[6 + i] * v[2];
+  }
+  void mul3_a(const S* v, S* r) const {  // A v
+    for (std::size_t i = 0; i < 3; ++i) r[i] = Av[3 * i] * v[0] + Av[3 * i + 1] * v[1] + Av[3 * i + 2] * v[2];
+  }
+
+  // The blade k: the frame and the blade's own coordinates as jets (NB: their jets' size).
+  template <int NB>
+  void begin_blade(const FeatherStopDynamics& d, int k, Evaluation<S>& e) {
+    using std::cos;
+    using std::sin;
+    using ff::cos;
+    using ff::sin;
+    const auto z = [](int i) { return static_cast<std::size_t>(i); };
+    using AJ = JetT<S, 3>;   // on the hub angles theta_p, psi_p, psi_k
+    using BJ = JetT<S, NB>;  // on the blade's own coordinates psi_k, beta_k, theta_c, zeta_k
+    const CoordinateLayout& L = d.layout_;
+    const Rotor& rotor = d.model_.rotor;
+    const int nb = rotor.blade_count;
+    const auto kk = static_cast<std::size_t>(k);
+    const S* q = e.q();
+    const S* qd = e.qd();
+    blade = k;
+    nu = d.local_;
+    nbd = nu - kPsiK;
+    // Local coordinates and rates: u = L_k q (+ the hub's conversion angle, the blade's azimuth, precone
+    // and collective), u_dot = L_k q_dot.
+    // Over the nonzeros of L_k (row by row, coordinates ascending: the sums of the dense loop).
+    for (int c = 0; c < nu; ++c) e.uv[z(c)] = e.ud[z(c)] = S(0.0);
+    for (const auto& [l, j, w] : e.map_nonzeros[e.gimbal_locked ? 1 : 0][kk]) {
+      e.uv[z(l)] += w * q[j];
+      e.ud[z(l)] += w * qd[j];
+    }
+    e.uv[kThetaP] += d.model_.wing_pylon.conversion_angle;
+    // The gimbal's flap enters even when locked (held at its value).
+    S beta(d.precone_);
+    if (L.a_prime >= 0) beta = d.precone_ + d.cos_k_[kk] * q[L.a_prime] + d.sin_k_[kk] * q[L.b_prime];
+    e.uv[kBetaK] = beta;
+    e.uv[kPsiK] = e.psi + 2.0 * kPi * k / nb;
+    e.uv[kCollective] = S(e.collective);
+    // Prescribed inputs along the trajectory.
+    if (L.psi < 0) e.ud[kPsiK] = e.omega;
+    e.ud[kCollective] = S(e.collective_rate);
+    const S psi_dd = L.psi < 0 ? e.omega_dot : S(0.0);
+
+    // A point is R = X0 + A(theta_p, psi_p, psi) b, with b its offset in the rotating frame, a function
+    // of the blade's own coordinates (psi through the cyclic, beta, collective, blade modes). Both factors
+    // are jets on their own few coordinates: A on (theta_p, psi_p, psi) = local 3..5, b on local 5..nu-1.
+    // In rotating components (A' A = I) the partial velocities are A' e_c (translations), W_c b (the hub
+    // angles, W_c = A' dA/du_c) plus db/du_c, the velocity A' X0_dot + (A' A_dot) b + b_dot and the bias
+    // acceleration (A' A_ddot) b + 2 (A' A_dot) b_dot + b_ddot (X0_ddot = 0: the modes are free).
+    std::array<AJ, 3> ang;
+    for (int a = 0; a < 3; ++a) {
+      ang[z(a)] = AJ(e.uv[z(kThetaP + a)], 3);
+      ang[z(a)].g[z(a)] = S(1.0);
+      ang[z(a)].d1 = e.ud[z(kThetaP + a)];
+    }
+    ang[2].d2 = psi_dd;
+    const kin::Mat3<AJ> Aj = kin::rotating_frame(ang[0], ang[1], ang[2]);
+    for (std::size_t i = 0; i < 9; ++i) Av[i] = Aj[i].v;
+    auto at_times = [&](auto entry) {  // A' X for X(i) = entry(Aj[i]), row-major
+      std::array<S, 9> r;
+      for (std::size_t i = 0; i < 3; ++i)
+        for (std::size_t j = 0; j < 3; ++j)
+          r[3 * i + j] = Av[i] * entry(Aj[j]) + Av[3 + i] * entry(Aj[3 + j]) + Av[6 + i] * entry(Aj[6 + j]);
+      return r;
+    };
+    M1 = at_times([](const AJ& x) { return x.d1; });
+    M2 = at_times([](const AJ& x) { return x.d2; });
+    for (int c = 0; c < 3; ++c) W[z(c)] = at_times([c](const AJ& x) { return x.grad(c); });
+    for (int a = 0; a < 3; ++a) X0v[a] = e.uv[z(kX0 + a)];
+    const S X0d[3] = {e.ud[kX0], e.ud[kY0], e.ud[kZ0]};
+    mul3_t(X0d, X0d_rot);
+    gz[0] = Av[6], gz[1] = Av[7], gz[2] = Av[8];
+
+    // The blade's own coordinates as jets (entry c - kPsiK).
+    auto body = [&](int c) {
+      BJ r(e.uv[z(c)], nbd);
+      r.g[z(c - kPsiK)] = S(1.0);
+      r.d1 = e.ud[z(c)];
+      return r;
+    };
+    BJ psi_b = body(kPsiK), beta_b = body(kBetaK), coll_b = body(kCollective);
+    psi_b.d2 = psi_dd;
+    const auto& ctl = rotor.controls;
+    // eq. 70 without theta_f: collective - A1 cos psi_k - B1 sin psi_k + twist - (beta_k - a0) tan delta3.
+    // With the swept cyclic excitation A_1(t), B_1(t) are jets (eqs. 143-150): the product rule puts their
+    // rates in the pitch rate and their accelerations in the bias (prescribed motion, like the collective).
+    BJ a1(S(e.cyclic_active ? e.cyclic.a1 : ctl.lateral_cyclic)), b1(S(e.cyclic_active ? e.cyclic.b1 : ctl.longitudinal_cyclic));
+    if (e.cyclic_active) {
+      a1.d1 = S(e.cyclic.a1_rate);
+      a1.d2 = S(e.cyclic.a1_acceleration);
+      b1.d1 = S(e.cyclic.b1_rate);
+      b1.d2 = S(e.cyclic.b1_acceleration);
+      e.cyclic_pitch_rate[kk] = -e.cyclic.a1_rate * cos(psi_b.v) - e.cyclic.b1_rate * sin(psi_b.v);
+    }
+    const BJ pitch_ctrl = coll_b - a1 * cos(psi_b) - b1 * sin(psi_b) - d.tan_delta3_ * (beta_b - d.precone_);
+    pc_v = pitch_ctrl.v, pc_d1 = pitch_ctrl.d1, pc_d2 = pitch_ctrl.d2;
+    for (int c = 0; c < nbd; ++c) pc_g[z(c)] = pitch_ctrl.grad(c);
+
+    // The flap beta_k (its jet: the unit gradient on entry kBetaK) by value, rate and acceleration.
+    bv = beta_b.v, bd = beta_b.d1, bdd = beta_b.d2;
+    cb = cos(bv), sb = sin(bv);
+    // Modal deflections are linear (eta, xi, theta_f) and quadratic (delta, epsilon) in the blade's own
+    // zeta, which are never prescribed: their gradients sit on the zeta entries only (d1 from zeta_dot,
+    // d2 = zeta_dot' S zeta_dot for the quadratic forms, zero for the linear ones).
+    for (int j = 0; j < d.modes_; ++j) {
+      e.zv[z(j)] = e.uv[z(kFirstMode + j)];
+      e.zd[z(j)] = e.ud[z(kFirstMode + j)];
+    }
+    ca = std::cos(d.precone_), sa = std::sin(d.precone_);
+    // span and chord depend on beta and the pitch alone, so their gradients are d/dbeta on entry kBetaK
+    // plus d/dpitch times the pitch's gradient.
+    span[0] = cb, span[1] = S(0.0), span[2] = sb;
+    span_db[0] = -sb, span_db[1] = S(0.0), span_db[2] = cb;
+    const S bd_sq = bd * bd;
+    span_d1[0] = -sb * bd, span_d1[1] = S(0.0), span_d1[2] = cb * bd;
+    span_d2[0] = -cb * bd_sq - sb * bdd, span_d2[1] = S(0.0), span_d2[2] = -sb * bd_sq + cb * bdd;
+    e5 = {Av[0], Av[3], Av[6]}, e6 = {Av[1], Av[4], Av[7]}, e3 = {Av[2], Av[5], Av[8]};
+    const double zh = rotor.mast_length;
+    hub_centre = {X0v[0] + e3[0] * zh, X0v[1] + e3[1] * zh, X0v[2] + e3[2] * zh};
+  }
+
+  // Station i: its rotation F = flap(beta) pitch(theta + theta_f) and offset in the rotating frame.
+  void begin_station(const FeatherStopDynamics& d, std::size_t i, const Evaluation<S>& e) {
+    using std::cos;
+    using std::sin;
+    using ff::cos;
+    using ff::sin;
+    const auto z = [](int c) { return static_cast<std::size_t>(c); };
+    constexpr int kFirstModeBody = kFirstMode - kPsiK;
+    const auto& st = d.model_.rotor.stations;
+    const auto& bm = d.model_.rotor.blade_modes;
+    station = i;
+    radius = st[i].radius;
+    S tf(0.0), tf1(0.0), eta(0.0), eta1(0.0), xi(0.0), xi1(0.0);
+    S ax(0.0), ax1(0.0), ax2(0.0);  // axial = -(delta + epsilon)
+    const MatrixXd &Se = d.s_eta_[i], &Sx = d.s_xi_[i];
+    for (int j = 0; j < d.modes_; ++j) {
+      const BladeMode& m = bm.modes[z(j)];
+      const S zj = e.zv[z(j)], zdj = e.zd[z(j)];
+      tf += m.torsion[i] * zj, tf1 += m.torsion[i] * zdj;
+      eta += m.flap[i] * zj, eta1 += m.flap[i] * zdj;
+      xi += m.lag[i] * zj, xi1 += m.lag[i] * zdj;
+      S sz(0.0), szd(0.0);  // (S_eta + S_xi) zeta, (S_eta + S_xi) zeta_dot: row j
+      for (int l = 0; l < d.modes_; ++l) {
+        const double sjl = Se(j, l) + Sx(j, l);
+        sz += sjl * e.zv[z(l)];
+        szd += sjl * e.zd[z(l)];
+      }
+      ax -= 0.5 * (zj * sz), ax1 -= zdj * sz, ax2 -= zdj * szd;
+      const int cc = kFirstModeBody + j;
+      gb0[0][z(cc)] = -(sz * ca) - m.flap[i] * sa;
+      gb0[1][z(cc)] = S(-m.lag[i]);
+      gb0[2][z(cc)] = -(sz * sa) + m.flap[i] * ca;
+      gp[z(cc)] = pc_g[z(cc)] + m.torsion[i];
+    }
+    for (int cc = 0; cc < kFirstModeBody && cc < nbd; ++cc) gp[z(cc)] = pc_g[z(cc)];
+    b0[0] = ax * ca - eta * sa, b0[1] = -xi, b0[2] = ax * sa + eta * ca + d.model_.rotor.mast_length;
+    b0d1[0] = ax1 * ca - eta1 * sa, b0d1[1] = -xi1, b0d1[2] = ax1 * sa + eta1 * ca;
+    b0d2[0] = ax2 * ca, b0d2[1] = S(0.0), b0d2[2] = ax2 * sa;
+    pv = pc_v + st[i].twist + tf, pd1 = pc_d1 + tf1, pd2 = pc_d2;
+    const S sp = sin(pv), cp = cos(pv);
+    chord[0] = -(sb * sp), chord[1] = cp, chord[2] = cb * sp;
+    chord_db[0] = -(cb * sp), chord_db[1] = S(0.0), chord_db[2] = -(sb * sp);
+    chord_dp[0] = -(sb * cp), chord_dp[1] = -sp, chord_dp[2] = cb * cp;
+    // d2 = C_bb bd^2 + 2 C_bp bd pd1 + C_pp pd1^2 + C_b bdd + C_p pd2
+    const S bd_sq = bd * bd, bp = 2.0 * (bd * pd1), p_sq = pd1 * pd1;
+    for (std::size_t a = 0; a < 3; ++a) chord_d1[a] = chord_db[a] * bd + chord_dp[a] * pd1;
+    chord_d2[0] = sb * sp * bd_sq - cb * cp * bp + sb * sp * p_sq + chord_db[0] * bdd + chord_dp[0] * pd2;
+    chord_d2[1] = -(cp * p_sq) + chord_dp[1] * pd2;
+    chord_d2[2] = -(cb * sp) * bd_sq - sb * cp * bp - cb * sp * p_sq + chord_db[2] * bdd + chord_dp[2] * pd2;
+  }
+
+  // One point of the station at chordwise y: b = b0 + span r + chord y. Fills J (rows a, columns
+  // kThetaP..nu-1, rotating components), b's value, the velocity and the bias acceleration (rotating).
+  PointRot point(double y, S* J) const {
+    const auto z = [](int c) { return static_cast<std::size_t>(c); };
+    constexpr int kFirstModeBody = kFirstMode - kPsiK, kBetaBody = kBetaK - kPsiK;
+    PointRot p;
+    S bd1[3], bd2[3];
+    for (std::size_t a = 0; a < 3; ++a) {
+      S* Ja = J + a * static_cast<std::size_t>(nu) + kPsiK;
+      const S kp = chord_dp[a] * y;
+      for (int cc = 0; cc < kFirstModeBody; ++cc) Ja[cc] = kp * gp[z(cc)];
+      for (int cc = kFirstModeBody; cc < nbd; ++cc) Ja[cc] = kp * gp[z(cc)] + gb0[a][z(cc)];
+      Ja[kBetaBody] += span_db[a] * radius + chord_db[a] * y;
+      p.b[a] = b0[a] + span[a] * radius + chord[a] * y;
+      bd1[a] = b0d1[a] + span_d1[a] * radius + chord_d1[a] * y;
+      bd2[a] = b0d2[a] + span_d2[a] * radius + chord_d2[a] * y;
+    }
+    S wb[3];
+    for (int cc = 0; cc < 3; ++cc) {
+      mul3(W[z(cc)], p.b, wb);
+      for (std::size_t a = 0; a < 3; ++a) {
+        S& Jac = J[a * static_cast<std::size_t>(nu) + z(kThetaP + cc)];
+        Jac = cc == 2 ? Jac + wb[a] : wb[a];
+      }
+    }
+    S t1[3], t2[3];
+    mul3(M1, p.b, t1);
+    for (std::size_t a = 0; a < 3; ++a) p.v[a] = X0d_rot[a] + t1[a] + bd1[a];
+    mul3(M2, p.b, t1);
+    mul3(M1, bd1, t2);
+    for (std::size_t a = 0; a < 3; ++a) p.acc[a] = t1[a] + 2.0 * t2[a] + bd2[a];
+    return p;
+  }
+};
+
 // ------------------------------------------------------------------------------- evaluation buffers
 
 // Everything one evaluation accumulates, in scalar type S. Sized once (DynamicsWorkspace); every call
@@ -344,6 +597,12 @@ struct Evaluation {
   int point_rows = 0;
   std::array<S, 3 * kMaxLocalCoordinates> J;  // a point's partial velocities, row a: dR_a/du (rotating)
   std::array<S, 3 * kMaxLocalCoordinates> sJ;  // per blade: sum m J over its points, column-major
+  std::array<S, 3> f_sum;  // per blade: sum of the points' forces (rotating components)
+  double m_sum = 0;        // per blade: sum of the point masses
+  int point_row = 0;       // per blade: its points so far (double evaluations)
+  Vec3S<S> strip_interference;        // the wing's perturbation at the station's strip point
+  bool strip_interference_on = false;
+  FeatherStopDynamics::BladeKinematics<S> blade;  // the blade and station at hand
   S kinetic{0.0}, potential{0.0}, p_nc{0.0}, aero_power{0.0}, thrust{0.0}, torque{0.0};
   S spring_torque_psi{0.0}, drive{0.0};
   S psi{0.0}, omega{0.0}, omega_dot{0.0};
@@ -509,264 +768,59 @@ S dot3(const kin::Vec3<S>& a, const kin::Vec3<S>& b) {
 }  // namespace
 
 // ------------------------------------------------------------------------------------- subsystems
+//
+// Each subsystem is a type with `template <class S> void add(const Context<S>&, Evaluation<S>&) const`
+// adding to M and Q - bias (and to the energies and powers). evaluate() runs them in one fixed order
+// (for_each_subsystem), without virtual calls: the excitation first, then the blade-station subsystems inside the
+// loop over blades and stations (they share each station's kinematics, BladeKinematics), then the rest.
 
-// Blade inertia (mass points: Kane's M_u = sum m J'J and f_u = sum J'(F_gravity - m a_bias)) and blade
-// aero (strips at the quarter chord, eqs. 63-79, projected on their partial velocities) of blade k: both
-// on the blade's local coordinates u, then mapped to q with L_k.
 template <class S>
-void FeatherStopDynamics::blade_terms(Evaluation<S>& e) const {
-  // The blade's own coordinates' jets sized for the usual few blade modes, or for the most.
-  constexpr int kFew = 8, kMost = kMaxLocalCoordinates - kPsiK;
-  for (int k = 0; k < model_.rotor.blade_count; ++k)
-    if (local_ - kPsiK <= kFew) blade_point_terms<S, kFew>(k, e.gimbal_locked, e, e.want_outputs);
-    else blade_point_terms<S, kMost>(k, e.gimbal_locked, e, e.want_outputs);
-}
+struct FeatherStopDynamics::Context {
+  const FeatherStopDynamics& d;
+  const BladeKinematics<S>* blade = nullptr;  // in the blade loop: the blade and station at hand
+};
 
-template <class S, int NB>
-void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluation<S>& e, bool want_outputs) const {
-  constexpr bool is_double = std::is_same_v<S, double>;
-  const CoordinateLayout& L = layout_;
-  const Rotor& rotor = model_.rotor;
-  const auto& wp = model_.wing_pylon;
-  const auto& st = rotor.stations;
-  const auto& bm = rotor.blade_modes;
-  const int n = L.n, nb = rotor.blade_count, nu = local_;
-  const double g = model_.flight.gravity;
-  const auto kk = static_cast<std::size_t>(k);
-  const S* q = e.q();
-  const S* qd = e.qd();
-  using std::cos;
-  using std::sin;
-  using ff::cos;
-  using ff::sin;
-  const auto z = [](int i) { return static_cast<std::size_t>(i); };
-  using AJ = JetT<S, 3>;   // on the hub angles theta_p, psi_p, psi_k
-  using BJ = JetT<S, NB>;  // on the blade's own coordinates psi_k, beta_k, theta_c, zeta_k
-
-  // Local coordinates and rates: u = L_k q (+ the hub's conversion angle, the blade's azimuth, precone
-  // and collective), u_dot = L_k q_dot.
-  // Over the nonzeros of L_k (row by row, coordinates ascending: the sums of the dense loop).
-  for (int c = 0; c < nu; ++c) e.uv[z(c)] = e.ud[z(c)] = S(0.0);
-  for (const auto& [l, j, w] : e.map_nonzeros[gimbal_locked ? 1 : 0][kk]) {
-    e.uv[z(l)] += w * q[j];
-    e.ud[z(l)] += w * qd[j];
+// Excitation (eqs. 142-152): the gust velocity and the swept cyclic pitch at t, which the blade aero,
+// wing aero and blade kinematics read; inactive parts leave the arithmetic exactly as without them.
+struct FeatherStopDynamics::Excitation {
+  static constexpr Scope scope = Scope::inputs;
+  template <class S>
+  void add(const Context<S>& c, Evaluation<S>& e) const {
+    const FeatherStopModel& model = c.d.model_;
+    e.gust = gust_active(model) ? gust_velocity(model, e.time) : Vector3d::Zero();
+    e.cyclic_active = cyclic_excitation_active(model);
+    for (auto& v : e.cyclic_pitch_rate) v = S(0.0);
+    e.cyclic = cyclic_pitch(model, e.time);
   }
-  e.uv[kThetaP] += wp.conversion_angle;
-  // The gimbal's flap enters even when locked (held at its value).
-  S beta(precone_);
-  if (L.a_prime >= 0) beta = precone_ + cos_k_[kk] * q[L.a_prime] + sin_k_[kk] * q[L.b_prime];
-  e.uv[kBetaK] = beta;
-  e.uv[kPsiK] = e.psi + 2.0 * kPi * k / nb;
-  e.uv[kCollective] = S(e.collective);
-  // Prescribed inputs along the trajectory.
-  if (L.psi < 0) e.ud[kPsiK] = e.omega;
-  e.ud[kCollective] = S(e.collective_rate);
-  const S psi_dd = L.psi < 0 ? e.omega_dot : S(0.0);
+};
 
-  // A point is R = X0 + A(theta_p, psi_p, psi) b, with b its offset in the rotating frame, a function of
-  // the blade's own coordinates (psi through the cyclic, beta, collective, blade modes). Both factors are
-  // jets on their own few coordinates: A on (theta_p, psi_p, psi) = local 3..5, b on local 5..nu-1. In
-  // rotating components (A' A = I) the partial velocities are A' e_c (translations), W_c b (the hub
-  // angles, W_c = A' dA/du_c) plus db/du_c, the velocity A' X0_dot + (A' A_dot) b + b_dot and the bias
-  // acceleration (A' A_ddot) b + 2 (A' A_dot) b_dot + b_ddot (X0_ddot = 0: the modes are free).
-  std::array<AJ, 3> ang;
-  for (int a = 0; a < 3; ++a) {
-    ang[z(a)] = AJ(e.uv[z(kThetaP + a)], 3);
-    ang[z(a)].g[z(a)] = S(1.0);
-    ang[z(a)].d1 = e.ud[z(kThetaP + a)];
-  }
-  ang[2].d2 = psi_dd;
-  const kin::Mat3<AJ> Aj = kin::rotating_frame(ang[0], ang[1], ang[2]);
-  std::array<S, 9> Av, M1, M2;
-  std::array<std::array<S, 9>, 3> W;
-  for (std::size_t i = 0; i < 9; ++i) Av[i] = Aj[i].v;
-  auto at_times = [&](auto entry) {  // A' X for X(i) = entry(Aj[i]), row-major
-    std::array<S, 9> r;
-    for (std::size_t i = 0; i < 3; ++i)
-      for (std::size_t j = 0; j < 3; ++j)
-        r[3 * i + j] = Av[i] * entry(Aj[j]) + Av[3 + i] * entry(Aj[3 + j]) + Av[6 + i] * entry(Aj[6 + j]);
-    return r;
-  };
-  M1 = at_times([](const AJ& x) { return x.d1; });
-  M2 = at_times([](const AJ& x) { return x.d2; });
-  for (int c = 0; c < 3; ++c) W[z(c)] = at_times([c](const AJ& x) { return x.grad(c); });
-  const auto mul3 = [](const std::array<S, 9>& Mx, const S* v, S* r) {
-    for (std::size_t i = 0; i < 3; ++i) r[i] = Mx[3 * i] * v[0] + Mx[3 * i + 1] * v[1] + Mx[3 * i + 2] * v[2];
-  };
-  const auto mul3_t = [&Av](const S* v, S* r) {  // A' v
-    for (std::size_t i = 0; i < 3; ++i) r[i] = Av[i] * v[0] + Av[3 + i] * v[1] + Av[6 + i] * v[2];
-  };
-  const auto mul3_a = [&Av](const S* v, S* r) {  // A v
-    for (std::size_t i = 0; i < 3; ++i) r[i] = Av[3 * i] * v[0] + Av[3 * i + 1] * v[1] + Av[3 * i + 2] * v[2];
-  };
-  const S X0v[3] = {e.uv[kX0], e.uv[kY0], e.uv[kZ0]};
-  const S X0d[3] = {e.ud[kX0], e.ud[kY0], e.ud[kZ0]};
-  S X0d_rot[3];
-  mul3_t(X0d, X0d_rot);
-  const S gz[3] = {Av[6], Av[7], Av[8]};  // A' e_Z (gravity along +Z_F)
-
-  // The blade's own coordinates as jets (entry c - kPsiK).
-  const int nbd = nu - kPsiK;
-  auto body = [&](int c) {
-    BJ r(e.uv[z(c)], nbd);
-    r.g[z(c - kPsiK)] = S(1.0);
-    r.d1 = e.ud[z(c)];
-    return r;
-  };
-  BJ psi_b = body(kPsiK), beta_b = body(kBetaK), coll_b = body(kCollective);
-  psi_b.d2 = psi_dd;
-  const auto& ctl = rotor.controls;
-  // eq. 70 without theta_f: collective - A1 cos psi_k - B1 sin psi_k + twist - (beta_k - a0) tan delta3.
-  // With the swept cyclic excitation A_1(t), B_1(t) are jets (eqs. 143-150): the product rule puts their
-  // rates in the pitch rate and their accelerations in the bias (prescribed motion, like the collective).
-  BJ a1(S(e.cyclic_active ? e.cyclic.a1 : ctl.lateral_cyclic)), b1(S(e.cyclic_active ? e.cyclic.b1 : ctl.longitudinal_cyclic));
-  if (e.cyclic_active) {
-    a1.d1 = S(e.cyclic.a1_rate);
-    a1.d2 = S(e.cyclic.a1_acceleration);
-    b1.d1 = S(e.cyclic.b1_rate);
-    b1.d2 = S(e.cyclic.b1_acceleration);
-    e.cyclic_pitch_rate[kk] = -e.cyclic.a1_rate * cos(psi_b.v) - e.cyclic.b1_rate * sin(psi_b.v);
-  }
-  const BJ pitch_ctrl = coll_b - a1 * cos(psi_b) - b1 * sin(psi_b) - tan_delta3_ * (beta_b - precone_);
-
-  S* Mu = e.M_u.data() + static_cast<std::size_t>(k * nu * nu);
-  S* fu = e.f_u.data() + static_cast<std::size_t>(k * nu);
-  for (int i = 0; i < nu * nu; ++i) Mu[i] = S(0.0);
-  for (int i = 0; i < nu; ++i) fu[i] = S(0.0);
-  // Sums for the translations' rows: sum m j_c (rotating components) per column, sum f, sum m.
-  for (auto& v : e.sJ) v = S(0.0);
-  S f_sum[3] = {S(0.0), S(0.0), S(0.0)};
-  double m_sum = 0.0;
-
-  // The flap beta_k (its jet: the unit gradient on entry kBetaK) by value, rate and acceleration.
-  const S bv = beta_b.v, bd = beta_b.d1, bdd = beta_b.d2;
-  const S cb = cos(bv), sb = sin(bv);
-  // Modal deflections are linear (eta, xi, theta_f) and quadratic (delta, epsilon) in the blade's own
-  // zeta, which are never prescribed: their gradients sit on the zeta entries only (d1 from zeta_dot,
-  // d2 = zeta_dot' S zeta_dot for the quadratic forms, zero for the linear ones).
-  for (int j = 0; j < modes_; ++j) {
-    e.zv[z(j)] = e.uv[z(kFirstMode + j)];
-    e.zd[z(j)] = e.ud[z(kFirstMode + j)];
-  }
-  constexpr int kFirstModeBody = kFirstMode - kPsiK, kBetaBody = kBetaK - kPsiK;
-  // Per station: the offset b0 = -xi e6 - (delta + epsilon) e7' + eta e8' + z_H e3 (eq. 3, rotating
-  // components; gradient gb0 on the zeta entries) and the total pitch theta + theta_f (eq. 70).
-  std::array<std::array<S, kMaxLocalCoordinates>, 3> gb0;
-  std::array<S, kMaxLocalCoordinates> gp;
-  S b0[3], b0d1[3], b0d2[3];
-  S pv(0.0), pd1(0.0), pd2(0.0);
-  const double ca = std::cos(precone_), sa = std::sin(precone_);
-  // span = F e_x, chord = F e_y of F = flap(beta) pitch(theta_bar) (rotations (4), (5) of Figure 6):
-  // span = (cb, 0, sb), chord = (-sb st, ct, cb st). Both depend on beta and the pitch alone, so their
-  // gradients are d/dbeta on entry kBetaK plus d/dpitch times the pitch's gradient.
-  S span[3], span_d1[3], span_d2[3], span_db[3], chord[3], chord_d1[3], chord_d2[3], chord_db[3], chord_dp[3];
-  span[0] = cb, span[1] = S(0.0), span[2] = sb;
-  span_db[0] = -sb, span_db[1] = S(0.0), span_db[2] = cb;
-  const S bd_sq = bd * bd;
-  span_d1[0] = -sb * bd, span_d1[1] = S(0.0), span_d1[2] = cb * bd;
-  span_d2[0] = -cb * bd_sq - sb * bdd, span_d2[1] = S(0.0), span_d2[2] = -sb * bd_sq + cb * bdd;
-  const auto station_kinematics = [&](std::size_t i) {
-    S tf(0.0), tf1(0.0), eta(0.0), eta1(0.0), xi(0.0), xi1(0.0);
-    S ax(0.0), ax1(0.0), ax2(0.0);  // axial = -(delta + epsilon)
-    const MatrixXd &Se = s_eta_[i], &Sx = s_xi_[i];
-    for (int j = 0; j < modes_; ++j) {
-      const BladeMode& m = bm.modes[z(j)];
-      const S zj = e.zv[z(j)], zdj = e.zd[z(j)];
-      tf += m.torsion[i] * zj, tf1 += m.torsion[i] * zdj;
-      eta += m.flap[i] * zj, eta1 += m.flap[i] * zdj;
-      xi += m.lag[i] * zj, xi1 += m.lag[i] * zdj;
-      S sz(0.0), szd(0.0);  // (S_eta + S_xi) zeta, (S_eta + S_xi) zeta_dot: row j
-      for (int l = 0; l < modes_; ++l) {
-        const double sjl = Se(j, l) + Sx(j, l);
-        sz += sjl * e.zv[z(l)];
-        szd += sjl * e.zd[z(l)];
-      }
-      ax -= 0.5 * (zj * sz), ax1 -= zdj * sz, ax2 -= zdj * szd;
-      const int cc = kFirstModeBody + j;
-      gb0[0][z(cc)] = -(sz * ca) - m.flap[i] * sa;
-      gb0[1][z(cc)] = S(-m.lag[i]);
-      gb0[2][z(cc)] = -(sz * sa) + m.flap[i] * ca;
-      gp[z(cc)] = pitch_ctrl.grad(cc) + m.torsion[i];
-    }
-    for (int cc = 0; cc < kFirstModeBody && cc < nbd; ++cc) gp[z(cc)] = pitch_ctrl.grad(cc);
-    b0[0] = ax * ca - eta * sa, b0[1] = -xi, b0[2] = ax * sa + eta * ca + rotor.mast_length;
-    b0d1[0] = ax1 * ca - eta1 * sa, b0d1[1] = -xi1, b0d1[2] = ax1 * sa + eta1 * ca;
-    b0d2[0] = ax2 * ca, b0d2[1] = S(0.0), b0d2[2] = ax2 * sa;
-    pv = pitch_ctrl.v + st[i].twist + tf, pd1 = pitch_ctrl.d1 + tf1, pd2 = pitch_ctrl.d2;
-    const S sp = sin(pv), cp = cos(pv);
-    chord[0] = -(sb * sp), chord[1] = cp, chord[2] = cb * sp;
-    chord_db[0] = -(cb * sp), chord_db[1] = S(0.0), chord_db[2] = -(sb * sp);
-    chord_dp[0] = -(sb * cp), chord_dp[1] = -sp, chord_dp[2] = cb * cp;
-    // d2 = C_bb bd^2 + 2 C_bp bd pd1 + C_pp pd1^2 + C_b bdd + C_p pd2
-    const S bp = 2.0 * (bd * pd1), p_sq = pd1 * pd1;
-    for (std::size_t a = 0; a < 3; ++a) chord_d1[a] = chord_db[a] * bd + chord_dp[a] * pd1;
-    chord_d2[0] = sb * sp * bd_sq - cb * cp * bp + sb * sp * p_sq + chord_db[0] * bdd + chord_dp[0] * pd2;
-    chord_d2[1] = -(cp * p_sq) + chord_dp[1] * pd2;
-    chord_d2[2] = -(cb * sp) * bd_sq - sb * cp * bp - cb * sp * p_sq + chord_db[2] * bdd + chord_dp[2] * pd2;
-  };
-
-  // One point at station i, chordwise y: b = b0 + span r + chord y. Fills e.J (rows a, columns
-  // kThetaP..nu-1, rotating components), b's value, the velocity and the bias acceleration (rotating).
-  struct PointRot {
-    S b[3], v[3], acc[3];
-  };
-  auto point_rot = [&](double radius, double y) {
-    PointRot p;
-    S bd1[3], bd2[3];
-    for (std::size_t a = 0; a < 3; ++a) {
-      S* Ja = e.J.data() + a * static_cast<std::size_t>(nu) + kPsiK;
-      const S kp = chord_dp[a] * y;
-      for (int cc = 0; cc < kFirstModeBody; ++cc) Ja[cc] = kp * gp[z(cc)];
-      for (int cc = kFirstModeBody; cc < nbd; ++cc) Ja[cc] = kp * gp[z(cc)] + gb0[a][z(cc)];
-      Ja[kBetaBody] += span_db[a] * radius + chord_db[a] * y;
-      p.b[a] = b0[a] + span[a] * radius + chord[a] * y;
-      bd1[a] = b0d1[a] + span_d1[a] * radius + chord_d1[a] * y;
-      bd2[a] = b0d2[a] + span_d2[a] * radius + chord_d2[a] * y;
-    }
-    S wb[3];
-    for (int cc = 0; cc < 3; ++cc) {
-      mul3(W[z(cc)], p.b, wb);
-      for (std::size_t a = 0; a < 3; ++a) {
-        S& Jac = e.J[a * static_cast<std::size_t>(nu) + z(kThetaP + cc)];
-        Jac = cc == 2 ? Jac + wb[a] : wb[a];
-      }
-    }
-    S t1[3], t2[3];
-    mul3(M1, p.b, t1);
-    for (std::size_t a = 0; a < 3; ++a) p.v[a] = X0d_rot[a] + t1[a] + bd1[a];
-    mul3(M2, p.b, t1);
-    mul3(M1, bd1, t2);
-    for (std::size_t a = 0; a < 3; ++a) p.acc[a] = t1[a] + 2.0 * t2[a] + bd2[a];
-    return p;
-  };
-
-  const bool aero_on = model_.flight.density > 0.0 && rotor.airfoils != nullptr;
-  kin::Vec3<S> e5{Av[0], Av[3], Av[6]}, e6{Av[1], Av[4], Av[7]}, e3{Av[2], Av[5], Av[8]};
-  const kin::Vec3<S> hub_centre{X0v[0] + e3[0] * rotor.mast_length, X0v[1] + e3[1] * rotor.mast_length,
-                                X0v[2] + e3[2] * rotor.mast_length};
-  std::size_t next_point = 0;
-  int point_row = 0;  // this blade's points so far (double evaluations)
-  for (std::size_t i = 0; i < st.size(); ++i) {
-    const bool has_points = next_point < points_.size() && points_[next_point].station == i;
-    const bool has_strip = aero_on && st[i].width > 0.0;
-    if (!has_points && !has_strip) continue;
-    // Station i: its rotation F = flap(beta) pitch(theta + theta_f) and offset in the rotating frame.
-    station_kinematics(i);
-
-    // ---- blade inertia (Kane's M_u = sum m J'J, f_u = sum J'(F_gravity - m a_bias)) of the station's points
-    for (; next_point < points_.size() && points_[next_point].station == i; ++next_point) {
-      const Point& pt = points_[next_point];
-      const PointRot p = point_rot(st[i].radius, pt.chordwise);
+// Blade inertia of the station's mass points: Kane's M_u = sum m J'J and f_u = sum J'(F_gravity - m a_bias)
+// on the blade's local coordinates u (eqs. 25-40, gravity eq. 94), with the kinetic and potential energy.
+struct FeatherStopDynamics::BladeInertia {
+  static constexpr Scope scope = Scope::blade_station;
+  template <class S>
+  void add(const Context<S>& c, Evaluation<S>& e) const {
+    constexpr bool is_double = std::is_same_v<S, double>;
+    const FeatherStopDynamics& d = c.d;
+    const BladeKinematics<S>& b = *c.blade;
+    const auto z = [](int i) { return static_cast<std::size_t>(i); };
+    const int nu = b.nu, k = b.blade;
+    const double g = d.model_.flight.gravity;
+    S* Mu = e.M_u.data() + static_cast<std::size_t>(k * nu * nu);
+    S* fu = e.f_u.data() + static_cast<std::size_t>(k * nu);
+    for (std::size_t pi = b.points_begin; pi < b.points_end; ++pi) {
+      const Point& pt = d.points_[pi];
+      const auto p = b.point(pt.chordwise, e.J.data());
       const S* J = e.J.data();
       const double m = pt.mass;
-      const S f[3] = {m * g * gz[0] - m * p.acc[0], m * g * gz[1] - m * p.acc[1], m * g * gz[2] - m * p.acc[2]};
-      m_sum += m;
+      const S f[3] = {m * g * b.gz[0] - m * p.acc[0], m * g * b.gz[1] - m * p.acc[1], m * g * b.gz[2] - m * p.acc[2]};
+      e.m_sum += m;
       if constexpr (is_double) {
-        // Stored by columns; summed after the blade's points (below), each sum one vectorised dot product.
+        // Stored by columns; summed after the blade's points (end_blade), each sum one vectorised dot product.
         const int R = e.point_rows;
         for (int a = 0; a < 3; ++a) {
-          f_sum[a] += f[a];
-          const int r = 3 * point_row + a;
+          e.f_sum[a] += f[a];
+          const int r = 3 * e.point_row + a;
           e.pf[z(r)] = f[a];
           for (int ii = kThetaP; ii < nu; ++ii) {
             const std::size_t at = z((ii - kThetaP) * R + r);
@@ -774,10 +828,10 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
             e.pmJ[at] = m * J[a * nu + ii];
           }
         }
-        ++point_row;
+        ++e.point_row;
       } else {
         for (int a = 0; a < 3; ++a) {
-          f_sum[a] += f[a];
+          e.f_sum[a] += f[a];
           const S* Ja = J + a * nu;
           for (int ii = kThetaP; ii < nu; ++ii) {
             if (is_zero(Ja[ii])) continue;  // structural zeros of the partial velocities (a dual costs 8)
@@ -791,16 +845,17 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
       }
       if constexpr (is_double) {
         // Z_F of R = X0 + A b (the fixed-frame velocity and bias only for the outputs).
-        const double Rz = (Av[6] * p.b[0] + Av[7] * p.b[1] + Av[8] * p.b[2]) + X0v[2];
+        const auto& Av = b.Av;
+        const double Rz = (Av[6] * p.b[0] + Av[7] * p.b[1] + Av[8] * p.b[2]) + b.X0v[2];
         e.kinetic += 0.5 * m * (p.v[0] * p.v[0] + p.v[1] * p.v[1] + p.v[2] * p.v[2]);
         e.potential -= m * g * Rz;
-        if (want_outputs) {
+        if (e.want_outputs) {
           Vector3d v, pos, bias;
-          mul3_a(p.v, v.data());
-          mul3_a(p.b, pos.data());
-          mul3_a(p.acc, bias.data());
-          pos += Vector3d(X0v[0], X0v[1], X0v[2]);
-          auto& ps = e.points[kk * points_.size() + next_point];
+          b.mul3_a(p.v, v.data());
+          b.mul3_a(p.b, pos.data());
+          b.mul3_a(p.acc, bias.data());
+          pos += Vector3d(b.X0v[0], b.X0v[1], b.X0v[2]);
+          auto& ps = e.points[static_cast<std::size_t>(k) * d.points_.size() + pi];
           ps.blade = k;
           ps.mass = m;
           for (int a = 0; a < 3; ++a) {
@@ -815,262 +870,384 @@ void FeatherStopDynamics::blade_point_terms(int k, bool gimbal_locked, Evaluatio
         }
       }
     }
+  }
+  // After the blade's stations: the double path's column sums and the translations' rows.
+  template <class S>
+  void end_blade(const Context<S>& c, Evaluation<S>& e) const {
+    const BladeKinematics<S>& b = *c.blade;
+    const auto z = [](int i) { return static_cast<std::size_t>(i); };
+    const int nu = b.nu, k = b.blade;
+    S* Mu = e.M_u.data() + static_cast<std::size_t>(k * nu * nu);
+    S* fu = e.f_u.data() + static_cast<std::size_t>(k * nu);
+    if constexpr (std::is_same_v<S, double>) {
+      // M_u(i, j) = sum m J_i J_j, f_u(i) = sum J_i f over the point rows (columns i, j >= kThetaP), and
+      // sum m j_i per component a for the translations' rows.
+      using Col = Eigen::Map<const Eigen::VectorXd>;
+      const int R = e.point_rows, rows = 3 * e.point_row;
+      for (int ii = kThetaP; ii < nu; ++ii) {
+        const Col mJi(e.pmJ.data() + (ii - kThetaP) * R, rows), Ji(e.pJ.data() + (ii - kThetaP) * R, rows);
+        for (int j = kThetaP; j <= ii; ++j) Mu[ii * nu + j] += mJi.dot(Col(e.pJ.data() + (j - kThetaP) * R, rows));
+        fu[ii] += Ji.dot(Col(e.pf.data(), rows));
+        double s3[3] = {0.0, 0.0, 0.0};
+        for (int r = 0; r < rows; r += 3)
+          for (int a = 0; a < 3; ++a) s3[a] += mJi(r + a);
+        for (int a = 0; a < 3; ++a) e.sJ[z(3 * ii + a)] += s3[a];
+      }
+    }
+    // The translations' rows: J_X0 = e_X (fixed), so M_u(X0_a, c) = (A sum m j_c)_a, f_u(X0_a) = (A sum f)_a.
+    const auto& Av = b.Av;
+    for (int a = 0; a < 3; ++a) {
+      Mu[a * nu + a] += e.m_sum;
+      fu[a] += Av[z(3 * a)] * e.f_sum[0] + Av[z(3 * a + 1)] * e.f_sum[1] + Av[z(3 * a + 2)] * e.f_sum[2];
+      for (int ii = kThetaP; ii < nu; ++ii)
+        Mu[ii * nu + a] += Av[z(3 * a)] * e.sJ[z(3 * ii)] + Av[z(3 * a + 1)] * e.sJ[z(3 * ii + 1)] +
+                           Av[z(3 * a + 2)] * e.sJ[z(3 * ii + 2)];
+    }
+  }
+};
 
-    // ---- blade aero: airloads at the quarter-chord point of the strip (eqs. 63-79), projected on its
-    // partial velocities; the pitching moment on the partial angular velocity of the total pitch.
-    if (!has_strip) continue;
-    const PointRot p = point_rot(st[i].radius, st[i].ac_offset);
-    const S* J = e.J.data();
+// Wing-blade interference (eqs. 108-133): the wing's perturbation velocity at the strip point, which the
+// blade aero adds to the air velocity of eq. 63; for duals with its analytic gradient along the position.
+struct FeatherStopDynamics::WingInterference {
+  static constexpr Scope scope = Scope::blade_station;
+  template <class S>
+  void add(const Context<S>& c, Evaluation<S>& e) const {
+    const BladeKinematics<S>& b = *c.blade;
+    e.strip_interference_on = b.has_strip && c.d.model_.interference.enabled;
+    if (!e.strip_interference_on) return;
+    S off[3];
+    b.mul3_a(b.strip.b, off);
+    const Vec3S<S> o{off[0], off[1], off[2]};
+    e.strip_interference = wing_interference_velocity_of(c.d.model_, o);
+  }
+  template <class S>
+  void end_blade(const Context<S>&, Evaluation<S>&) const {}
+};
+
+// Blade aero: airloads at the quarter-chord point of the station's strip (eqs. 63-79), projected on its
+// partial velocities; the pitching moment on the partial angular velocity of the total pitch.
+struct FeatherStopDynamics::BladeAero {
+  static constexpr Scope scope = Scope::blade_station;
+  template <class S>
+  void add(const Context<S>& c, Evaluation<S>& e) const {
+    const BladeKinematics<S>& b = *c.blade;
+    if (!b.has_strip) return;
+    const FeatherStopDynamics& d = c.d;
+    const auto z = [](int i) { return static_cast<std::size_t>(i); };
+    const int nu = b.nu, k = b.blade;
+    S* fu = e.f_u.data() + static_cast<std::size_t>(k * nu);
+    const auto& p = b.strip;
+    const S* J = b.J_strip.data();
     // Unit vectors of the flapped blade in fixed components (columns of A * flap(beta)).
     BladeStripKinematicsOf<S> bk;
     S off[3], vel[3];
-    mul3_a(p.b, off);
-    mul3_a(p.v, vel);
+    b.mul3_a(p.b, off);
+    b.mul3_a(p.v, vel);
     for (std::size_t a = 0; a < 3; ++a) {
       bk.offset_from_ca[a] = off[a];
       bk.velocity[a] = vel[a];
-      bk.e_span[a] = cb * e5[a] + sb * e3[a];
-      bk.e_lead[a] = e6[a];
-      bk.e_normal[a] = -sb * e5[a] + cb * e3[a];
-      bk.shaft[a] = e3[a];
+      bk.e_span[a] = b.cb * b.e5[a] + b.sb * b.e3[a];
+      bk.e_lead[a] = b.e6[a];
+      bk.e_normal[a] = -b.sb * b.e5[a] + b.cb * b.e3[a];
+      bk.shaft[a] = b.e3[a];
     }
-    bk.pitch = pv;
-    bk.pitch_rate = pd1;
-    bk.flap = bv;
+    bk.pitch = b.pv;
+    bk.pitch_rate = b.pd1;
+    bk.flap = b.bv;
     bk.gust = e.gust;
-    const BladeStripAirloadOf<S> load = blade_strip_airload_of(model_, st[i], bk, e.inflow, false);
+    const BladeStripAirloadOf<S> load = blade_strip_airload_of(
+        d.model_, d.model_.rotor.stations[b.station], bk, e.inflow, false,
+        e.strip_interference_on ? &e.strip_interference : nullptr);
     // The force acts at the quarter-chord point, so only the couple of eqs. 73-74 goes on the pitch
     // (the force's arm about the feathering axis supplies the rest of eq. 79's dQ).
     S f_rot[3];
-    mul3_t(load.force.data(), f_rot);
+    b.mul3_t(load.force.data(), f_rot);
     for (int a = 0; a < 3; ++a) fu[a] += load.force[z(a)];
     for (int cc = kThetaP; cc < nu; ++cc)
       fu[cc] += J[cc] * f_rot[0] + J[nu + cc] * f_rot[1] + J[2 * nu + cc] * f_rot[2];
-    for (int cc = kPsiK; cc < nu; ++cc) fu[cc] += load.couple * gp[z(cc - kPsiK)];
+    for (int cc = kPsiK; cc < nu; ++cc) fu[cc] += load.couple * b.gp[z(cc - kPsiK)];
     e.aero_power += load.force[0] * bk.velocity[0] + load.force[1] * bk.velocity[1] +
-                    load.force[2] * bk.velocity[2] + load.couple * pd1;
-    const S R[3] = {X0v[0] + off[0], X0v[1] + off[1], X0v[2] + off[2]};
-    const kin::Vec3<S> arm{R[0] - hub_centre[0], R[1] - hub_centre[1], R[2] - hub_centre[2]};
-    e.thrust += dot3(load.force, e3);
+                    load.force[2] * bk.velocity[2] + load.couple * b.pd1;
+    const S R[3] = {b.X0v[0] + off[0], b.X0v[1] + off[1], b.X0v[2] + off[2]};
+    const kin::Vec3<S> arm{R[0] - b.hub_centre[0], R[1] - b.hub_centre[1], R[2] - b.hub_centre[2]};
+    e.thrust += dot3(load.force, b.e3);
     // opposing rotation about +e3 is negative torque: -(arm x F) . e3
     const kin::Vec3<S> mom{arm[1] * load.force[2] - arm[2] * load.force[1],
                            arm[2] * load.force[0] - arm[0] * load.force[2],
                            arm[0] * load.force[1] - arm[1] * load.force[0]};
-    e.torque -= dot3(mom, e3);
-    if constexpr (is_double)
-      if (want_outputs) {
+    e.torque -= dot3(mom, b.e3);
+    if constexpr (std::is_same_v<S, double>)
+      if (e.want_outputs) {
         e.aero_loads.emplace_back(Vector3d(R[0], R[1], R[2]), Vector3d(load.force[0], load.force[1], load.force[2]));
         e.aero_blade.push_back(k);
       }
   }
-  (void)point_row;
-  if constexpr (is_double) {
-    // M_u(i, j) = sum m J_i J_j, f_u(i) = sum J_i f over the point rows (columns i, j >= kThetaP), and
-    // sum m j_i per component a for the translations' rows.
-    using Col = Eigen::Map<const Eigen::VectorXd>;
-    const int R = e.point_rows, rows = 3 * point_row;
-    for (int ii = kThetaP; ii < nu; ++ii) {
-      const Col mJi(e.pmJ.data() + (ii - kThetaP) * R, rows), Ji(e.pJ.data() + (ii - kThetaP) * R, rows);
-      for (int j = kThetaP; j <= ii; ++j) Mu[ii * nu + j] += mJi.dot(Col(e.pJ.data() + (j - kThetaP) * R, rows));
-      fu[ii] += Ji.dot(Col(e.pf.data(), rows));
-      double s3[3] = {0.0, 0.0, 0.0};
-      for (int r = 0; r < rows; r += 3)
-        for (int a = 0; a < 3; ++a) s3[a] += mJi(r + a);
-      for (int a = 0; a < 3; ++a) e.sJ[z(3 * ii + a)] += s3[a];
-    }
-  }
-  // The translations' rows: J_X0 = e_X (fixed), so M_u(X0_a, c) = (A sum m j_c)_a, f_u(X0_a) = (A sum f)_a.
-  for (int a = 0; a < 3; ++a) {
-    Mu[a * nu + a] += m_sum;
-    fu[a] += Av[z(3 * a)] * f_sum[0] + Av[z(3 * a + 1)] * f_sum[1] + Av[z(3 * a + 2)] * f_sum[2];
-    for (int ii = kThetaP; ii < nu; ++ii)
-      Mu[ii * nu + a] += Av[z(3 * a)] * e.sJ[z(3 * ii)] + Av[z(3 * a + 1)] * e.sJ[z(3 * ii + 1)] +
-                         Av[z(3 * a + 2)] * e.sJ[z(3 * ii + 2)];
-  }
-  // Symmetrize M_u, then M += L_k' M_u L_k and Q += L_k' f_u.
-  for (int i = 0; i < nu; ++i)
-    for (int j = i + 1; j < nu; ++j) Mu[i * nu + j] = Mu[j * nu + i];
-  // The nonzeros of L_k (a few per row: the mode data, the multiblade weights), so the products skip
-  // its structural zeros.
-  // In two passes of row operations: T = M_u L_k (M_u symmetric: column m is row m), then M += L_k' T.
-  const auto& nz = e.map_nonzeros[gimbal_locked ? 1 : 0][kk];
-  S* T = e.T.data();
-  for (int i = 0; i < nu * n; ++i) T[i] = S(0.0);
-  for (const auto& [m, j, b] : nz) {
-    const S* Mum = Mu + m * nu;
-    for (int l = 0; l < nu; ++l) T[l * n + j] += Mum[l] * b;
-  }
-  for (const auto& [l, i, a] : nz) {
-    S* Mi = e.M.data() + static_cast<std::size_t>(i * n);
-    const S* Tl = T + l * n;
-    for (int j = 0; j < n; ++j) Mi[j] += a * Tl[j];
-    e.Q[static_cast<std::size_t>(i)] += a * fu[l];
-  }
-  if constexpr (is_double)
-    if (want_outputs) e.frames.push_back(Av);
-}
+  template <class S>
+  void end_blade(const Context<S>&, Evaluation<S>&) const {}
+};
 
 // Wing-pylon-hub modes (eq. 93): modal mass, stiffness, damping, gravity.
-template <class S>
-void FeatherStopDynamics::wing_mode_terms(Evaluation<S>& e) const {
-  const auto& wp = model_.wing_pylon;
-  const double g = model_.flight.gravity;
-  const S* q = e.q();
-  const S* qd = e.qd();
-  for (int i = 0; i < layout_.wing_modes; ++i) {
-    const auto& md = wp.modes[static_cast<std::size_t>(i)];
-    const double me = md.generalized_mass, w = md.frequency;
-    const double tau = wp.damping_ratio.empty() ? 0.0 : wp.damping_ratio[static_cast<std::size_t>(i)];
-    e.Mat(i, i) += me;
-    const S damp = 2.0 * tau * w * me * qd[i];
-    e.Q[static_cast<std::size_t>(i)] += -me * w * w * q[i] - damp;
-    e.p_nc -= damp * qd[i];
-    if constexpr (std::is_same_v<S, double>) {
-      e.kinetic += 0.5 * me * qd[i] * qd[i];
-      e.potential += 0.5 * me * w * w * q[i] * q[i];
-    }
-    if (!wp.gravity_generalized_force.empty()) {
-      const double gf = wp.gravity_generalized_force[static_cast<std::size_t>(i)] * g;
-      e.Q[static_cast<std::size_t>(i)] += gf;
-      if constexpr (std::is_same_v<S, double>) e.potential -= gf * q[i];
+struct FeatherStopDynamics::WingModes {
+  static constexpr Scope scope = Scope::system;
+  template <class S>
+  void add(const Context<S>& c, Evaluation<S>& e) const {
+    const FeatherStopDynamics& d = c.d;
+    const auto& wp = d.model_.wing_pylon;
+    const double g = d.model_.flight.gravity;
+    const S* q = e.q();
+    const S* qd = e.qd();
+    for (int i = 0; i < d.layout_.wing_modes; ++i) {
+      const auto& md = wp.modes[static_cast<std::size_t>(i)];
+      const double me = md.generalized_mass, w = md.frequency;
+      const double tau = wp.damping_ratio.empty() ? 0.0 : wp.damping_ratio[static_cast<std::size_t>(i)];
+      e.Mat(i, i) += me;
+      const S damp = 2.0 * tau * w * me * qd[i];
+      e.Q[static_cast<std::size_t>(i)] += -me * w * w * q[i] - damp;
+      e.p_nc -= damp * qd[i];
+      if constexpr (std::is_same_v<S, double>) {
+        e.kinetic += 0.5 * me * qd[i] * qd[i];
+        e.potential += 0.5 * me * w * w * q[i] * q[i];
+      }
+      if (!wp.gravity_generalized_force.empty()) {
+        const double gf = wp.gravity_generalized_force[static_cast<std::size_t>(i)] * g;
+        e.Q[static_cast<std::size_t>(i)] += gf;
+        if constexpr (std::is_same_v<S, double>) e.potential -= gf * q[i];
+      }
     }
   }
-}
+};
 
 // Wing strip airloads (eqs. 96-107) on the strip mode data.
-template <class S>
-void FeatherStopDynamics::wing_aero_terms(Evaluation<S>& e) const {
-  const auto& wp = model_.wing_pylon;
-  if (!(model_.flight.density > 0.0) || wp.strips.empty() || layout_.wing_modes == 0) return;
-  for (std::size_t s = 0; s < wp.strips.size(); ++s) {
-    const WingStripAirloadOf<S> w = wing_strip_airload_of(model_, s, e.q(), e.qd(), e.gust);
-    for (int i = 0; i < layout_.wing_modes; ++i) {
-      const auto& sd = wp.modes[static_cast<std::size_t>(i)].strips;
-      const S gi = sd.phi_x[s] * w.force_x + sd.phi_z[s] * w.force_z + sd.phi_theta[s] * w.pitching_moment;
-      e.Q[static_cast<std::size_t>(i)] += gi;
-      e.aero_power += gi * e.qd()[i];
+struct FeatherStopDynamics::WingAero {
+  static constexpr Scope scope = Scope::system;
+  template <class S>
+  void add(const Context<S>& c, Evaluation<S>& e) const {
+    const FeatherStopDynamics& d = c.d;
+    const auto& wp = d.model_.wing_pylon;
+    if (!(d.model_.flight.density > 0.0) || wp.strips.empty() || d.layout_.wing_modes == 0) return;
+    for (std::size_t s = 0; s < wp.strips.size(); ++s) {
+      const WingStripAirloadOf<S> w = wing_strip_airload_of(d.model_, s, e.q(), e.qd(), e.gust);
+      for (int i = 0; i < d.layout_.wing_modes; ++i) {
+        const auto& sd = wp.modes[static_cast<std::size_t>(i)].strips;
+        const S gi = sd.phi_x[s] * w.force_x + sd.phi_z[s] * w.force_z + sd.phi_theta[s] * w.pitching_moment;
+        e.Q[static_cast<std::size_t>(i)] += gi;
+        e.aero_power += gi * e.qd()[i];
+      }
     }
   }
-}
+};
 
 // Aerodynamic vane on the pylon (eqs. 151-152): its lift on the modes through the vane point's mode data.
-template <class S>
-void FeatherStopDynamics::vane_terms(Evaluation<S>& e) const {
-  if (!vane_active(model_) || !(model_.flight.density > 0.0) || layout_.wing_modes == 0) return;
-  const auto& vane = model_.excitation.vane;
-  const VaneLoadOf<S> vl = vane_load_of(model_, e.time, e.q(), e.qd());
-  for (int j = 0; j < layout_.wing_modes; ++j) {
-    const auto jj = static_cast<std::size_t>(j);
-    const S gf = vane.phi_x[jj] * vl.force[0] + vane.phi_y[jj] * vl.force[1] + vane.phi_z[jj] * vl.force[2];
-    e.Q[jj] += gf;
-    e.aero_power += gf * e.qd()[j];
+struct FeatherStopDynamics::Vane {
+  static constexpr Scope scope = Scope::system;
+  template <class S>
+  void add(const Context<S>& c, Evaluation<S>& e) const {
+    const FeatherStopDynamics& d = c.d;
+    if (!vane_active(d.model_) || !(d.model_.flight.density > 0.0) || d.layout_.wing_modes == 0) return;
+    const auto& vane = d.model_.excitation.vane;
+    const VaneLoadOf<S> vl = vane_load_of(d.model_, e.time, e.q(), e.qd());
+    for (int j = 0; j < d.layout_.wing_modes; ++j) {
+      const auto jj = static_cast<std::size_t>(j);
+      const S gf = vane.phi_x[jj] * vl.force[0] + vane.phi_y[jj] * vl.force[1] + vane.phi_z[jj] * vl.force[2];
+      e.Q[jj] += gf;
+      e.aero_power += gf * e.qd()[j];
+    }
   }
-}
+};
 
 // Blade modal stiffness and damping (eqs. 47-48), elastic part; flap stops of hinged blades.
-template <class S>
-void FeatherStopDynamics::blade_elastic_terms(Evaluation<S>& e) const {
-  if (modes_ == 0) return;
-  const int n = layout_.n;
-  const S* q = e.q();
-  const S* qd = e.qd();
-  const BladeModeStiffness& b = e.stiffness != nullptr ? *e.stiffness : stiffness_;
-  const MatrixXd &K = b.k_blades, &C = b.c_blades;
-  for (int i = 0; i < n; ++i) {
-    S kq(0.0), cq(0.0);
-    for (int j = 0; j < n; ++j) {
-      if (K(i, j) != 0.0) kq += K(i, j) * q[j];
-      if (C(i, j) != 0.0) cq += C(i, j) * qd[j];
+struct FeatherStopDynamics::BladeElastic {
+  static constexpr Scope scope = Scope::system;
+  template <class S>
+  void add(const Context<S>& c, Evaluation<S>& e) const {
+    const FeatherStopDynamics& d = c.d;
+    const int modes = d.modes_;
+    if (modes == 0) return;
+    const int n = d.layout_.n;
+    const S* q = e.q();
+    const S* qd = e.qd();
+    const BladeModeStiffness& b = e.stiffness != nullptr ? *e.stiffness : d.stiffness_;
+    const MatrixXd &K = b.k_blades, &C = b.c_blades;
+    for (int i = 0; i < n; ++i) {
+      S kq(0.0), cq(0.0);
+      for (int j = 0; j < n; ++j) {
+        if (K(i, j) != 0.0) kq += K(i, j) * q[j];
+        if (C(i, j) != 0.0) cq += C(i, j) * qd[j];
+      }
+      e.Q[static_cast<std::size_t>(i)] -= kq + cq;
+      if constexpr (std::is_same_v<S, double>) e.potential += 0.5 * q[i] * kq;
+      e.p_nc -= qd[i] * cq;
     }
-    e.Q[static_cast<std::size_t>(i)] -= kq + cq;
-    if constexpr (std::is_same_v<S, double>) e.potential += 0.5 * q[i] * kq;
-    e.p_nc -= qd[i] * cq;
+    const auto& fs = d.model_.rotor.blade_flap_stops;
+    if (!fs.enabled) return;
+    const auto& st = d.model_.rotor.stations;
+    const auto& bm = d.model_.rotor.blade_modes;
+    const std::size_t tip = st.size() - 1;
+    const double arm = st[tip].radius - fs.hinge_radius;
+    for (int k = 0; k < d.model_.rotor.blade_count; ++k) {
+      const MatrixXd& W = d.blade_map_[static_cast<std::size_t>(k)];
+      S eta(0.0);
+      for (int j = 0; j < modes; ++j) {
+        S zeta(0.0);
+        for (int l = 0; l < n; ++l)
+          if (W(j, l) != 0.0) zeta += W(j, l) * q[l];
+        eta += (bm.modes[static_cast<std::size_t>(j)].flap[tip] / arm) * zeta;
+      }
+      const double ev = value_of(eta);
+      S over(0.0);
+      if (ev < fs.stops.lower) over = eta - fs.stops.lower;
+      else if (ev > fs.stops.upper) over = eta - fs.stops.upper;
+      if (value_of(over) == 0.0) continue;
+      for (int l = 0; l < n; ++l) {
+        S sum(0.0);
+        for (int j = 0; j < modes; ++j)
+          sum += W(j, l) * (bm.modes[static_cast<std::size_t>(j)].flap[tip] / arm);
+        e.Q[static_cast<std::size_t>(l)] -= fs.stops.stiffness * over * sum;
+      }
+      if constexpr (std::is_same_v<S, double>) e.potential += 0.5 * fs.stops.stiffness * over * over;
+    }
   }
-  const auto& fs = model_.rotor.blade_flap_stops;
-  if (!fs.enabled) return;
-  const auto& st = model_.rotor.stations;
-  const auto& bm = model_.rotor.blade_modes;
-  const std::size_t tip = st.size() - 1;
-  const double arm = st[tip].radius - fs.hinge_radius;
-  for (int k = 0; k < model_.rotor.blade_count; ++k) {
-    const MatrixXd& W = blade_map_[static_cast<std::size_t>(k)];
-    S eta(0.0);
-    for (int j = 0; j < modes_; ++j) {
-      S zeta(0.0);
-      for (int l = 0; l < n; ++l)
-        if (W(j, l) != 0.0) zeta += W(j, l) * q[l];
-      eta += (bm.modes[static_cast<std::size_t>(j)].flap[tip] / arm) * zeta;
-    }
-    const double ev = value_of(eta);
-    S over(0.0);
-    if (ev < fs.stops.lower) over = eta - fs.stops.lower;
-    else if (ev > fs.stops.upper) over = eta - fs.stops.upper;
-    if (value_of(over) == 0.0) continue;
-    for (int l = 0; l < n; ++l) {
-      S sum(0.0);
-      for (int j = 0; j < modes_; ++j)
-        sum += W(j, l) * (bm.modes[static_cast<std::size_t>(j)].flap[tip] / arm);
-      e.Q[static_cast<std::size_t>(l)] -= fs.stops.stiffness * over * sum;
-    }
-    if constexpr (std::is_same_v<S, double>) e.potential += 0.5 * fs.stops.stiffness * over * over;
-  }
-}
+};
 
 // Gimbal: hub restraint (eqs. 135-138, potential 1/2 K_a beta_long^2 + 1/2 K_b beta_lat^2), stops
 // (eqs. 139-141), damper.
-template <class S>
-void FeatherStopDynamics::gimbal_terms(Evaluation<S>& e) const {
-  const bool gimbal_locked = e.gimbal_locked;
-  const CoordinateLayout& L = layout_;
-  e.spring_torque_psi = S(0.0);
-  if (L.a_prime < 0) return;
-  const auto& gb = model_.rotor.gimbal;
-  const int nb = model_.rotor.blade_count;
-  const S a_p = e.q()[L.a_prime], b_p = e.q()[L.b_prime];
-  const S a_pd = e.qd()[L.a_prime], b_pd = e.qd()[L.b_prime];
-  const double om = value_of(e.omega);
-  const double ka = gb.restraint.k_a(om), kb = gb.restraint.k_b(om);
-  const auto tpp = rotor::generic::tip_path_plane_fixed(a_p, b_p, e.psi);
-  if constexpr (std::is_same_v<S, double>)
-    e.potential += 0.5 * ka * tpp.longitudinal * tpp.longitudinal + 0.5 * kb * tpp.lateral * tpp.lateral;
-  e.spring_torque_psi = (ka - kb) * tpp.longitudinal * tpp.lateral;  // -dV/dpsi
-  if (gimbal_locked) return;
-  const auto m = rotor::generic::hub_restraint_moment_rotating(ka, kb, a_p, b_p, e.psi);
-  e.Q[static_cast<std::size_t>(L.a_prime)] += -m.y;  // Q_a' = -m_y
-  e.Q[static_cast<std::size_t>(L.b_prime)] += m.x;   // Q_b' = m_x
-  if (L.psi >= 0) e.Q[static_cast<std::size_t>(L.psi)] += e.spring_torque_psi;
-  if (gb.has_stops) {
-    const auto s = rotor::generic::flapping_stop_moment(gb.stops, static_cast<std::size_t>(nb), cos_k_.data(),
-                                                        sin_k_.data(), precone_, a_p, b_p);
-    e.Q[static_cast<std::size_t>(L.a_prime)] += -s.y;  // Q_a' = -m_y = sum cos psi_k M_k (virtual work)
-    e.Q[static_cast<std::size_t>(L.b_prime)] += s.x;   // Q_b' = m_x = sum sin psi_k M_k
+struct FeatherStopDynamics::Gimbal {
+  static constexpr Scope scope = Scope::system;
+  template <class S>
+  void add(const Context<S>& c, Evaluation<S>& e) const {
+    const FeatherStopDynamics& d = c.d;
+    const CoordinateLayout& L = d.layout_;
+    e.spring_torque_psi = S(0.0);
+    if (L.a_prime < 0) return;
+    const auto& gb = d.model_.rotor.gimbal;
+    const int nb = d.model_.rotor.blade_count;
+    const S a_p = e.q()[L.a_prime], b_p = e.q()[L.b_prime];
+    const S a_pd = e.qd()[L.a_prime], b_pd = e.qd()[L.b_prime];
+    const double om = value_of(e.omega);
+    const double ka = gb.restraint.k_a(om), kb = gb.restraint.k_b(om);
+    const auto tpp = rotor::generic::tip_path_plane_fixed(a_p, b_p, e.psi);
     if constexpr (std::is_same_v<S, double>)
-      for (int k = 0; k < nb; ++k) {
-        const double beta = precone_ + cos_k_[static_cast<std::size_t>(k)] * a_p + sin_k_[static_cast<std::size_t>(k)] * b_p;
-        double over = 0.0;
-        if (beta < gb.stops.lower) over = beta - gb.stops.lower;
-        else if (beta > gb.stops.upper) over = beta - gb.stops.upper;
-        e.potential += 0.5 * gb.stops.stiffness * over * over;
-      }
+      e.potential += 0.5 * ka * tpp.longitudinal * tpp.longitudinal + 0.5 * kb * tpp.lateral * tpp.lateral;
+    e.spring_torque_psi = (ka - kb) * tpp.longitudinal * tpp.lateral;  // -dV/dpsi
+    if (e.gimbal_locked) return;
+    const auto m = rotor::generic::hub_restraint_moment_rotating(ka, kb, a_p, b_p, e.psi);
+    e.Q[static_cast<std::size_t>(L.a_prime)] += -m.y;  // Q_a' = -m_y
+    e.Q[static_cast<std::size_t>(L.b_prime)] += m.x;   // Q_b' = m_x
+    if (L.psi >= 0) e.Q[static_cast<std::size_t>(L.psi)] += e.spring_torque_psi;
+    if (gb.has_stops) {
+      const auto s = rotor::generic::flapping_stop_moment(gb.stops, static_cast<std::size_t>(nb), d.cos_k_.data(),
+                                                          d.sin_k_.data(), d.precone_, a_p, b_p);
+      e.Q[static_cast<std::size_t>(L.a_prime)] += -s.y;  // Q_a' = -m_y = sum cos psi_k M_k (virtual work)
+      e.Q[static_cast<std::size_t>(L.b_prime)] += s.x;   // Q_b' = m_x = sum sin psi_k M_k
+      if constexpr (std::is_same_v<S, double>)
+        for (int k = 0; k < nb; ++k) {
+          const double beta = d.precone_ + d.cos_k_[static_cast<std::size_t>(k)] * a_p +
+                              d.sin_k_[static_cast<std::size_t>(k)] * b_p;
+          double over = 0.0;
+          if (beta < gb.stops.lower) over = beta - gb.stops.lower;
+          else if (beta > gb.stops.upper) over = beta - gb.stops.upper;
+          e.potential += 0.5 * gb.stops.stiffness * over * over;
+        }
+    }
+    if (gb.damping > 0.0) {
+      e.Q[static_cast<std::size_t>(L.a_prime)] -= gb.damping * a_pd;
+      e.Q[static_cast<std::size_t>(L.b_prime)] -= gb.damping * b_pd;
+      e.p_nc -= gb.damping * (a_pd * a_pd + b_pd * b_pd);
+    }
   }
-  if (gb.damping > 0.0) {
-    e.Q[static_cast<std::size_t>(L.a_prime)] -= gb.damping * a_pd;
-    e.Q[static_cast<std::size_t>(L.b_prime)] -= gb.damping * b_pd;
-    e.p_nc -= gb.damping * (a_pd * a_pd + b_pd * b_pd);
-  }
-}
+};
 
 // Drive train: shaft inertia, engine with governor, brake.
+struct FeatherStopDynamics::Drive {
+  static constexpr Scope scope = Scope::system;
+  template <class S>
+  void add(const Context<S>& c, Evaluation<S>& e) const {
+    const FeatherStopDynamics& d = c.d;
+    const DriveTrain& dt = d.model_.rotor.speed.drive;
+    if constexpr (std::is_same_v<S, double>) e.kinetic += 0.5 * dt.shaft_inertia * e.omega * e.omega;
+    const int p = d.layout_.psi;
+    if (p < 0) return;
+    e.Mat(p, p) += dt.shaft_inertia;
+    e.drive = engine_torque_of(dt, e.time, e.omega);
+    e.Q[static_cast<std::size_t>(p)] += e.drive;
+    e.p_nc += e.drive * e.omega;
+  }
+};
+
+// The subsystems in their order (for_each_subsystem): the excitation (inputs), the blade-station subsystems (run
+// per blade and station, in this order: the interference before the blade aero that uses it), then the
+// rest. The order fixes the summation order of M and Q.
+template <FeatherStopDynamics::Scope scope, class F>
+void FeatherStopDynamics::for_each_subsystem(F&& f) {
+  using Subsystems = std::tuple<Excitation, BladeInertia, WingInterference, BladeAero, WingModes, WingAero, Vane,
+                                BladeElastic, Gimbal, Drive>;
+  std::apply([&](const auto&... s) {
+    const auto one = [&](const auto& sub) {
+      if constexpr (std::decay_t<decltype(sub)>::scope == scope) f(sub);
+    };
+    (one(s), ...);
+  }, Subsystems{});
+}
+
+// The blade loop: per blade the shared kinematics, per station the blade-station subsystems, then
+// M += L_k' M_u L_k and Q += L_k' f_u over the nonzeros of L_k.
 template <class S>
-void FeatherStopDynamics::drive_terms(Evaluation<S>& e) const {
-  const DriveTrain& dt = model_.rotor.speed.drive;
-  if constexpr (std::is_same_v<S, double>) e.kinetic += 0.5 * dt.shaft_inertia * e.omega * e.omega;
-  const int p = layout_.psi;
-  if (p < 0) return;
-  e.Mat(p, p) += dt.shaft_inertia;
-  e.drive = engine_torque_of(dt, e.time, e.omega);
-  e.Q[static_cast<std::size_t>(p)] += e.drive;
-  e.p_nc += e.drive * e.omega;
+void FeatherStopDynamics::blade_terms(Evaluation<S>& e) const {
+  const Rotor& rotor = model_.rotor;
+  const auto& st = rotor.stations;
+  const int n = layout_.n, nu = local_;
+  const bool aero_on = model_.flight.density > 0.0 && rotor.airfoils != nullptr;
+  // The blade's own coordinates' jets sized for the usual few blade modes, or for the most.
+  constexpr int kFew = 8, kMost = kMaxLocalCoordinates - kPsiK;
+  BladeKinematics<S>& b = e.blade;
+  const Context<S> c{*this, &b};
+  for (int k = 0; k < rotor.blade_count; ++k) {
+    if (local_ - kPsiK <= kFew) b.template begin_blade<kFew>(*this, k, e);
+    else b.template begin_blade<kMost>(*this, k, e);
+    S* Mu = e.M_u.data() + static_cast<std::size_t>(k * nu * nu);
+    S* fu = e.f_u.data() + static_cast<std::size_t>(k * nu);
+    for (int i = 0; i < nu * nu; ++i) Mu[i] = S(0.0);
+    for (int i = 0; i < nu; ++i) fu[i] = S(0.0);
+    // The blade inertia's sums for the translations' rows: sum m j_c (rotating components) per column,
+    // sum f, sum m; and its point rows so far (double evaluations).
+    for (auto& v : e.sJ) v = S(0.0);
+    for (auto& v : e.f_sum) v = S(0.0);
+    e.m_sum = 0.0;
+    e.point_row = 0;
+    std::size_t next_point = 0;
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      b.points_begin = next_point;
+      while (next_point < points_.size() && points_[next_point].station == i) ++next_point;
+      b.points_end = next_point;
+      b.has_strip = aero_on && st[i].width > 0.0;
+      if (b.points_begin == b.points_end && !b.has_strip) continue;
+      b.begin_station(*this, i, e);
+      if (b.has_strip) b.strip = b.point(st[i].ac_offset, b.J_strip.data());
+      for_each_subsystem<Scope::blade_station>([&](const auto& sub) { sub.add(c, e); });
+    }
+    for_each_subsystem<Scope::blade_station>([&](const auto& sub) { sub.end_blade(c, e); });
+    // Symmetrize M_u, then M += L_k' M_u L_k and Q += L_k' f_u.
+    for (int i = 0; i < nu; ++i)
+      for (int j = i + 1; j < nu; ++j) Mu[i * nu + j] = Mu[j * nu + i];
+    // The nonzeros of L_k (a few per row: the mode data, the multiblade weights), so the products skip
+    // its structural zeros.
+    // In two passes of row operations: T = M_u L_k (M_u symmetric: column m is row m), then M += L_k' T.
+    const auto& nz = e.map_nonzeros[e.gimbal_locked ? 1 : 0][static_cast<std::size_t>(k)];
+    S* T = e.T.data();
+    for (int i = 0; i < nu * n; ++i) T[i] = S(0.0);
+    for (const auto& [m, j, w] : nz) {
+      const S* Mum = Mu + m * nu;
+      for (int l = 0; l < nu; ++l) T[l * n + j] += Mum[l] * w;
+    }
+    for (const auto& [l, i, a] : nz) {
+      S* Mi = e.M.data() + static_cast<std::size_t>(i * n);
+      const S* Tl = T + l * n;
+      for (int j = 0; j < n; ++j) Mi[j] += a * Tl[j];
+      e.Q[static_cast<std::size_t>(i)] += a * fu[l];
+    }
+    if constexpr (std::is_same_v<S, double>)
+      if (e.want_outputs) e.frames.push_back(b.Av);
+  }
 }
 
 // ------------------------------------------------------------------------------------- evaluation
@@ -1110,27 +1287,14 @@ void FeatherStopDynamics::evaluate(double t, const S* x, bool gimbal_locked, Eva
   e.collective_rate = std::isnan(collective_rate_override) ? rotor.controls.collective.rate(t)
                                                            : collective_rate_override;
   e.inflow = L.inflow >= 0 ? x[L.inflow] : S(0.0);
-  // Excitation (eqs. 142-152); inactive parts leave the arithmetic exactly as without them.
-  e.gust = gust_active(model_) ? gust_velocity(model_, t) : Vector3d::Zero();
-  e.cyclic_active = cyclic_excitation_active(model_);
-  for (auto& v : e.cyclic_pitch_rate) v = S(0.0);
-  e.cyclic = cyclic_pitch(model_, t);
-
-  // The subsystems, each adding to M and Q - bias (and to the energies and powers) through one
-  // signature; the blades first (blade inertia and aero share each point's kinematics).
+  // The subsystems in their fixed order (for_each_subsystem), each adding to M and Q - bias (and to the
+  // energies and powers) through one signature.
   e.gimbal_locked = gimbal_locked;
   e.want_outputs = want_outputs;
-  using Term = void (FeatherStopDynamics::*)(Evaluation<S>&) const;
-  static constexpr Term kSubsystems[] = {
-      &FeatherStopDynamics::blade_terms<S>,         // blade inertia, blade aero (with interference, gust)
-      &FeatherStopDynamics::wing_mode_terms<S>,     // wing-pylon-hub modes (eq. 93)
-      &FeatherStopDynamics::wing_aero_terms<S>,     // wing strips (eqs. 96-107, gust)
-      &FeatherStopDynamics::vane_terms<S>,          // pylon vane (eqs. 151-152)
-      &FeatherStopDynamics::blade_elastic_terms<S>, // blade modal stiffness, damping, flap stops
-      &FeatherStopDynamics::gimbal_terms<S>,        // hub restraint, stops, damper (eqs. 135-141)
-      &FeatherStopDynamics::drive_terms<S>,         // shaft, engine, brake
-  };
-  for (const Term term : kSubsystems) (this->*term)(e);
+  const Context<S> c{*this, nullptr};
+  for_each_subsystem<Scope::inputs>([&](const auto& sub) { sub.add(c, e); });
+  blade_terms(e);  // blade inertia, wing interference, blade aero: per blade and station
+  for_each_subsystem<Scope::system>([&](const auto& sub) { sub.add(c, e); });
   e.p_nc += e.aero_power;
 }
 

@@ -93,9 +93,9 @@ class DynamicsWorkspace {
 };
 
 /// The assembled system (built once from the model; const afterwards). Its equations are a fixed list
-/// of subsystems (blade inertia, blade aero, blade elastic, gimbal, wing modes, wing aero, vane, drive)
-/// each adding to the generalized mass matrix and forces through one interface; the blade kinematics
-/// they share are evaluated once per blade point.
+/// of subsystems (excitation, blade inertia, wing interference, blade aero, wing modes, wing aero, vane,
+/// blade elastic, gimbal, drive) each adding to the generalized mass matrix and forces through one
+/// interface; the blade kinematics they share are evaluated once per blade and station.
 class FeatherStopDynamics {
  public:
   /// Validates the model (validate()) and precomputes the point data, foreshortening forms and the
@@ -189,23 +189,28 @@ class FeatherStopDynamics {
                 double collective_rate_override) const;
   template <class S>
   bool finish(double t, const S* x, bool gimbal_locked, Evaluation<S>& e, DynamicsWorkspace& ws, S* x_dot) const;
-  // The subsystems: one signature, called in a loop by evaluate().
+  // The subsystems (featherstop_dynamics.cpp): types with `template <class S> void add(const Context<S>&,
+  // Evaluation<S>&) const`, run by evaluate() in one fixed order; the blade-station ones per blade and
+  // station on the kinematics they share (BladeKinematics), with an end_blade() after the blade's stations.
+  enum class Scope { inputs, blade_station, system };
   template <class S>
-  void blade_terms(Evaluation<S>& e) const;
-  template <class S, int NB>
-  void blade_point_terms(int blade, bool gimbal_locked, Evaluation<S>& e, bool want_outputs) const;
+  struct Context;
   template <class S>
-  void wing_mode_terms(Evaluation<S>& e) const;
+  struct BladeKinematics;
+  struct Excitation;        // gust, swept cyclic (eqs. 142-150)
+  struct BladeInertia;      // blade mass points (eqs. 25-40, 94)
+  struct WingInterference;  // the wing's upwash at the blade strips (eqs. 108-133)
+  struct BladeAero;         // blade strips (eqs. 63-79)
+  struct WingModes;         // wing-pylon-hub modes (eq. 93)
+  struct WingAero;          // wing strips (eqs. 96-107)
+  struct Vane;              // pylon vane (eqs. 151-152)
+  struct BladeElastic;      // blade modal stiffness, damping (eqs. 47-48), flap stops
+  struct Gimbal;            // hub restraint, stops, damper (eqs. 135-141)
+  struct Drive;             // shaft, engine, brake
+  template <Scope scope, class F>
+  static void for_each_subsystem(F&& f);
   template <class S>
-  void wing_aero_terms(Evaluation<S>& e) const;
-  template <class S>
-  void vane_terms(Evaluation<S>& e) const;
-  template <class S>
-  void blade_elastic_terms(Evaluation<S>& e) const;
-  template <class S>
-  void gimbal_terms(Evaluation<S>& e) const;
-  template <class S>
-  void drive_terms(Evaluation<S>& e) const;
+  void blade_terms(Evaluation<S>& e) const;  // the blade loop of the blade-station subsystems
   void fill_outputs(const double* x, const Evaluation<double>& e, double prescribed_power, double holding_torque,
                     DynamicsOutputs& o) const;
   [[nodiscard]] Eigen::MatrixXd local_map(int blade, bool gimbal_locked) const;
