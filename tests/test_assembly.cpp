@@ -444,6 +444,74 @@ TEST(AssemblySmallAircraft, FeatherStopWithWingStripsVanePointsAndWindmillingFro
   EXPECT_THROW((void)assembly::featherstop_model(bad_aircraft, flight, fo), InputError);
 }
 
+// The elastic fuselage's crew station and cg as feather-stop response points (their displacement and
+// acceleration channels are those of every response point): the mode data are the computed airframe modes'
+// translations at those fuselage nodes; with a rigid fuselage the request is an error at its `.on`.
+TEST(AssemblySmallAircraft, FeatherStopCrewStationAndCgFromTheElasticFuselage) {
+  namespace c = model::column;
+  auto a = small_aircraft();
+  a.wing.root = model::RootCondition::free_free_symmetric;
+  auto& e = a.fuselage.elastic;
+  e.sections.station = {0.0, 4.0};
+  e.sections.column[c::ei_vertical] = {2e4, 2e4};
+  e.sections.column[c::ei_lateral] = {3e4, 3e4};
+  e.sections.column[c::mass_per_length] = {6.0, 6.0};
+  e.wing_station = 1.8;
+  e.crew_station = 0.3;
+  e.cg_station = 1.9;
+  e.empennage_station = 3.9;
+  e.empennage_mass = 2.0;
+  ASSERT_TRUE(model::validate(a).ok()) << model::validate(a).format();
+  assembly::FeatherStopAssembly fo;
+  fo.strip_count = 6;
+  fo.blade_modes = assembly::BladeBasisOptions{};
+  fo.blade_modes->rotor_speed = 40.0;
+  fo.blade_modes->collective_modes = 1;
+  fo.blade_modes->cyclic_modes = 1;
+  fo.wing_pylon.emplace();
+  fo.wing_pylon->options.mode_count = 3;
+  fo.wing_pylon->options.element_count = 8;
+  assembly::ResponsePointRequest crew, cg;
+  crew.name = "crew";
+  crew.on = assembly::ResponsePointRequest::On::crew_station;
+  cg.name = "cg";
+  cg.on = assembly::ResponsePointRequest::On::fuselage_cg;
+  fo.wing_pylon->response_points = {crew, cg};
+  fo.speed.schedule = rotor::CollectiveSchedule::constant(40.0);
+  fo.collective = rotor::CollectiveSchedule::constant(0.3);
+  model::FlightCondition flight;
+  flight.airspeed = 10.0;
+  const auto m = assembly::featherstop_model(a, flight, fo);
+  const auto& WP = m.wing_pylon;
+  ASSERT_EQ(WP.modes.size(), 3u);
+  const featherstop::ResponsePoint* pc = nullptr;
+  const featherstop::ResponsePoint* pg = nullptr;
+  for (const auto& p : WP.response_points) {
+    if (p.name == "crew") pc = &p;
+    if (p.name == "cg") pg = &p;
+  }
+  ASSERT_TRUE(pc && pg);
+  bool moves = false;
+  for (std::size_t k = 0; k < WP.modes.size(); ++k) {
+    EXPECT_EQ(pc->phi_z[k], WP.modes[k].crew_station[2]);
+    EXPECT_EQ(pc->phi_x[k], WP.modes[k].crew_station[0]);
+    EXPECT_EQ(pg->phi_z[k], WP.modes[k].cg_station[2]);
+    moves = moves || std::abs(pc->phi_z[k]) > 1e-3;
+  }
+  EXPECT_TRUE(moves);  // the free-free wing modes move the fuselage
+  auto rigid = a;
+  rigid.fuselage.elastic = {};
+  rigid.fuselage.mass = 20.0;
+  try {
+    (void)assembly::featherstop_model(rigid, flight, fo);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& err) {
+    ASSERT_EQ(err.issues().size(), 2u) << err.what();
+    EXPECT_EQ(err.issues()[0].key_path, "wing_pylon.response_points[0].on");
+    EXPECT_EQ(err.issues()[1].key_path, "wing_pylon.response_points[1].on");
+  }
+}
+
 // delta-3 and the mast length are typed once, on the hub, and reach the models built from the aircraft.
 TEST(AssemblySmallAircraft, Delta3AndMastLengthReachTheFeatherStopModel) {
   auto a = small_aircraft();

@@ -276,7 +276,22 @@ featherstop::FeatherStopModel featherstop_model(const FeatherStopInputs& P, std:
     const std::string member = fmt::format("wing_pylon.response_points[{}]", k);
     featherstop::ResponsePoint rp;
     rp.name = p.name;
-    if (p.on == On::pylon) {
+    if (p.on == On::crew_station || p.on == On::fuselage_cg) {
+      // the elastic fuselage's node translations of the computed airframe modes
+      if (!P.computed_wing_modes || !P.computed_wing_modes->airframe.elastic_fuselage.present()) {
+        issues.push_back(with(p.on_at, member + ".on",
+                              "computed wing-pylon modes (wing_pylon.source: computed) of an airframe with "
+                              "fuselage.elastic",
+                              P.computed_wing_modes ? "a rigid fuselage" : "modes not computed"));
+        continue;
+      }
+      for (const auto& mode : WP.modes) {
+        const auto& v = p.on == On::crew_station ? mode.crew_station : mode.cg_station;
+        rp.phi_x.push_back(v[0]);
+        rp.phi_y.push_back(v[1]);
+        rp.phi_z.push_back(v[2]);
+      }
+    } else if (p.on == On::pylon) {
       for (const auto& mode : WP.modes) {
         const auto v = pylon_point_shape(mode.ca, WP.conversion_angle, Eigen::Vector3d(p.offset[0], p.offset[1], p.offset[2]));
         rp.phi_x.push_back(v.x());

@@ -58,14 +58,15 @@ struct WingStripSections {
   InputIssue at;
 };
 
-/// A response point whose mode data the assembly computes (pylon, wing) or that are given (table).
+/// A response point whose mode data the assembly computes (pylon, wing, the crew station or cg of an elastic
+/// fuselage in the computed airframe modes) or that are given (table).
 struct ResponsePointRequest {
   std::string name;
-  enum class On { pylon, wing, table } on = On::pylon;
+  enum class On { pylon, wing, table, crew_station, fuselage_cg } on = On::pylon;
   std::array<double, 3> offset{};  ///< pylon: from CA, fixed axes X_F Y_F Z_F [m]
   double span = 0;                 ///< wing: along the elastic axis, interpolated between strips [m]
   std::vector<double> phi_x, phi_y, phi_z;  ///< table: one value per wing-pylon mode [m]
-  InputIssue span_at, phi_x_at, phi_y_at, phi_z_at;
+  InputIssue span_at, phi_x_at, phi_y_at, phi_z_at, on_at;
 };
 
 struct FeatherStopInputs {

@@ -565,8 +565,11 @@ struct Reader {
     for (auto& p : w.list("response_points")) {
       Request rp;
       rp.name = p.text("name");
-      const auto on = p.choice("on", {"pylon", "wing", "table"});
-      if (on == "pylon") {
+      const auto on = p.choice("on", {"pylon", "wing", "table", "crew_station", "fuselage_cg"});
+      rp.on_at = at(p, "on");
+      if (on == "crew_station" || on == "fuselage_cg") {
+        rp.on = on == "crew_station" ? Request::On::crew_station : Request::On::fuselage_cg;
+      } else if (on == "pylon") {
         rp.on = Request::On::pylon;
         const auto o = numbers_of(p, "offset", dim::length, 3);
         rp.offset = {o[0], o[1], o[2]};
