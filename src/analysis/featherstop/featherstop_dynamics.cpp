@@ -146,6 +146,15 @@ FeatherStopDynamics::FeatherStopDynamics(const FeatherStopModel& model) : model_
     }
   }
 
+  // ---- per station: the points' mass, cg and chordwise inertia about the cg (the closed-form sums).
+  station_mass_.assign(st.size(), StationMass{});
+  for (const Point& p : points_) station_mass_[p.station].mass += p.mass;
+  for (const Point& p : points_) station_mass_[p.station].cg += p.mass * p.chordwise / station_mass_[p.station].mass;
+  for (const Point& p : points_) {
+    StationMass& sm = station_mass_[p.station];
+    sm.inertia += p.mass * (p.chordwise - sm.cg) * (p.chordwise - sm.cg);
+  }
+
   // ---- foreshortening forms: delta_i = 1/2 zeta' S_i zeta, S_i(j,l) = sum over intervals from the first
   // station of d phi_j d phi_l / dr (the discrete 1/2 int w'^2 of rotor::foreshortening_from_deflections).
   s_eta_.assign(st.size(), MatrixXd::Zero(modes_, modes_));
@@ -542,39 +551,66 @@ struct FeatherStopDynamics::BladeKinematics {
     chord_d2[0] = sb * sp * bd_sq - cb * cp * bp + sb * sp * p_sq + chord_db[0] * bdd + chord_dp[0] * pd2;
     chord_d2[1] = -(cp * p_sq) + chord_dp[1] * pd2;
     chord_d2[2] = -(cb * sp) * bd_sq - sb * cp * bp - cb * sp * p_sq + chord_db[2] * bdd + chord_dp[2] * pd2;
+    station_affine();
   }
 
-  // One point of the station at chordwise y: b = b0 + span r + chord y. Fills J (rows a, columns
-  // kThetaP..nu-1, rotating components), b's value, the velocity and the bias acceleration (rotating).
-  PointRot point(double y, S* J) const {
+  // Every per-point quantity of the station is affine in the chordwise offset y (b = b0 + span r +
+  // chord y, with span and chord, hence their rates, the same for the whole station): the station's
+  // partial velocities J(y) = J0 + y J1 (rows a, columns kThetaP..nu-1, rotating components), offset
+  // b(y) = bb + y chord, velocity v0 + y v1 and bias acceleration acc0 + y acc1, formed once here.
+  std::array<S, 3 * kMaxLocalCoordinates> J0, J1;
+  S bb[3], v0[3], v1[3], acc0[3], acc1[3];
+  void station_affine() {
     const auto z = [](int c) { return static_cast<std::size_t>(c); };
     constexpr int kFirstModeBody = kFirstMode - kPsiK, kBetaBody = kBetaK - kPsiK;
-    PointRot p;
     S bd1[3], bd2[3];
     for (std::size_t a = 0; a < 3; ++a) {
-      S* Ja = J + a * static_cast<std::size_t>(nu) + kPsiK;
-      const S kp = chord_dp[a] * y;
-      for (int cc = 0; cc < kFirstModeBody; ++cc) Ja[cc] = kp * gp[z(cc)];
-      for (int cc = kFirstModeBody; cc < nbd; ++cc) Ja[cc] = kp * gp[z(cc)] + gb0[a][z(cc)];
-      Ja[kBetaBody] += span_db[a] * radius + chord_db[a] * y;
-      p.b[a] = b0[a] + span[a] * radius + chord[a] * y;
-      bd1[a] = b0d1[a] + span_d1[a] * radius + chord_d1[a] * y;
-      bd2[a] = b0d2[a] + span_d2[a] * radius + chord_d2[a] * y;
+      S* J0a = J0.data() + a * static_cast<std::size_t>(nu) + kPsiK;
+      S* J1a = J1.data() + a * static_cast<std::size_t>(nu) + kPsiK;
+      for (int cc = 0; cc < kFirstModeBody; ++cc) J0a[cc] = S(0.0), J1a[cc] = chord_dp[a] * gp[z(cc)];
+      for (int cc = kFirstModeBody; cc < nbd; ++cc) J0a[cc] = gb0[a][z(cc)], J1a[cc] = chord_dp[a] * gp[z(cc)];
+      J0a[kBetaBody] += span_db[a] * radius;
+      J1a[kBetaBody] += chord_db[a];
+      bb[a] = b0[a] + span[a] * radius;
+      bd1[a] = b0d1[a] + span_d1[a] * radius;
+      bd2[a] = b0d2[a] + span_d2[a] * radius;
     }
-    S wb[3];
-    for (int cc = 0; cc < 3; ++cc) {
-      mul3(W[z(cc)], p.b, wb);
+    S w0[3], w1[3];
+    for (int cc = 0; cc < 3; ++cc) {  // the hub angles: W_c b
+      mul3(W[z(cc)], bb, w0);
+      mul3(W[z(cc)], chord, w1);
       for (std::size_t a = 0; a < 3; ++a) {
-        S& Jac = J[a * static_cast<std::size_t>(nu) + z(kThetaP + cc)];
-        Jac = cc == 2 ? Jac + wb[a] : wb[a];
+        const std::size_t at = a * static_cast<std::size_t>(nu) + z(kThetaP + cc);
+        J0[at] = cc == 2 ? J0[at] + w0[a] : w0[a];
+        J1[at] = cc == 2 ? J1[at] + w1[a] : w1[a];
       }
     }
     S t1[3], t2[3];
-    mul3(M1, p.b, t1);
-    for (std::size_t a = 0; a < 3; ++a) p.v[a] = X0d_rot[a] + t1[a] + bd1[a];
-    mul3(M2, p.b, t1);
+    mul3(M1, bb, t1);
+    for (std::size_t a = 0; a < 3; ++a) v0[a] = X0d_rot[a] + t1[a] + bd1[a];
+    mul3(M1, chord, t1);
+    for (std::size_t a = 0; a < 3; ++a) v1[a] = t1[a] + chord_d1[a];
+    mul3(M2, bb, t1);
     mul3(M1, bd1, t2);
-    for (std::size_t a = 0; a < 3; ++a) p.acc[a] = t1[a] + 2.0 * t2[a] + bd2[a];
+    for (std::size_t a = 0; a < 3; ++a) acc0[a] = t1[a] + 2.0 * t2[a] + bd2[a];
+    mul3(M2, chord, t1);
+    mul3(M1, chord_d1, t2);
+    for (std::size_t a = 0; a < 3; ++a) acc1[a] = t1[a] + 2.0 * t2[a] + chord_d2[a];
+  }
+
+  // The station's point at chordwise y: J (rows a, columns kThetaP..nu-1), b, velocity, bias acceleration.
+  PointRot point(double y, S* J) const {
+    for (std::size_t a = 0; a < 3; ++a)
+      for (int cc = kThetaP; cc < nu; ++cc) {
+        const std::size_t at = a * static_cast<std::size_t>(nu) + static_cast<std::size_t>(cc);
+        J[at] = J0[at] + y * J1[at];
+      }
+    PointRot p;
+    for (std::size_t a = 0; a < 3; ++a) {
+      p.b[a] = bb[a] + y * chord[a];
+      p.v[a] = v0[a] + y * v1[a];
+      p.acc[a] = acc0[a] + y * acc1[a];
+    }
     return p;
   }
 };
@@ -796,6 +832,10 @@ struct FeatherStopDynamics::Excitation {
 
 // Blade inertia of the station's mass points: Kane's M_u = sum m J'J and f_u = sum J'(F_gravity - m a_bias)
 // on the blade's local coordinates u (eqs. 25-40, gravity eq. 94), with the kinetic and potential energy.
+// J and a_bias are affine in the chordwise offset (BladeKinematics::station_affine), so the station's
+// points sum in closed form: with mass m at the station's cg c and chordwise inertia I about it,
+// sum m_p J_p'J_p = m J(c)'J(c) + I J1'J1 and sum J_p'f_p = J(c)' m (g e_Z - a(c)) - J1' I a1: two rows
+// (one without pitch inertia) instead of one per point.
 struct FeatherStopDynamics::BladeInertia {
   static constexpr Scope scope = Scope::blade_station;
   template <class S>
@@ -803,61 +843,76 @@ struct FeatherStopDynamics::BladeInertia {
     constexpr bool is_double = std::is_same_v<S, double>;
     const FeatherStopDynamics& d = c.d;
     const BladeKinematics<S>& b = *c.blade;
+    const StationMass& sm = d.station_mass_[b.station];
+    if (!(sm.mass > 0.0)) return;
     const auto z = [](int i) { return static_cast<std::size_t>(i); };
     const int nu = b.nu, k = b.blade;
     const double g = d.model_.flight.gravity;
     S* Mu = e.M_u.data() + static_cast<std::size_t>(k * nu * nu);
     S* fu = e.f_u.data() + static_cast<std::size_t>(k * nu);
-    for (std::size_t pi = b.points_begin; pi < b.points_end; ++pi) {
-      const Point& pt = d.points_[pi];
-      const auto p = b.point(pt.chordwise, e.J.data());
-      const S* J = e.J.data();
-      const double m = pt.mass;
-      const S f[3] = {m * g * b.gz[0] - m * p.acc[0], m * g * b.gz[1] - m * p.acc[1], m * g * b.gz[2] - m * p.acc[2]};
-      e.m_sum += m;
-      if constexpr (is_double) {
-        // Stored by columns; summed after the blade's points (end_blade), each sum one vectorised dot product.
-        const int R = e.point_rows;
+    const double m = sm.mass, I = sm.inertia;
+    const auto p = b.point(sm.cg, e.J.data());
+    const S* J = e.J.data();
+    const S* J1 = b.J1.data();
+    const S f[3] = {m * g * b.gz[0] - m * p.acc[0], m * g * b.gz[1] - m * p.acc[1], m * g * b.gz[2] - m * p.acc[2]};
+    const S fr[3] = {-I * b.acc1[0], -I * b.acc1[1], -I * b.acc1[2]};  // the chordwise inertia's row
+    e.m_sum += m;
+    for (int a = 0; a < 3; ++a) {
+      e.f_sum[z(a)] += f[a];
+      for (int ii = kThetaP; ii < nu; ++ii) e.sJ[z(3 * ii + a)] += m * J[a * nu + ii];
+    }
+    if constexpr (is_double) {
+      // Stored by columns; summed after the blade's stations (end_blade), each sum one vectorised dot product.
+      const int R = e.point_rows;
+      const auto row = [&](const double* Jr, double w, const double* fw) {
         for (int a = 0; a < 3; ++a) {
-          e.f_sum[a] += f[a];
           const int r = 3 * e.point_row + a;
-          e.pf[z(r)] = f[a];
+          e.pf[z(r)] = fw[a];
           for (int ii = kThetaP; ii < nu; ++ii) {
             const std::size_t at = z((ii - kThetaP) * R + r);
-            e.pJ[at] = J[a * nu + ii];
-            e.pmJ[at] = m * J[a * nu + ii];
+            e.pJ[at] = Jr[a * nu + ii];
+            e.pmJ[at] = w * Jr[a * nu + ii];
           }
         }
         ++e.point_row;
-      } else {
+      };
+      row(J, m, f);
+      if (I > 0.0) row(J1, I, fr);
+    } else {
+      const auto row = [&](const S* Jr, double w, const S* fw) {
         for (int a = 0; a < 3; ++a) {
-          e.f_sum[a] += f[a];
-          const S* Ja = J + a * nu;
+          const S* Ja = Jr + a * nu;
           for (int ii = kThetaP; ii < nu; ++ii) {
             if (is_zero(Ja[ii])) continue;  // structural zeros of the partial velocities (a dual costs 8)
-            const S mJ = m * Ja[ii];
-            e.sJ[z(3 * ii + a)] += mJ;
-            S* row = Mu + ii * nu;
-            for (int j = kThetaP; j <= ii; ++j) row[j] += mJ * Ja[j];
-            fu[ii] += Ja[ii] * f[a];
+            const S mJ = w * Ja[ii];
+            S* Mrow = Mu + ii * nu;
+            for (int j = kThetaP; j <= ii; ++j) Mrow[j] += mJ * Ja[j];
+            fu[ii] += Ja[ii] * fw[a];
           }
         }
-      }
-      if constexpr (is_double) {
-        // Z_F of R = X0 + A b (the fixed-frame velocity and bias only for the outputs).
-        const auto& Av = b.Av;
-        const double Rz = (Av[6] * p.b[0] + Av[7] * p.b[1] + Av[8] * p.b[2]) + b.X0v[2];
-        e.kinetic += 0.5 * m * (p.v[0] * p.v[0] + p.v[1] * p.v[1] + p.v[2] * p.v[2]);
-        e.potential -= m * g * Rz;
-        if (e.want_outputs) {
+      };
+      row(J, m, f);
+      if (I > 0.0) row(J1, I, fr);
+    }
+    if constexpr (is_double) {
+      // Z_F of R = X0 + A b at the cg (the fixed-frame velocity and bias only for the outputs).
+      const auto& Av = b.Av;
+      const double Rz = (Av[6] * p.b[0] + Av[7] * p.b[1] + Av[8] * p.b[2]) + b.X0v[2];
+      e.kinetic += 0.5 * (m * (p.v[0] * p.v[0] + p.v[1] * p.v[1] + p.v[2] * p.v[2]) +
+                          I * (b.v1[0] * b.v1[0] + b.v1[1] * b.v1[1] + b.v1[2] * b.v1[2]));
+      e.potential -= m * g * Rz;
+      if (e.want_outputs)
+        for (std::size_t pi = b.points_begin; pi < b.points_end; ++pi) {  // each point for the loads
+          const Point& pt = d.points_[pi];
+          const auto pp = b.point(pt.chordwise, e.J.data());
           Vector3d v, pos, bias;
-          b.mul3_a(p.v, v.data());
-          b.mul3_a(p.b, pos.data());
-          b.mul3_a(p.acc, bias.data());
+          b.mul3_a(pp.v, v.data());
+          b.mul3_a(pp.b, pos.data());
+          b.mul3_a(pp.acc, bias.data());
           pos += Vector3d(b.X0v[0], b.X0v[1], b.X0v[2]);
           auto& ps = e.points[static_cast<std::size_t>(k) * d.points_.size() + pi];
           ps.blade = k;
-          ps.mass = m;
+          ps.mass = pt.mass;
           for (int a = 0; a < 3; ++a) {
             for (int cc = 0; cc < 3; ++cc) ps.J(a, cc) = a == cc ? 1.0 : 0.0;
             for (int cc = kThetaP; cc < nu; ++cc)
@@ -866,9 +921,8 @@ struct FeatherStopDynamics::BladeInertia {
           ps.R = pos;
           ps.v = v;
           ps.bias = bias;
-          ps.force = Vector3d(0.0, 0.0, m * g);
+          ps.force = Vector3d(0.0, 0.0, pt.mass * g);
         }
-      }
     }
   }
   // After the blade's stations: the double path's column sums and the translations' rows.
@@ -880,18 +934,13 @@ struct FeatherStopDynamics::BladeInertia {
     S* Mu = e.M_u.data() + static_cast<std::size_t>(k * nu * nu);
     S* fu = e.f_u.data() + static_cast<std::size_t>(k * nu);
     if constexpr (std::is_same_v<S, double>) {
-      // M_u(i, j) = sum m J_i J_j, f_u(i) = sum J_i f over the point rows (columns i, j >= kThetaP), and
-      // sum m j_i per component a for the translations' rows.
+      // M_u(i, j) = sum m J_i J_j, f_u(i) = sum J_i f over the rows (columns i, j >= kThetaP).
       using Col = Eigen::Map<const Eigen::VectorXd>;
       const int R = e.point_rows, rows = 3 * e.point_row;
       for (int ii = kThetaP; ii < nu; ++ii) {
         const Col mJi(e.pmJ.data() + (ii - kThetaP) * R, rows), Ji(e.pJ.data() + (ii - kThetaP) * R, rows);
         for (int j = kThetaP; j <= ii; ++j) Mu[ii * nu + j] += mJi.dot(Col(e.pJ.data() + (j - kThetaP) * R, rows));
         fu[ii] += Ji.dot(Col(e.pf.data(), rows));
-        double s3[3] = {0.0, 0.0, 0.0};
-        for (int r = 0; r < rows; r += 3)
-          for (int a = 0; a < 3; ++a) s3[a] += mJi(r + a);
-        for (int a = 0; a < 3; ++a) e.sJ[z(3 * ii + a)] += s3[a];
       }
     }
     // The translations' rows: J_X0 = e_X (fixed), so M_u(X0_a, c) = (A sum m j_c)_a, f_u(X0_a) = (A sum f)_a.

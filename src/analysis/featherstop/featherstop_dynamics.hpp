@@ -222,6 +222,10 @@ class FeatherStopDynamics {
   int modes_ = 0;            // blade modes per blade
   int local_ = 0;            // local coordinates per blade point: 8 + modes_
   std::vector<Point> points_;
+  struct StationMass {
+    double mass = 0, cg = 0, inertia = 0;  // of a station's points: sum m, cg, sum m (y - cg)^2
+  };
+  std::vector<StationMass> station_mass_;
   std::vector<Eigen::MatrixXd> s_eta_, s_xi_;  // per station, modes_ x modes_
   std::vector<Eigen::MatrixXd> blade_map_;     // per blade: modes_ x n (zeta_k = W_k q)
   BladeModeStiffness stiffness_;               // at the collective at t = 0
