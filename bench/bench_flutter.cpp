@@ -139,6 +139,7 @@ BENCHMARK(BM_Part_HessenbergQ)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 #include <filesystem>
 
+#include "assembly/folding_structure.hpp"
 #include "io/flutter_input.hpp"
 
 namespace {
@@ -148,7 +149,7 @@ void BM_KMethodSemispanFull(benchmark::State& state) {
   // the example next to this source file (the benchmark has no examples-folder define of its own)
   const auto file = std::filesystem::path(__FILE__).parent_path().parent_path() / "examples" / "semispan" / "folding.yaml";
   auto c = ff::io::load_folding_flutter_case(file.string());
-  const auto s = ff::analysis::build_folding_structure(c.model, 45.0 * ff::kDegToRad);
+  const auto s = ff::assembly::build_folding_structure(c.model, 45.0 * ff::kDegToRad);
   const auto model = ff::analysis::folding_flutter_model(s, 0.0, 0.0);
   ff::analysis::KMethodOptions o;
   o.density = c.request.density;

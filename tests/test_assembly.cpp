@@ -19,7 +19,9 @@
 #include "assembly/airframe_basis.hpp"
 #include "assembly/blade_basis.hpp"
 #include "assembly/blade_strips.hpp"
+#include "assembly/cache.hpp"
 #include "assembly/featherstop_assembly.hpp"
+#include "assembly/folding_structure.hpp"
 #include "core/derived_store.hpp"
 #include "core/diagnostics.hpp"
 #include "core/units.hpp"
@@ -563,8 +565,8 @@ TEST(AssemblySmallAircraft, Delta3ReachesEveryAnalysisOrItsSummarySaysWhyNot) {
   // folding flutter and gust: the DFAL17 structure has no flapping; same model, same results, a note
   const auto ga = assembly::folding_model(a, {});
   const auto gb = assembly::folding_model(b, {});
-  const auto sa = analysis::build_folding_structure(ga, 0.0);
-  const auto sb = analysis::build_folding_structure(gb, 0.0);
+  const auto sa = assembly::build_folding_structure(ga, 0.0);
+  const auto sb = assembly::build_folding_structure(gb, 0.0);
   EXPECT_TRUE(sa.mass == sb.mass);
   EXPECT_TRUE(sa.stiffness == sb.stiffness);
   const analysis::FoldingFlutterRequest fr = small_flutter_request();
@@ -652,6 +654,44 @@ TEST(AssemblyCache, AStudyStoreSharesTheModesAcrossCases) {
   (void)assembly::featherstop_model(a, flight, fo);
   EXPECT_EQ(store.computed(), 3);
   EXPECT_EQ(store.reused(), 5);
+}
+
+// The folding structure through the derived-model cache: a flutter and a gust sweep over airspeed at one fold
+// angle, run case by case (as a study's cases), build the structure once; the cached structure is the one a fresh
+// build gives, to the last bit; another fold angle is another structure.
+TEST(AssemblyCache, AnAirspeedSweepBuildsTheFoldingStructureOnce) {
+  const auto g = assembly::folding_model(small_aircraft(), {});
+  const double fold = 0.3;
+  const auto fresh = assembly::build_folding_structure(g, fold);
+  assembly::DerivedModelCache cache;
+  const auto cached = cache.folding_structure(g, fold);
+  EXPECT_EQ(cache.computed(), 1);
+  EXPECT_TRUE(cached->stiffness == fresh.stiffness);
+  EXPECT_TRUE(cached->mass == fresh.mass);
+  EXPECT_TRUE(cached->full_stiffness == fresh.full_stiffness);
+  EXPECT_TRUE(cached->dumbbell_flexibility == fresh.dumbbell_flexibility);
+  EXPECT_EQ(cached->retained_names, fresh.retained_names);
+  ASSERT_EQ(cached->strips.size(), fresh.strips.size());
+  for (std::size_t i = 0; i < fresh.strips.size(); ++i)
+    EXPECT_TRUE(cached->strips[i].streamwise_motion == fresh.strips[i].streamwise_motion) << fresh.strips[i].name;
+  EXPECT_EQ(cache.folding_structure(g, fold).get(), cached.get());  // the same entry
+  EXPECT_EQ(cache.reused(), 1);
+
+  analysis::FoldingFlutterRequest fr = small_flutter_request();
+  fr.fold_angles = {fold};
+  analysis::FoldingGustRequest gr = small_gust_request(0.05);
+  gr.fold_angles = {fold};
+  const ScopedDerivedStore scope(&cache);
+  for (double v : {20.0, 40.0}) {
+    fr.airspeeds = {v};
+    gr.airspeeds = {v};
+    (void)analysis::run_folding_flutter(g, fr, nullptr);
+    (void)analysis::run_folding_gust(g, gr, nullptr);
+  }
+  // built: the structure (above), its modes (flutter) and its response system (gust); nothing else
+  EXPECT_EQ(cache.computed(), 3);
+  (void)cache.folding_structure(g, 0.4);
+  EXPECT_EQ(cache.computed(), 4);
 }
 
 }  // namespace FEATHERFOLD_TEST_FILE

@@ -10,6 +10,7 @@
 
 #include "analysis/flutter/divergence.hpp"
 #include "analysis/flutter/folding_flutter.hpp"
+#include "assembly/folding_structure.hpp"
 #include "core/units.hpp"
 
 // File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
@@ -18,6 +19,7 @@ namespace FEATHERFOLD_TEST_FILE {
 
 using namespace ff;
 using namespace ff::analysis;
+using namespace ff::assembly;  // the folding structure (assembly/folding_structure.hpp)
 
 namespace {
 

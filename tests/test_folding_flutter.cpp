@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "analysis/flutter/folding_flutter.hpp"
+#include "assembly/folding_structure.hpp"
 #include "core/derived_store.hpp"
 #include "io/flutter_input.hpp"
 
@@ -20,6 +21,7 @@ namespace FEATHERFOLD_TEST_FILE {
 
 using namespace ff;
 using namespace ff::analysis;
+using namespace ff::assembly;  // the folding structure (assembly/folding_structure.hpp)
 
 namespace {
 io::FoldingFlutterCase semispan() {

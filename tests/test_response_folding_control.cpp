@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "analysis/flutter/folding_structure.hpp"
+#include "assembly/folding_structure.hpp"
 #include "analysis/response/folding_response.hpp"
 #include "core/diagnostics.hpp"
 #include "io/gust_input.hpp"
@@ -20,6 +20,7 @@ namespace {
 
 using namespace ff;
 using namespace ff::analysis;
+using namespace ff::assembly;  // the folding structure (assembly/folding_structure.hpp)
 
 // Condensed solve of a ~60-coordinate structure whose wing is 1e7 times stiffer than the blade: relative round-off
 // of the flexibility (eq. 181, LDLT) about cond * eps ~ 1e-9; 1e-7 leaves a margin and fails any wrong lever arm,

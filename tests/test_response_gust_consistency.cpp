@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "analysis/flutter/folding_flutter.hpp"
+#include "assembly/folding_structure.hpp"
 #include "analysis/response/folding_response.hpp"
 #include "io/gust_input.hpp"
 
@@ -19,6 +20,7 @@ namespace FEATHERFOLD_TEST_FILE {
 namespace {
 
 using namespace ff::analysis;
+using namespace ff::assembly;  // the folding structure (assembly/folding_structure.hpp)
 using ff::kDegToRad;
 
 const std::string kExamples = FEATHERFOLD_EXAMPLES_DIR;

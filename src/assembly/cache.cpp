@@ -61,4 +61,12 @@ std::shared_ptr<const AirframeBasis> DerivedModelCache::airframe_basis(const air
   return {e, &e->first};  // aliasing: shares the entry's ownership
 }
 
+std::shared_ptr<const FoldingStructure> DerivedModelCache::folding_structure(const analysis::FoldingModel& model,
+                                                                             double fold_angle) {
+  return get<FoldingStructure>(folding_structure_store_key(model, fold_angle), [&] {
+    const ScopedDerivedStore none(nullptr);
+    return build_folding_structure(model, fold_angle);
+  });
+}
+
 }  // namespace ff::assembly

@@ -2,7 +2,7 @@
 // src/assembly builds it from the aircraft (folding_model() in aircraft_models.hpp), SI.
 #pragma once
 
-// The types keep the namespace of the analyses they feed (ff::analysis: analysis/flutter/folding_structure.hpp
+// The types keep the namespace of the analyses they feed (ff::analysis: assembly/folding_structure.hpp
 // builds and condenses the structure from them; the folding flutter and gust analyses run on it). Stations and
 // sweep are in the beams' own terms below; the structure's axes are set out in folding_structure.hpp.
 

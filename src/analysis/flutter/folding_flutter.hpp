@@ -10,7 +10,7 @@
 #include "analysis/flutter/divergence.hpp"
 #include "analysis/flutter/flutter_model.hpp"
 #include "analysis/flutter/flutter_result.hpp"
-#include "analysis/flutter/folding_structure.hpp"
+#include "assembly/folding_structure.hpp"
 #include "data/flutter.hpp"  // FoldingFlutterRequest, FoldingFlutterResult
 
 namespace ff::analysis {
@@ -19,9 +19,9 @@ namespace ff::analysis {
 /// Each wing, blade and pylon strip is a strip parallel to the free stream (streamwise semichord and width,
 /// forces times cos(Lambda), eq. 166) moved by its FoldingStrip::streamwise_motion; reference_semichord 0 takes
 /// the wing root strip's streamwise semichord.
-[[nodiscard]] FlutterModel folding_flutter_model(const FoldingStructure& structure, double structural_damping,
+[[nodiscard]] FlutterModel folding_flutter_model(const assembly::FoldingStructure& structure, double structural_damping,
                                                  double reference_semichord);
-[[nodiscard]] FlutterModel folding_flutter_model(const FoldingStructure& structure, double structural_damping,
+[[nodiscard]] FlutterModel folding_flutter_model(const assembly::FoldingStructure& structure, double structural_damping,
                                                  double reference_semichord, const FoldingAeroOptions& options);
 
 /// Runs the request on `jobs` threads (the result is the same for any value). Progress (one line per fold angle,

@@ -22,6 +22,10 @@
 #include "core/thread_pool.hpp"
 
 namespace ff::analysis {
+
+using assembly::FoldingBladeFrame;
+using assembly::FoldingStructure;
+
 namespace {
 
 constexpr int kStepsPerPeriod = 40;     // eq. 210's period error (w dt)^2 / 12 = 2 % of a cycle's phase at 40
@@ -368,7 +372,7 @@ FoldingGustResult run_folding_gust(const FoldingModel& model, const FoldingGustR
   // Fold angles, then (fold, airspeed) points, are independent: each runs on its own, results kept by index.
   // Through the current derived-model store (a study's cases), each fold angle's structure and its response
   // system without airspeed are shared by the cases (and points) whose inputs are equal: keyed on every input of
-  // the structure (folding_structure_key) and, for the response system, the request's entries it reads.
+  // the structure (assembly::folding_structure_key) and, for the response system, the request's entries it reads.
   const std::size_t nf = q.fold_angles.size(), nv = q.airspeeds.size();
   DerivedStore* const store = current_derived_store();  // this thread's: installed on the workers too
   std::vector<std::shared_ptr<const FoldingStructure>> structures(nf);
@@ -377,13 +381,8 @@ FoldingGustResult run_folding_gust(const FoldingModel& model, const FoldingGustR
     const ScopedDerivedStore shared(store);
     FoldingModel mf = model;
     mf.blades.lift_curve_slope *= slope_factor(q, q.fold_angles[i]);
-    if (store == nullptr) {
-      structures[i] = std::make_shared<const FoldingStructure>(build_folding_structure(mf, q.fold_angles[i]));
-      return;
-    }
-    keys[i] = folding_structure_key(mf, q.fold_angles[i]);
-    structures[i] = shared_derived<FoldingStructure>("folding structure\n" + keys[i],
-                                                     [&] { return build_folding_structure(mf, q.fold_angles[i]); });
+    if (store != nullptr) keys[i] = assembly::folding_structure_key(mf, q.fold_angles[i]);
+    structures[i] = assembly::shared_folding_structure(mf, q.fold_angles[i]);
   });
   const std::string basis_key = store ? response_basis_key(q) : std::string();
   FoldingGustResult out;
@@ -539,7 +538,7 @@ FoldingGustResult run_folding_gust(const FoldingModel& model, const FoldingGustR
   };
   parallel_for(nf * nv, jobs, run_point, report);
   out.summary.counters.points = static_cast<long>(out.points.size());
-  out.notes.push_back(folding_delta3_note());
+  out.notes.push_back(assembly::folding_delta3_note());
   return out;
 }
 

@@ -1,5 +1,5 @@
 // DFAL17 folding structure: frame assembly with fold angle, strip axes, condensation, dumbbell forms.
-#include "analysis/flutter/folding_structure.hpp"
+#include "assembly/folding_structure.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,22 @@
 #include "core/diagnostics.hpp"
 #include "model/spanwise_table.hpp"
 
-namespace ff::analysis {
+namespace ff::assembly {
+
+// The folding model's types (data/folding_model.hpp, data/flutter.hpp) keep the analyses' namespace.
+using analysis::FoldingBeamSections;
+using analysis::FoldingEnergyGroup;
+using analysis::FoldingMode;
+using analysis::FoldingModel;
+using analysis::FoldingModes;
+using analysis::FoldingPylonStrip;
+using analysis::FoldingStrip;
+using analysis::StripKind;
+using analysis::folding_blade_element_name;
+using analysis::folding_blade_name;
+using analysis::folding_hub_element_name;
+using analysis::folding_wing_element_name;
+using analysis::kFoldingMastElementName;
 
 const char* folding_delta3_note() {
   return "delta-3 (rotor.delta3_deg) is not used by the folding structure: the gimbal is locked out before "
@@ -344,8 +359,12 @@ BuiltFolding build_tagged(const FoldingModel& m, double fold) {
     // the strip aerodynamics assume (pitch nose up = aft points toward n), and n pointing down. For blades 2
     // and 3 the outward span and a downward normal would put c forward, which reverses the aerodynamic
     // pitch; there s runs inboard instead, as the report's x^IV (eq. 177: y aft, z^IV down, x^IV = y x z^IV).
-    Eigen::Vector3d chord_aft = Y - Y.dot(g.span) * g.span;
-    chord_aft.normalize();
+    // c: the fold's rotation of the stream direction y, normal to the span in the blade's chord plane, in closed
+    // form (y minus its projection on the span, normalised, is a ~1e-16 vector of rounding direction at 90 deg);
+    // at 90 deg -e_r, the limit from below. Beyond 90 deg, where |cos f| >= 1e-9 gives a strip airloads again
+    // (folding_flutter), it is turned to point downstream.
+    Eigen::Vector3d chord_aft = std::cos(fold) * Y - std::sin(fold) * g.er;
+    if (std::cos(fold) <= -1e-9) chord_aft = -chord_aft;
     Eigen::Vector3d strip_span = g.span;
     Eigen::Vector3d strip_normal = strip_span.cross(chord_aft);
     if (strip_normal.z() < -1e-12 || (std::abs(strip_normal.z()) <= 1e-12 && strip_normal.x() < 0)) {
@@ -826,6 +845,15 @@ FoldingStructure build_folding_structure(const FoldingModel& model, double fold_
   return build_tagged(model, fold_angle).s;
 }
 
+std::string folding_structure_store_key(const FoldingModel& model, double fold_angle) {
+  return "folding structure\n" + folding_structure_key(model, fold_angle);
+}
+
+std::shared_ptr<const FoldingStructure> shared_folding_structure(const FoldingModel& model, double fold_angle) {
+  return shared_derived<FoldingStructure>(folding_structure_store_key(model, fold_angle),
+                                          [&] { return build_folding_structure(model, fold_angle); });
+}
+
 FoldingModes folding_normal_modes(const FoldingStructure& s, int count) {
   // tags are rebuilt from the frame's beam and joint names (the structure is self-contained)
   std::vector<BeamTag> beams;
@@ -868,4 +896,4 @@ std::vector<FoldingModes> folding_modes_versus_fold(const FoldingModel& model, c
   return out;
 }
 
-}  // namespace ff::analysis
+}  // namespace ff::assembly

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,7 @@
 #include "data/folding_model.hpp"
 #include "structure/beam_element.hpp"
 
-namespace ff::analysis {
+namespace ff::assembly {
 
 /// Why the folding analyses (DFAL17 flutter, DFAL18 gust) leave the rotor's delta-3 out (their summary note).
 [[nodiscard]] const char* folding_delta3_note();
@@ -70,7 +71,7 @@ struct FoldingStructure {
   Eigen::MatrixXd dumbbell_stiffness;       ///< U^T K U
   Eigen::MatrixXd dumbbell_mass;            ///< eq. 162 (U^T M U)
   std::vector<std::string> dumbbell_names;
-  std::vector<FoldingStrip> strips;
+  std::vector<analysis::FoldingStrip> strips;
   std::vector<Dumbbell> wing_dumbbells;                ///< per wing station
   std::vector<std::vector<Dumbbell>> blade_dumbbells;  ///< per blade, per station
   double blade_mass = 0;  ///< [kg] one blade (fold hinge to tip)
@@ -79,12 +80,20 @@ struct FoldingStructure {
 
 /// Exact key (core KeyWriter) of everything build_folding_structure(model, fold_angle) reads: every field of
 /// the model and the fold angle. Equal keys give equal structures; a change to any field changes the key.
-[[nodiscard]] std::string folding_structure_key(const FoldingModel& model, double fold_angle);
+[[nodiscard]] std::string folding_structure_key(const analysis::FoldingModel& model, double fold_angle);
 
 /// Builds and condenses the folding structure at a fold angle [rad] (0 = blades spread, pi/2 = folded).
 /// Throws std::invalid_argument (bad input, zero-length element, unconnected node: names the item) or
 /// ff::SolverError (singular stiffness, naming the DOF of the mechanism).
-[[nodiscard]] FoldingStructure build_folding_structure(const FoldingModel& model, double fold_angle);
+[[nodiscard]] FoldingStructure build_folding_structure(const analysis::FoldingModel& model, double fold_angle);
+
+/// The structure through the current derived-model store (core ScopedDerivedStore: a study's cases, an
+/// assembly::DerivedModelCache), key "folding structure" + folding_structure_key: built once per model and fold
+/// angle, so a sweep over airspeed or density at one fold angle reuses it; built here when no store is installed.
+[[nodiscard]] std::shared_ptr<const FoldingStructure> shared_folding_structure(const analysis::FoldingModel& model,
+                                                                               double fold_angle);
+/// The store key of shared_folding_structure (also DerivedModelCache::folding_structure's).
+[[nodiscard]] std::string folding_structure_store_key(const analysis::FoldingModel& model, double fold_angle);
 
 /// Eq. 180: successive single-coordinate elimination of every coordinate not in `kept` (returned in the
 /// order of `kept`). Throws ff::SolverError naming the coordinate whose pivot vanishes.
@@ -96,17 +105,18 @@ struct FoldingStructure {
 /// Eq. 162: dumbbell-coordinate mass U1^T [[m, S], [S, I_e]] U1.
 [[nodiscard]] Eigen::Matrix2d dumbbell_mass_matrix(const Dumbbell& db, double d, double xbar);
 
-[[nodiscard]] const char* folding_energy_group_name(FoldingEnergyGroup g);
+[[nodiscard]] const char* folding_energy_group_name(analysis::FoldingEnergyGroup g);
 
 /// In-vacuo modes of the condensed model.
-[[nodiscard]] FoldingModes folding_normal_modes(const FoldingStructure& s, int count);
+[[nodiscard]] analysis::FoldingModes folding_normal_modes(const FoldingStructure& s, int count);
 /// Modes versus fold angle (the report's Figures 40-41, Table IV).
-[[nodiscard]] std::vector<FoldingModes> folding_modes_versus_fold(const FoldingModel& model,
-                                                                  const std::vector<double>& fold_angles, int count);
+[[nodiscard]] std::vector<analysis::FoldingModes> folding_modes_versus_fold(const analysis::FoldingModel& model,
+                                                                            const std::vector<double>& fold_angles,
+                                                                            int count);
 
 /// Connectivity check used by the builder: every node must reach `root` through beams, rigid links or
 /// joints. Throws std::invalid_argument naming the first unconnected node.
 void check_frame_connected(int node_count, const std::vector<std::string>& node_names,
                            const std::vector<std::pair<int, int>>& connections, int root);
 
-}  // namespace ff::analysis
+}  // namespace ff::assembly
