@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "analysis/stability/root_bracket.hpp"
 #include "core/diagnostics.hpp"
@@ -25,12 +26,6 @@ namespace {
 
 bool gimbal_locked_in(const FeatherStopModel& m) {
   return m.rotor.flapping == featherstop::FlappingModel::gimbal && m.rotor.gimbal.lockout.locked_from_start;
-}
-
-FeatherStopModel with_collective(const FeatherStopModel& m, double collective) {
-  FeatherStopModel r = m;
-  r.rotor.controls.collective = rotor::CollectiveSchedule::constant(collective);
-  return r;
 }
 
 double twist_at(const featherstop::Rotor& r, double radius) {
@@ -57,7 +52,9 @@ struct InnerTrim {
 };
 
 // The trim's one system: the model without interference (axisymmetric equilibrium), built once; the
-// collective is the workspace's parameter (an offset from the model's), not a rebuilt model.
+// collective is the workspace's parameter (an offset from the model's), not a rebuilt model. The one copy of
+// the model stays: interference is read by the built system (FeatherStopDynamics), not a workspace parameter,
+// and the linearisation after the trim needs the system with it.
 struct TrimSystem {
   explicit TrimSystem(const FeatherStopModel& m)
       : dyn(without_interference(m)),
@@ -152,6 +149,9 @@ InnerTrim solve_coordinates(TrimSystem& sys, double c, const TrimSettings& s, co
 }  // namespace
 
 FeatherStopModel operating_model(const FeatherStopModel& base, double rotor_speed, double airspeed) {
+  // One model per operating point, the one copy of it: the rotor speed (prescribed schedule, gimbal lockout)
+  // and the airspeed are read by the system built from it (FeatherStopDynamics: the speed schedule, the
+  // airloads' flight condition), which has no workspace parameter for them; trim_equilibrium takes it over.
   FeatherStopModel m = base;
   m.rotor.speed.mode = featherstop::RotorSpeedMode::prescribed;
   m.rotor.speed.schedule = rotor::CollectiveSchedule::constant(rotor_speed);
@@ -207,7 +207,7 @@ std::string static_state(TrimSystem& sys, double c, const VectorXd& x) {
 
 }  // namespace
 
-Equilibrium trim_equilibrium(const FeatherStopModel& model, const TrimSettings& settings) {
+Equilibrium trim_equilibrium(FeatherStopModel model, const TrimSettings& settings) {
   const double omega = model.rotor.speed.schedule.value(0.0);
   const bool aero = model.flight.density > 0.0 && model.rotor.airfoils != nullptr;
   const bool wind = settings.windmilling && aero && (omega > 0.0 || model.flight.airspeed > 0.0);
@@ -342,7 +342,8 @@ Equilibrium trim_equilibrium(const FeatherStopModel& model, const TrimSettings& 
     if (!in.converged) in = solve_at(c);
     if (!in.converged) throw PointError(Status::not_converged, "stability trim at " + where + ": " + in.failure());
   }
-  eq.model = with_collective(model, c);
+  model.rotor.controls.collective = rotor::CollectiveSchedule::constant(c);  // the point's model, not a copy
+  eq.model = std::move(model);
   eq.collective = c;
   eq.x = in.x;
   eq.torque = in.torque;
@@ -541,6 +542,7 @@ MatrixXd MultibladeTransform::transform(const MatrixXd& A, double psi, double om
 
 // ------------------------------------------------------------------------------------ linear model
 
+// The equilibrium is moved in; dyn_ keeps a copy of its model (a FeatherStopDynamics owns what it is built from).
 LinearModel::LinearModel(Equilibrium eq, DerivativeAerodynamics aero)
     : eq_(std::move(eq)),
       aero_(std::move(aero)),

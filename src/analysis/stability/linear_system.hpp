@@ -62,7 +62,9 @@ struct Equilibrium {
 /// Throws SolverError, with the reason, when the coordinates' Newton does not converge or no zero-torque
 /// collective exists in the search; that message gives the torque range of the converged equilibria and
 /// the static stability of the one nearest zero torque (divergent, blade on a flapping stop).
-[[nodiscard]] Equilibrium trim_equilibrium(const featherstop::FeatherStopModel& model, const TrimSettings& settings);
+/// The model is taken by value: an operating_model() passed as a temporary becomes the equilibrium's model
+/// (with the trimmed collective) without a copy.
+[[nodiscard]] Equilibrium trim_equilibrium(featherstop::FeatherStopModel model, const TrimSettings& settings);
 
 /// Which states of the feather-stop first-order state the linear analysis keeps: coordinates except psi
 /// and a clamped gimbal, their rates, the induced velocity; not the work state.

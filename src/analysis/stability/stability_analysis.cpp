@@ -32,8 +32,7 @@ PointResult analyse_point(const featherstop::FeatherStopModel& base, double omeg
   PointResult r;
   r.rotor_speed = omega;
   r.airspeed = airspeed;
-  const auto model = operating_model(base, omega, airspeed);
-  Equilibrium eq = trim_equilibrium(model, o.trim);
+  Equilibrium eq = trim_equilibrium(operating_model(base, omega, airspeed), o.trim);  // one model copy per point
   r.collective = eq.collective;
   r.torque = eq.torque;
   r.trim_residual = eq.residual;
