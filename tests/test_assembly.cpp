@@ -656,9 +656,9 @@ TEST(AssemblyCache, AStudyStoreSharesTheModesAcrossCases) {
   EXPECT_EQ(store.reused(), 5);
 }
 
-// The folding structure through the derived-model cache: a flutter and a gust sweep over airspeed at one fold
-// angle, run case by case (as a study's cases), build the structure once; the cached structure is the one a fresh
-// build gives, to the last bit; another fold angle is another structure.
+// The folding structure through the derived-model cache: the cached structure is the one a fresh build gives,
+// to the last bit; a gust sweep over airspeed at one fold angle, case by case (as a study's cases), reuses it, a
+// flutter sweep builds it once for its condensed form and modes; another fold angle is another structure.
 TEST(AssemblyCache, AnAirspeedSweepBuildsTheFoldingStructureOnce) {
   const auto g = assembly::folding_model(small_aircraft(), {});
   const double fold = 0.3;
@@ -688,7 +688,8 @@ TEST(AssemblyCache, AnAirspeedSweepBuildsTheFoldingStructureOnce) {
     (void)analysis::run_folding_flutter(g, fr, nullptr);
     (void)analysis::run_folding_gust(g, gr, nullptr);
   }
-  // built: the structure (above), its modes (flutter) and its response system (gust); nothing else
+  // built: the structure (above; the gust cases' entry), the flutter basis (condensed structure and modes, built
+  // once for both airspeeds) and the gust response system; nothing else
   EXPECT_EQ(cache.computed(), 3);
   (void)cache.folding_structure(g, 0.4);
   EXPECT_EQ(cache.computed(), 4);

@@ -30,7 +30,12 @@ struct CondensedRef {
   const std::vector<std::string>& names;
   const std::vector<FoldingStrip>& strips;
 };
-CondensedRef condensed(const assembly::FoldingStructure& s) { return {s.mass, s.stiffness, s.retained_names, s.strips}; }
+struct Condensed {
+  Eigen::MatrixXd mass, stiffness;
+  std::vector<std::string> names;
+  std::vector<FoldingStrip> strips;
+  [[nodiscard]] CondensedRef ref() const { return {mass, stiffness, names, strips}; }
+};
 
 FlutterModel flutter_model_of(const CondensedRef& s, double structural_damping, double reference_semichord,
                               const FoldingAeroOptions& options) {
@@ -65,32 +70,36 @@ FlutterModel flutter_model_of(const CondensedRef& s, double structural_damping, 
 }
 
 // What a fold angle's solutions start from that depends on the structure alone (not on density, airspeeds,
-// damping or the reference semichord): the structure and its in-vacuo modes.
+// damping or the reference semichord): its in-vacuo modes and its condensed form (the full structure is not
+// kept: a study's store holds this per case of a structural sweep).
 struct FoldBasis {
   FoldingModes in_vacuo;
-  std::shared_ptr<const assembly::FoldingStructure> structure;
+  Condensed condensed;
 };
 
-// Through the current derived-model store (a study's cases share them): the structure under its own key
-// (assembly::shared_folding_structure, shared with the gust analysis) and its modes keyed on every input of the
-// structure (assembly::folding_structure_key) and the mode count; computed here when no store is installed.
+FoldBasis fold_basis(const FoldingModel& model, double fold, int mode_count) {
+  auto s = assembly::build_folding_structure(model, fold);
+  auto modes = assembly::folding_normal_modes(s, mode_count);
+  return {std::move(modes), {std::move(s.mass), std::move(s.stiffness), std::move(s.retained_names), std::move(s.strips)}};
+}
+
+// The basis through the current derived-model store (a study's cases share it: the structure is built once per
+// model and fold angle), keyed on every input of the structure (assembly::folding_structure_key) and the mode
+// count; computed here when no store is installed.
 std::shared_ptr<const FoldBasis> shared_fold_basis(const FoldingModel& model, double fold, int mode_count) {
-  const auto basis = [&] {
-    auto s = assembly::shared_folding_structure(model, fold);
-    return FoldBasis{assembly::folding_normal_modes(*s, mode_count), std::move(s)};
-  };
-  if (current_derived_store() == nullptr) return std::make_shared<const FoldBasis>(basis());
+  if (current_derived_store() == nullptr) return std::make_shared<const FoldBasis>(fold_basis(model, fold, mode_count));
   KeyWriter k;
   k.add(mode_count);
   return shared_derived<FoldBasis>("folding structure modes\n" + assembly::folding_structure_key(model, fold) + k.text(),
-                                   basis);
+                                   [&] { return fold_basis(model, fold, mode_count); });
 }
 
 }  // namespace
 
 FlutterModel folding_flutter_model(const assembly::FoldingStructure& s, double structural_damping,
                                    double reference_semichord, const FoldingAeroOptions& options) {
-  return flutter_model_of(condensed(s), structural_damping, reference_semichord, options);
+  return flutter_model_of({s.mass, s.stiffness, s.retained_names, s.strips}, structural_damping, reference_semichord,
+                          options);
 }
 
 FoldingFlutterResult run_folding_flutter(const FoldingModel& model, const FoldingFlutterRequest& q,
@@ -110,8 +119,8 @@ FoldingFlutterResult run_folding_flutter(const FoldingModel& model, const Foldin
     p.fold_angle = fold;
     const auto basis = shared_fold_basis(model, fold, q.in_vacuo_modes);
     p.in_vacuo = basis->in_vacuo;
-    p.strips = basis->structure->strips;
-    const auto fm = flutter_model_of(condensed(*basis->structure), q.structural_damping, q.reference_semichord,
+    p.strips = basis->condensed.strips;
+    const auto fm = flutter_model_of(basis->condensed.ref(), q.structural_damping, q.reference_semichord,
                                      FoldingAeroOptions{q.bending_slope_term});
     p.reference_semichord = fm.reference_semichord();
     p.coordinates = q.modal_basis > 0 ? q.modal_basis : static_cast<int>(fm.size());
