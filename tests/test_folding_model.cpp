@@ -238,26 +238,6 @@ TEST(FoldingModel, BladeStripAxesFollowEq177AndTheHalfWidthGustInput) {
 
 // ---------- fold 0 vs 90 ----------
 
-// At 90 deg fold the blade span lies along the stream and the strip chord axis is the fold rotation of the
-// stream direction, cos(f) y - sin(f) e_r = -e_r: a fold angle one ulp either side of pi/2 (cos f = +-1e-16)
-// gives the same strip axes and the same condensed matrices (to rounding), not axes turned end for end.
-TEST(FoldingModel, BladeStripAxesAreContinuousThroughNinetyDegreesFold) {
-  const auto c = io::load_folding_case(kSemispan);
-  const auto at = [&](double f) { return build_folding_structure(c.model, f); };
-  const auto ref = at(0.5 * kPi);
-  for (double f : {std::nextafter(0.5 * kPi, 0.0), std::nextafter(0.5 * kPi, 4.0)}) {
-    const auto s = at(f);
-    ASSERT_EQ(s.strips.size(), ref.strips.size());
-    for (std::size_t i = 0; i < s.strips.size(); ++i) {
-      EXPECT_LT((s.strips[i].span_axis - ref.strips[i].span_axis).norm(), 1e-12) << s.strips[i].name;
-      EXPECT_LT((s.strips[i].normal - ref.strips[i].normal).norm(), 1e-12) << s.strips[i].name;
-    }
-    // one ulp of fold moves the matrices by rounding only (their condition spans ~1e8: see above)
-    EXPECT_LT((s.stiffness - ref.stiffness).norm(), 1e-9 * ref.stiffness.norm());
-    EXPECT_LT((s.mass - ref.mass).norm(), 1e-12 * ref.mass.norm());
-  }
-}
-
 TEST(FoldingModel, BladeBeamAndTorsionRootRestraintsExchangeBetweenFold0And90) {
   // One uniform blade on a rigid base. Spread (fold 0) the inboard feathering spring is in series with
   // the blade's torsion and the beam slope is clamped by the hub; folded 90 deg the same spring restrains

@@ -359,12 +359,8 @@ BuiltFolding build_tagged(const FoldingModel& m, double fold) {
     // the strip aerodynamics assume (pitch nose up = aft points toward n), and n pointing down. For blades 2
     // and 3 the outward span and a downward normal would put c forward, which reverses the aerodynamic
     // pitch; there s runs inboard instead, as the report's x^IV (eq. 177: y aft, z^IV down, x^IV = y x z^IV).
-    // c: the fold's rotation of the stream direction y, normal to the span in the blade's chord plane, in closed
-    // form (y minus its projection on the span, normalised, is a ~1e-16 vector of rounding direction at 90 deg);
-    // at 90 deg -e_r, the limit from below. Beyond 90 deg, where |cos f| >= 1e-9 gives a strip airloads again
-    // (folding_flutter), it is turned to point downstream.
-    Eigen::Vector3d chord_aft = std::cos(fold) * Y - std::sin(fold) * g.er;
-    if (std::cos(fold) <= -1e-9) chord_aft = -chord_aft;
+    Eigen::Vector3d chord_aft = Y - Y.dot(g.span) * g.span;
+    chord_aft.normalize();
     Eigen::Vector3d strip_span = g.span;
     Eigen::Vector3d strip_normal = strip_span.cross(chord_aft);
     if (strip_normal.z() < -1e-12 || (std::abs(strip_normal.z()) <= 1e-12 && strip_normal.x() < 0)) {
