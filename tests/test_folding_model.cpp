@@ -6,7 +6,7 @@
 #include <functional>
 #include <string>
 
-#include "analysis/flutter/folding_structure.hpp"
+#include "assembly/folding_structure.hpp"
 #include "core/diagnostics.hpp"
 #include "io/folding_input.hpp"
 #include "folding_test_models.hpp"
@@ -17,6 +17,7 @@ namespace FEATHERFOLD_TEST_FILE {
 
 using namespace ff;
 using namespace ff::analysis;
+using namespace ff::assembly;  // the folding structure (assembly/folding_structure.hpp)
 
 namespace {
 

@@ -16,7 +16,8 @@
 
 namespace ff::analysis {
 
-FlutterModel folding_flutter_model(const FoldingStructure& s, double structural_damping, double reference_semichord) {
+FlutterModel folding_flutter_model(const assembly::FoldingStructure& s, double structural_damping,
+                                   double reference_semichord) {
   return folding_flutter_model(s, structural_damping, reference_semichord, FoldingAeroOptions{});
 }
 
@@ -69,32 +70,34 @@ FlutterModel flutter_model_of(const CondensedRef& s, double structural_damping, 
 }
 
 // What a fold angle's solutions start from that depends on the structure alone (not on density, airspeeds,
-// damping or the reference semichord): its in-vacuo modes and its condensed form.
+// damping or the reference semichord): its in-vacuo modes and its condensed form (the full structure is not
+// kept: a study's store holds this per case of a structural sweep).
 struct FoldBasis {
   FoldingModes in_vacuo;
   Condensed condensed;
 };
 
 FoldBasis fold_basis(const FoldingModel& model, double fold, int mode_count) {
-  auto s = build_folding_structure(model, fold);
-  auto modes = folding_normal_modes(s, mode_count);
+  auto s = assembly::build_folding_structure(model, fold);
+  auto modes = assembly::folding_normal_modes(s, mode_count);
   return {std::move(modes), {std::move(s.mass), std::move(s.stiffness), std::move(s.retained_names), std::move(s.strips)}};
 }
 
-// The basis through the current derived-model store (a study's cases share it), keyed on every input of the
-// structure (folding_structure_key) and the mode count; computed here when no store is installed.
+// The basis through the current derived-model store (a study's cases share it: the structure is built once per
+// model and fold angle), keyed on every input of the structure (assembly::folding_structure_key) and the mode
+// count; computed here when no store is installed.
 std::shared_ptr<const FoldBasis> shared_fold_basis(const FoldingModel& model, double fold, int mode_count) {
   if (current_derived_store() == nullptr) return std::make_shared<const FoldBasis>(fold_basis(model, fold, mode_count));
   KeyWriter k;
   k.add(mode_count);
-  return shared_derived<FoldBasis>("folding structure modes\n" + folding_structure_key(model, fold) + k.text(),
+  return shared_derived<FoldBasis>("folding structure modes\n" + assembly::folding_structure_key(model, fold) + k.text(),
                                    [&] { return fold_basis(model, fold, mode_count); });
 }
 
 }  // namespace
 
-FlutterModel folding_flutter_model(const FoldingStructure& s, double structural_damping, double reference_semichord,
-                                   const FoldingAeroOptions& options) {
+FlutterModel folding_flutter_model(const assembly::FoldingStructure& s, double structural_damping,
+                                   double reference_semichord, const FoldingAeroOptions& options) {
   return flutter_model_of({s.mass, s.stiffness, s.retained_names, s.strips}, structural_damping, reference_semichord,
                           options);
 }
@@ -122,7 +125,7 @@ FoldingFlutterResult run_folding_flutter(const FoldingModel& model, const Foldin
     p.reference_semichord = fm.reference_semichord();
     p.coordinates = q.modal_basis > 0 ? q.modal_basis : static_cast<int>(fm.size());
     // Name flutter roots by the in-vacuo mode they contain most; the condensed model's in-vacuo modes are
-    // those of folding_normal_modes (same K and M), ascending.
+    // those of assembly::folding_normal_modes (same K and M), ascending.
     for (const auto& m : p.in_vacuo.modes) p.mode_names.push_back(m.name);
     if (q.k_method) {
       KMethodOptions ko;
@@ -167,7 +170,7 @@ FoldingFlutterResult run_folding_flutter(const FoldingModel& model, const Foldin
     absorb(out.summary, p.divergence.summary);
     ++out.summary.counters.points;
   }
-  out.notes.push_back(folding_delta3_note());
+  out.notes.push_back(assembly::folding_delta3_note());
   return out;
 }
 
