@@ -4,7 +4,6 @@
 // at another rotor speed, runaway detection, flapping lockout.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cstdio>
 #include <cmath>
@@ -17,6 +16,7 @@
 #include "core/units.hpp"
 #include "rotor/blade_kinematics.hpp"
 #include "structure/rotating_beam_fe.hpp"
+#include "core/eigen_solvers.hpp"
 
 // File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
 namespace {
@@ -44,7 +44,8 @@ double zero_crossing_frequency(const std::vector<double>& t, const std::vector<d
 
 // Undamped frequencies from the linearisation x_dot = A x of a conservative system (eigenvalues +-i omega).
 std::vector<double> frequencies(const Linearization& lin) {
-  Eigen::EigenSolver<Eigen::MatrixXd> es(lin.A);
+  ff::RealEigenSolve es(ff::EigenBackend::eigen);
+  EXPECT_TRUE(es.compute(lin.A, false));
   std::vector<double> w;
   for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i)
     if (es.eigenvalues()(i).imag() > 1e-9) w.push_back(es.eigenvalues()(i).imag());
@@ -330,7 +331,8 @@ TEST(FeatherStopSim, StoppedRotorOnTheWingPylonModesEqualsTheFeAnalysisWithTheRo
   const Linearization lin = linearize(m, RunOptions{});
   const int n = static_cast<int>(modes.modes.size());
   const Eigen::MatrixXd K = -lin.A.bottomLeftCorner(n, n);  // M^-1 K
-  Eigen::EigenSolver<Eigen::MatrixXd> es(K);
+  ff::RealEigenSolve es(ff::EigenBackend::eigen);
+  EXPECT_TRUE(es.compute(K, true));
   Eigen::Index lowest = 0;
   for (Eigen::Index i = 1; i < n; ++i)
     if (es.eigenvalues()(i).real() < es.eigenvalues()(lowest).real()) lowest = i;
@@ -790,7 +792,8 @@ TEST(FeatherStopSim, StructuralAndGimbalDampingGiveTheirDecayRates) {
   // damper c on a' (mass I_beta), -c / (2 I_beta).
   constexpr double kLinearization = 1e-6;
   auto decay_rates = [](const Linearization& lin) {
-    Eigen::EigenSolver<Eigen::MatrixXd> es(lin.A);
+    ff::RealEigenSolve es(ff::EigenBackend::eigen);
+    EXPECT_TRUE(es.compute(lin.A, false));
     std::vector<double> re;
     for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i)
       if (es.eigenvalues()(i).imag() > 1e-9) re.push_back(-es.eigenvalues()(i).real());

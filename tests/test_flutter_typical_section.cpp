@@ -17,6 +17,7 @@
 #include "core/units.hpp"
 #include "flutter_test_models.hpp"
 #include "io/flutter_output.hpp"
+#include "core/decompositions.hpp"
 
 // File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
 namespace {
@@ -188,9 +189,9 @@ TEST(FlutterTypicalSection, PkAgreesWithKMethod) {
   Eigen::Matrix2d added;
   added << 1.0, -s.a * s.b, -s.a * s.b, s.b * s.b * (0.125 + s.a * s.a);
   added *= ff::kPi * s.rho * s.b * s.b;
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> still(model.stiffness(), model.mass() + added);
+  const ff::SymmetricEigen still = ff::generalized_symmetric_eigen(model.stiffness(), model.mass() + added, false);
   for (int m = 0; m < 2; ++m) {
-    const double w0 = std::sqrt(still.eigenvalues()(m));
+    const double w0 = std::sqrt(still.values(m));
     EXPECT_NEAR(r.modes[m].points[0].frequency, w0, kLowSpeedTol * w0) << m;
   }
 }

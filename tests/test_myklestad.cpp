@@ -13,6 +13,7 @@
 #include "core/diagnostics.hpp"
 #include "core/units.hpp"
 #include "structure/rotating_beam_fe.hpp"
+#include "core/decompositions.hpp"
 
 // File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
 namespace {
@@ -392,11 +393,11 @@ TEST(Myklestad, OffsetCgRigidBladeCoupledFlapLagPitch) {
   const double k_lag_pitch = o2 * y_bar * (first - radial_first) * sn;
   stiffness << o2 * (second + e * first), 0, k_flap_pitch, 0, o2 * e * first, k_lag_pitch, k_flap_pitch,
       k_lag_pitch, k_theta + o2 * i_theta * std::cos(2 * theta);
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix3d> ges(stiffness, mass);
+  const ff::SymmetricEigen ges = ff::generalized_symmetric_eigen(stiffness, mass, false);
   // Midpoint lumping: I low by 1/(4 N^2) = 2.5e-5 of itself; elastic corrections ~ 1e-6.
   constexpr double kRigidTol = 1e-4;
   for (int n = 0; n < 3; ++n)
-    EXPECT_LT(rel(modes.modes[n].frequency, std::sqrt(ges.eigenvalues()(n))), kRigidTol) << "mode " << n + 1;
+    EXPECT_LT(rel(modes.modes[n].frequency, std::sqrt(ges.values(n))), kRigidTol) << "mode " << n + 1;
 }
 
 BladeStructure twisted_blade(double ei_flap, double ei_lag) {

@@ -9,6 +9,7 @@
 
 #include "analysis/response/state_space.hpp"
 #include "analysis/response/transfer_function.hpp"
+#include "core/decompositions.hpp"
 
 // File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
 namespace {
@@ -112,9 +113,9 @@ TEST(ResponseMethods, TwoModeSystemMatchesModalSuperposition) {
   const FlutterModel fm = structure_only(m, k);
   const ResponseSystem s = make_system(fm);
   // Independent exact solution: modal decomposition, then closed-form SDOF responses.
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ev(k, m);
-  const Eigen::Vector2d w = ev.eigenvalues().cwiseSqrt();
-  const Eigen::Matrix2d phi = ev.eigenvectors();  // unit modal mass
+  const ff::SymmetricEigen ev = ff::generalized_symmetric_eigen(k, m);
+  const Eigen::Vector2d w = ev.values.cwiseSqrt();
+  const Eigen::Matrix2d phi = ev.vectors;  // unit modal mass
   const Eigen::Vector2d shape(1.0, -0.4);
   const double f0 = 5.0, period = 0.3;
   const TimeGrid grid{2.0 * kPi / w(1) / 200.0, 1600};

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "structure/rotating_beam_fe.hpp"
+#include "core/decompositions.hpp"
 
 // File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
 namespace {
@@ -520,9 +521,9 @@ TEST(RotatingBeamFe, OffsetCgRigidBladeCoupledFlapLagPitch) {
   Eigen::Matrix3d stiffness;
   stiffness << o2 * (second + e * first), 0, k_flap_pitch, 0, o2 * e * first, k_lag_pitch, k_flap_pitch, k_lag_pitch,
       k_theta + o2 * i_theta * std::cos(2 * theta);
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix3d> ges(stiffness, mass);
+  const ff::SymmetricEigen ges = ff::generalized_symmetric_eigen(stiffness, mass, false);
   for (int n = 0; n < 3; ++n)
-    EXPECT_LT(rel(modes.modes[static_cast<std::size_t>(n)].frequency, std::sqrt(ges.eigenvalues()(n))), kRigidBodyTol)
+    EXPECT_LT(rel(modes.modes[static_cast<std::size_t>(n)].frequency, std::sqrt(ges.values(n))), kRigidBodyTol)
         << "mode " << n + 1;
 }
 

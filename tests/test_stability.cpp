@@ -7,7 +7,6 @@
 // form, mode tracking through a crossing.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -21,6 +20,7 @@
 #include "analysis/stability/stability_analysis.hpp"
 #include "analysis/stability/stability_case.hpp"
 #include "stability_test_models.hpp"
+#include "core/eigen_solvers.hpp"
 
 // File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
 namespace {
@@ -408,7 +408,8 @@ std::vector<Mode> crossing_point(int p, const CoordinateInfo& info) {
   A(3, 1) = -w2 * w2;
   A(2, 2) = -0.02 * w1;
   A(3, 3) = -0.04 * w2;
-  Eigen::EigenSolver<Eigen::MatrixXd> es(A);
+  ff::RealEigenSolve es(ff::EigenBackend::eigen);
+  EXPECT_TRUE(es.compute(A, true));
   return modes_from(es.eigenvalues(), es.eigenvectors(), info, 0.0);
 }
 

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "core/decompositions.hpp"
 #include "core/diagnostics.hpp"
 #include "model/spanwise_table.hpp"  // gauss_rule
 
@@ -421,9 +422,9 @@ ScaledSpectrum scaled_stiffness_spectrum(const FrameSystem& sys, const std::stri
     d(i) = 1.0 / std::sqrt(kii);
   }
   const Eigen::MatrixXd ks = d.asDiagonal() * sys.stiffness * d.asDiagonal();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(ks);
-  FF_ASSERT(es.info() == Eigen::Success, "stiffness eigen-decomposition failed");
-  return {es.eigenvalues(), d.asDiagonal() * es.eigenvectors()};
+  const SymmetricEigen es = symmetric_eigen(ks);
+  FF_ASSERT(es.ok, "stiffness eigen-decomposition failed");
+  return {es.values, d.asDiagonal() * es.vectors};
 }
 // Zero-energy threshold of the diagonally scaled K (eigenvalues are O(1) for a sound structure; round-off of
 // the assembly leaves them at about n * eps * condition).
@@ -463,10 +464,10 @@ FrameModes frame_normal_modes(const FrameSystem& sys, int count, int rigid_body_
   }
   const Eigen::MatrixXd ks = sys.stiffness + sigma * sys.mass;
   // M x = mu (K + sigma M) x with mu = 1 / (omega^2 + sigma): K + sigma M is definite, M may be singular.
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(sys.mass, ks, Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
-  if (ges.info() != Eigen::Success)
+  const SymmetricEigen ges = generalized_symmetric_eigen(sys.mass, ks);
+  if (!ges.ok)
     throw SolverError("normal modes: generalized eigenproblem failed (stiffness not positive definite)");
-  const Eigen::VectorXd mu = ges.eigenvalues();
+  const Eigen::VectorXd& mu = ges.values;
   const double mu_max = mu.maxCoeff();
   FF_ASSERT(mu_max > 0.0, "no DOF carries mass");
   int available = 0;
@@ -479,7 +480,7 @@ FrameModes frame_normal_modes(const FrameSystem& sys, int count, int rigid_body_
   for (int k = 0; k < want; ++k) {
     const Eigen::Index i = n - 1 - k;
     out.omega_squared(k) = 1.0 / mu(i) - sigma;
-    Eigen::VectorXd x = ges.eigenvectors().col(i);
+    Eigen::VectorXd x = ges.vectors.col(i);
     x /= std::sqrt(x.dot(sys.mass * x));
     out.shapes.col(k) = x;
   }

@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
+#include "core/decompositions.hpp"
 #include "core/diagnostics.hpp"  // SolverError
 
 namespace ff::structure {
@@ -220,10 +221,10 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
   // for stiff torsion or a very stiff blade swamps the low modes. So the wanted (lowest) modes are taken
   // from the shift-inverted problem M x = mu (K + sigma M) x, mu = 1 / (lambda + sigma), whose error
   // is relative to the low end of the spectrum. A first eigenvalues-only solve places sigma.
-  const Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> first(Kr, Mr, Eigen::EigenvaluesOnly | Eigen::Ax_lBx);
-  if (first.info() != Eigen::Success || !first.eigenvalues().allFinite())
+  const SymmetricEigen first = generalized_symmetric_eigen(Kr, Mr, false);
+  if (!first.ok || !first.values.allFinite())
     throw SolverError("finite-element blade modes: generalized eigenvalue solution did not converge");
-  const VectorXd& rough = first.eigenvalues();
+  const VectorXd& rough = first.values;
   // sigma ~ the lowest eigenvalue clearly above the first solve's round-off (eps * max|lambda|), so
   // that the relative error of every mode is ~ eps * lambda / sigma; plus enough to lift negatives.
   const double scale = rough.cwiseAbs().maxCoeff();
@@ -244,8 +245,8 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
   const MatrixXd LinvM = Lt.solve(Mr);
   MatrixXd A = Lt.solve(LinvM.transpose());
   A = 0.5 * (A + A.transpose()).eval();
-  const Eigen::SelfAdjointEigenSolver<MatrixXd> solver(A);
-  if (solver.info() != Eigen::Success || !solver.eigenvalues().allFinite())
+  const SymmetricEigen solver = symmetric_eigen(A);
+  if (!solver.ok || !solver.values.allFinite())
     throw SolverError("finite-element blade modes: shift-inverted eigenvalue solution did not converge");
   // A zero eigenvalue (free hinge at rest) is the cancellation of assembled stiffness entries, so it is
   // only known to ~ eps * max|lambda|; negatives that small are round-off and reported as 0.
@@ -265,11 +266,11 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
   for (Index k = 0; k < options.mode_count; ++k) {
     VectorXd x = VectorXd::Zero(ndof);
     const Index col = nfree - 1 - k;  // largest mu first = lowest lambda first
-    const VectorXd xr = shifted.matrixU().solve(solver.eigenvectors().col(col));
+    const VectorXd xr = shifted.matrixU().solve(solver.vectors.col(col));
     for (Index i = 0; i < nfree; ++i) x(free[static_cast<std::size_t>(i)]) = xr(i);
 
     BladeMode mode;
-    const double lam = 1.0 / solver.eigenvalues()(col) - sigma;
+    const double lam = 1.0 / solver.values(col) - sigma;
     mode.frequency = lam >= 0 ? std::sqrt(lam) : (-lam <= roundoff ? 0.0 : -std::sqrt(-lam));
 
     // Kinetic-energy share of each motion (diagonal blocks of M; the cg coupling is not attributed).

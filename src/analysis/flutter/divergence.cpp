@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "core/eigen_solvers.hpp"
+
 namespace ff::analysis {
 namespace {
 // An eigenvalue nu = 1/q is real when |Im nu| <= this * |nu|: A_s has real coefficients, so a real
@@ -29,9 +31,9 @@ DivergenceResult solve_divergence(const FlutterModel& model, double density) {
   // K = L L^T, y = L^T x:  L^-1 A_s L^-T y = (1/q) y
   const Eigen::MatrixXd l_inv_a = llt.matrixL().solve(model.steady_aero_matrix());
   const Eigen::MatrixXd b = llt.matrixL().solve(l_inv_a.transpose()).transpose();
-  Eigen::EigenSolver<Eigen::MatrixXd> es(b, true);
+  RealEigenSolve es(EigenBackend::eigen);  // instantiated once, in core/eigen_solvers.cpp
   r.summary.counters.iterations = 1;
-  if (es.info() != Eigen::Success) {
+  if (!es.compute(b, true)) {
     r.summary = {Status::not_converged, "divergence: real QR did not converge", {1}};
     return r;
   }

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "core/decompositions.hpp"
 #include "core/diagnostics.hpp"
 #include "core/units.hpp"
 
@@ -80,16 +81,16 @@ FlutterModel::FlutterModel(FlutterModelData data) : data_(std::move(data)) {
   }
   d.throw_if_any();
 
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ev(data_.stiffness, data_.mass);
-  if (ev.info() != Eigen::Success) throw SolverError("flutter model: in-vacuo eigenproblem K x = w^2 M x failed");
-  const Eigen::VectorXd w2 = ev.eigenvalues();
+  const SymmetricEigen ev = generalized_symmetric_eigen(data_.stiffness, data_.mass);
+  if (!ev.ok) throw SolverError("flutter model: in-vacuo eigenproblem K x = w^2 M x failed");
+  const Eigen::VectorXd& w2 = ev.values;
   const double w2max = std::max(w2.cwiseAbs().maxCoeff(), 1e-300);
   if (w2.minCoeff() < -kSemidefiniteTol * w2max)
     issue(d, "stiffness", "a positive semidefinite matrix",
           fmt::format("in-vacuo eigenvalue omega^2 = {:.6g} (rad/s)^2", w2.minCoeff()));
   d.throw_if_any();
   omega_ = w2.cwiseMax(0.0).cwiseSqrt();
-  phi_ = ev.eigenvectors();
+  phi_ = ev.vectors;
 
   Eigen::MatrixXd damping = data_.structural_damping * data_.stiffness;
   if (!data_.modal_damping.empty()) {

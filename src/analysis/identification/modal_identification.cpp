@@ -1,12 +1,12 @@
 #include "analysis/identification/modal_identification.hpp"
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "core/decompositions.hpp"
 #include "core/eigen_solvers.hpp"
 
 namespace ff::identification {
@@ -65,8 +65,8 @@ IdentificationResult run(const IdentificationInputs& inputs, const Identificatio
     res.summary.message = "identify: a sample in the window is not finite";
     return res;
   }
-  Eigen::BDCSVD<MatrixXd> svd(H0, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const Eigen::VectorXd s = svd.singularValues();
+  const ThinSvd svd = thin_svd(H0);
+  const Eigen::VectorXd& s = svd.singular_values;
   if (!(s(0) > 0.0)) {
     res.summary.status = Status::singular;
     res.summary.message = "identify: the signals are zero in the window (no mode to identify)";
@@ -84,8 +84,7 @@ IdentificationResult run(const IdentificationInputs& inputs, const Identificatio
   }
   order = std::min<int>(order, static_cast<int>(s.size()) - 1);
   res.order = order;
-  const MatrixXd U = svd.matrixU(), V = svd.matrixV();
-  const Eigen::VectorXcd z = pencil_poles(U, s, V, H1, order);
+  const Eigen::VectorXcd z = pencil_poles(svd.u, s, svd.v, H1, order);
   ++res.summary.counters.iterations;
   if (z.size() == 0) {
     res.summary.status = Status::failed;
@@ -126,7 +125,7 @@ IdentificationResult run(const IdentificationInputs& inputs, const Identificatio
   for (int k = 1; k <= o.stabilisation_orders; ++k) {
     const int ord = order + 2 * k;
     if (ord >= s.size()) break;
-    higher.push_back(pencil_poles(U, s, V, H1, ord));  // empty when not converged: that order finds no pole
+    higher.push_back(pencil_poles(svd.u, s, svd.v, H1, ord));  // empty when not converged: that order finds no pole
     ++res.summary.counters.iterations;
   }
   auto continuous = [&](cd zz) { return std::log(zz) / h; };

@@ -1,6 +1,5 @@
 #include "analysis/stability/stability_analysis.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
@@ -10,6 +9,7 @@
 
 #include "analysis/stability/rotor_derivatives.hpp"
 #include "core/diagnostics.hpp"
+#include "core/eigen_solvers.hpp"
 #include "core/units.hpp"
 
 namespace ff::stability {
@@ -58,8 +58,8 @@ PointResult analyse_point(const featherstop::FeatherStopModel& base, double omeg
   Eigen::VectorXcd ev;
   Eigen::MatrixXcd vec;
   auto eigen_of = [&](const MatrixXd& A) {
-    Eigen::EigenSolver<MatrixXd> es(A);
-    if (es.info() != Eigen::Success) throw PointError(Status::failed, "stability: eigen-solution failed");
+    RealEigenSolve es(EigenBackend::eigen);  // instantiated once, in core/eigen_solvers.cpp
+    if (!es.compute(A, true)) throw PointError(Status::failed, "stability: eigen-solution failed");
     ev = es.eigenvalues();
     vec = es.eigenvectors();
   };
