@@ -1,5 +1,5 @@
 // The decompositions' template code lives in this one file: each Eigen solver is instantiated once per
-// build instead of once in every file (or unity batch) that solves, which halves those files' compile time.
+// build instead of once in every file (or unity batch) that solves (compile times: docs/VALIDATION.md).
 #include "core/decompositions.hpp"
 
 #include <Eigen/Eigenvalues>
