@@ -37,6 +37,23 @@ using namespace ff;
 namespace {
 
 /// A cheap p-k request: unfolded, two airspeeds at sea-level density, four in-vacuo modes.
+// The feather-stop choices of the small aircraft's runs: 6 strips, one collective and one cyclic blade
+// mode at 40 rad/s, `wing_modes` airframe modes of an 8-element wing, constant speed and collective.
+assembly::FeatherStopAssembly small_featherstop_assembly(int wing_modes) {
+  assembly::FeatherStopAssembly fo;
+  fo.strip_count = 6;
+  fo.blade_modes = assembly::BladeBasisOptions{};
+  fo.blade_modes->rotor_speed = 40.0;
+  fo.blade_modes->collective_modes = 1;
+  fo.blade_modes->cyclic_modes = 1;
+  fo.wing_pylon.emplace();
+  fo.wing_pylon->options.mode_count = wing_modes;
+  fo.wing_pylon->options.element_count = 8;
+  fo.speed.schedule = rotor::CollectiveSchedule::constant(40.0);
+  fo.collective = rotor::CollectiveSchedule::constant(0.3);
+  return fo;
+}
+
 analysis::FoldingFlutterRequest small_flutter_request() {
   analysis::FoldingFlutterRequest fr;
   fr.fold_angles = {0.0};
@@ -276,17 +293,7 @@ TEST(AssemblySmallAircraft, EveryAnalysisRunsWithoutACaseFile) {
   const auto fl = analysis::run(assembly::folding_model(a, {}), fr, nullptr);
   ASSERT_EQ(fl.points.size(), 1u);
   EXPECT_FALSE(fl.points.front().in_vacuo.modes.empty());
-  assembly::FeatherStopAssembly fo;
-  fo.strip_count = 6;
-  fo.blade_modes = assembly::BladeBasisOptions{};
-  fo.blade_modes->rotor_speed = 40.0;
-  fo.blade_modes->collective_modes = 1;
-  fo.blade_modes->cyclic_modes = 1;
-  fo.wing_pylon.emplace();
-  fo.wing_pylon->options.mode_count = 2;
-  fo.wing_pylon->options.element_count = 8;
-  fo.speed.schedule = rotor::CollectiveSchedule::constant(40.0);
-  fo.collective = rotor::CollectiveSchedule::constant(0.3);
+  assembly::FeatherStopAssembly fo = small_featherstop_assembly(2);
   model::FlightCondition flight;
   flight.airspeed = 10.0;
   const auto fs = assembly::featherstop_model(a, flight, fo);
@@ -464,23 +471,13 @@ TEST(AssemblySmallAircraft, FeatherStopCrewStationAndCgFromTheElasticFuselage) {
   e.empennage_station = 3.9;
   e.empennage_mass = 2.0;
   ASSERT_TRUE(model::validate(a).ok()) << model::validate(a).format();
-  assembly::FeatherStopAssembly fo;
-  fo.strip_count = 6;
-  fo.blade_modes = assembly::BladeBasisOptions{};
-  fo.blade_modes->rotor_speed = 40.0;
-  fo.blade_modes->collective_modes = 1;
-  fo.blade_modes->cyclic_modes = 1;
-  fo.wing_pylon.emplace();
-  fo.wing_pylon->options.mode_count = 3;
-  fo.wing_pylon->options.element_count = 8;
+  assembly::FeatherStopAssembly fo = small_featherstop_assembly(3);
   assembly::ResponsePointRequest crew, cg;
   crew.name = "crew";
   crew.on = assembly::ResponsePointRequest::On::crew_station;
   cg.name = "cg";
   cg.on = assembly::ResponsePointRequest::On::fuselage_cg;
   fo.wing_pylon->response_points = {crew, cg};
-  fo.speed.schedule = rotor::CollectiveSchedule::constant(40.0);
-  fo.collective = rotor::CollectiveSchedule::constant(0.3);
   model::FlightCondition flight;
   flight.airspeed = 10.0;
   const auto m = assembly::featherstop_model(a, flight, fo);

@@ -176,33 +176,9 @@ void add_elastic_fuselage(const AirframeModel& m, const AirframeOptions& opt, Bu
 std::vector<double> node_stations(const AirframeModel& m, int n) {
   // Uniform nodes; each lumped mass takes the nearest free interior node (so no element gets shorter than
   // half the uniform length), or a node of its own when none is free.
-  const double len = m.wing_length;
-  std::vector<double> s;
-  for (int k = 0; k <= n; ++k) s.push_back(len * k / n);
-  std::vector<bool> claimed(s.size(), false);
-  claimed.front() = true;
-  std::vector<double> extra;
-  const double merge = 1e-6 * len;
-  for (const auto& lm : m.lumped_masses) {
-    std::size_t best = 0;
-    for (std::size_t k = 1; k < s.size(); ++k)
-      if (std::abs(s[k] - lm.span) < std::abs(s[best] - lm.span)) best = k;
-    if (std::abs(s[best] - lm.span) < merge) {
-      claimed[best] = true;
-    } else if (!claimed[best] && best + 1 < s.size()) {
-      s[best] = lm.span;
-      claimed[best] = true;
-    } else {
-      extra.push_back(lm.span);
-    }
-  }
-  for (double x : extra) {
-    bool near = false;
-    for (double y : s) near = near || std::abs(x - y) < merge;
-    if (!near) s.push_back(x);
-  }
-  std::sort(s.begin(), s.end());
-  return s;
+  std::vector<double> spans;
+  for (const auto& lm : m.lumped_masses) spans.push_back(lm.span);
+  return stations_with(0.0, m.wing_length, n, spans);
 }
 
 Built build(const AirframeModel& m, const AirframeOptions& opt, double theta_pc, bool with_pylon) {

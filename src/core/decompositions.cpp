@@ -6,10 +6,10 @@
 #include <Eigen/SVD>
 
 namespace ff {
+namespace {
 
-SymmetricEigen symmetric_eigen(const Eigen::MatrixXd& a, bool vectors) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(a, vectors ? Eigen::ComputeEigenvectors
-                                                                      : Eigen::EigenvaluesOnly);
+template <class Solver>
+SymmetricEigen result_of(const Solver& es, bool vectors) {
   SymmetricEigen r;
   r.ok = es.info() == Eigen::Success;
   if (!r.ok) return r;
@@ -18,15 +18,18 @@ SymmetricEigen symmetric_eigen(const Eigen::MatrixXd& a, bool vectors) {
   return r;
 }
 
+}  // namespace
+
+SymmetricEigen symmetric_eigen(const Eigen::MatrixXd& a, bool vectors) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(a, vectors ? Eigen::ComputeEigenvectors
+                                                                      : Eigen::EigenvaluesOnly);
+  return result_of(es, vectors);
+}
+
 SymmetricEigen generalized_symmetric_eigen(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, bool vectors) {
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(
       a, b, (vectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly) | Eigen::Ax_lBx);
-  SymmetricEigen r;
-  r.ok = es.info() == Eigen::Success;
-  if (!r.ok) return r;
-  r.values = es.eigenvalues();
-  if (vectors) r.vectors = es.eigenvectors();
-  return r;
+  return result_of(es, vectors);
 }
 
 ThinSvd thin_svd(const Eigen::MatrixXd& a) {
