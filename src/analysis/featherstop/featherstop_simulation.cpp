@@ -198,6 +198,16 @@ void err_handler(int, const char* module, const char* function, char* msg, void*
   c->solver_message = std::string(module) + "/" + function + ": " + msg;
 }
 
+// Steps between CVODE's scheduled Jacobian evaluations (its default is 51). The Newton matrix
+// I - gamma J is still refactored with the current gamma (every 20 steps or on a gamma change); J itself
+// is refreshed at a restart (start, a collective corner) and when Newton fails to converge on a stale J
+// (CVODE's own test), so a long reuse can cost iterations, not accuracy (a step is accepted only once
+// Newton has converged and the error test passed). On the semispan feather-stop examples (feather, locked,
+// unfeather) and the D270A 1-s case this takes 29, 27, 235, 22 Jacobians down to 3, 3, 15, 3 with no
+// convergence failure and at most 2 % more right-hand sides; the histories move by less than their own
+// error against an rtol-1e-9 run (docs/VALIDATION.md, Benchmarks).
+constexpr long kJacobianReuseSteps = 1000;
+
 class Integrator_ {
  public:
   Integrator_(const RunOptions& o, Context& c, const VectorXd& x0, double max_step) : opt_(o), ctx_data_(c) {
@@ -226,6 +236,7 @@ class Integrator_ {
         ls_ = SUNLinSol_Dense(y_, A_, sun_);
         check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
         if (o.exact_jacobian) check(CVodeSetJacFn(mem_, jac_fn), "CVodeSetJacFn");  // else difference quotients
+        check(CVodeSetJacEvalFrequency(mem_, kJacobianReuseSteps), "CVodeSetJacEvalFrequency");
       } else {
         nls_ = SUNNonlinSol_FixedPoint(y_, 0, sun_);
         check(CVodeSetNonlinearSolver(mem_, nls_), "CVodeSetNonlinearSolver");
