@@ -203,6 +203,47 @@ TEST(AirfoilTable, SharedBracketsEqualSeparateLookups) {
   EXPECT_GT(compared, 10000);
 }
 
+// locate()'s interval search (a proportional guess and a walk) is the binary search ff::bracket, entry
+// for entry, on the tables' own axes and irregular ones: at every node, one ulp either side, between
+// nodes, at the ends and for NaN (the queries locate() passes: clamped to the axis).
+TEST(AirfoilTable, IntervalSearchIsTheBinarySearch) {
+  const auto fig11 = bundled_airfoil("report_fig11");
+  std::vector<std::vector<double>> axes = {fig11->cl().alpha_deg, fig11->cd().alpha_deg, fig11->cl().mach,
+                                           {0.0, 1.0}, {-180, -179.9, 0, 0.001, 180}, {-3, 50, 51, 52, 53, 54, 55, 400}};
+  int compared = 0;
+  for (const auto& x : axes) {
+    std::vector<double> q = {x.front(), x.back(), std::nan("")};
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      q.push_back(x[i]);
+      if (i > 0) q.push_back(std::nextafter(x[i], -1e300));
+      if (i + 1 < x.size()) {
+        q.push_back(std::nextafter(x[i], 1e300));
+        for (double f : {0.1, 0.5, 0.9}) q.push_back(x[i] + f * (x[i + 1] - x[i]));
+      }
+    }
+    for (double v : q) {
+      ASSERT_EQ(generic::bracket_in_range(x, v), bracket(x, v)) << v;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 700);
+}
+
+// wrap_alpha_deg skips fmod inside [-180, 180) deg: bit for bit the fmod formula, inside and outside.
+TEST(AirfoilTable, AlphaWrapIsTheFmodFormula) {
+  const auto by_fmod = [](double x) {
+    double a = std::fmod(x + 180.0, 360.0);
+    if (a < 0.0) a += 360.0;
+    a -= 180.0;
+    return a >= 180.0 ? a - 360.0 : a;
+  };
+  std::vector<double> q = {-180.0, 180.0, -0.0, 0.0, 1e-300, -1e-300, 179.99999999999997, 540.0, -540.0, 1e6, -7.3e5};
+  for (int i = -4000; i <= 4000; ++i) q.push_back(0.137 * i);
+  for (double e : {-180.0, 180.0, 540.0}) q.insert(q.end(), {std::nextafter(e, -1e300), std::nextafter(e, 1e300)});
+  for (double v : q) ASSERT_EQ(std::signbit(wrap_alpha_deg(v)), std::signbit(by_fmod(v))) << v;
+  for (double v : q) ASSERT_EQ(wrap_alpha_deg(v), by_fmod(v)) << v;
+}
+
 TEST(ThinAirfoilTable, LiftSlopeAndPrandtlGlauert) {
   const auto t = thin_airfoil_table();
   EXPECT_NE(t.provenance().find("thin-airfoil fallback"), std::string::npos);

@@ -15,7 +15,9 @@
 namespace ff::aero {
 
 double wrap_alpha_deg(double alpha_deg) {
-  double a = std::fmod(alpha_deg + 180.0, 360.0);
+  const double shifted = alpha_deg + 180.0;
+  // fmod returns a value already in [0, 360) unchanged (exactly): skip the call, the usual case per strip.
+  double a = shifted >= 0.0 && shifted < 360.0 ? shifted : std::fmod(shifted, 360.0);
   if (a < 0.0) a += 360.0;
   a -= 180.0;
   return a >= 180.0 ? a - 360.0 : a;  // guards the rounding of fmod near 360

@@ -50,6 +50,19 @@ struct AxisPoint {
   std::size_t i = 0;
   T t{0.0};
 };
+/// bracket(x, q)'s interval (x[i] <= q < x[i+1], i at most n - 2; n - 2 for NaN) for q in [x.front(),
+/// x.back()]: a first guess in proportion along the axis, then a walk to the interval. Much shorter than
+/// the binary search on the tables' axes (uniform pieces: the Figure 11 alpha list is 10-deg steps with
+/// 1-deg steps from -9 to 20 deg, so the walk is a few entries); called per strip and right-hand side.
+inline std::size_t bracket_in_range(const std::vector<double>& x, double q) {
+  const std::size_t last = x.size() - 2;  // the last interval
+  const double guess = (q - x.front()) / (x.back() - x.front()) * static_cast<double>(last + 1);
+  std::size_t i = guess > 0.0 ? std::min(static_cast<std::size_t>(guess), last) : 0;  // NaN: 0, then walks to last
+  while (i > 0 && q < x[i]) --i;
+  while (i < last && !(q < x[i + 1])) ++i;
+  return i;
+}
+
 template <class T>
 AxisPoint<T> locate(const std::vector<double>& x, const T& q) {
   AxisPoint<T> p;
@@ -57,7 +70,7 @@ AxisPoint<T> locate(const std::vector<double>& x, const T& q) {
   const double qv = value_of(q);
   const bool inside = qv > x.front() && qv < x.back();
   const T c = inside ? q : T(std::clamp(qv, x.front(), x.back()));
-  p.i = bracket(x, value_of(c));
+  p.i = bracket_in_range(x, value_of(c));
   p.t = (c - x[p.i]) / (x[p.i + 1] - x[p.i]);
   return p;
 }
