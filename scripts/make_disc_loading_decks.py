@@ -114,10 +114,10 @@ def text(dl):
 #     (their frequencies per rev kept: mast GJ x mu lambda^2 over the lambda-longer mast).
 # CASE VALUES (not in an aircraft file; the studies of examples/d270a/studies/ type them per deck): rotor speed
 #   {c['rpm']:g} rpm (the D270A's 225 at the same tip speed), stability rotor speeds {', '.join(f'{r:g}' for r in c['stability_rpm'])}
-#   (the D270A's 225, 262, 298) and, locked, {', '.join(f'{r:g}' for r in c['locked_rpm'])}; feather-stop drive shaft
-#   inertia {c['shaft_inertia']:g} lbf*s^2*in (x mu lambda^3: 10 % of the blades' polar inertia); wing strips chord
-#   {c['strip_chord']:g} -> {c['strip_tip_chord']:g} in (the airframe wing's chords), aerodynamic centre {c['strip_ac']:g} in ahead of the elastic axis
-#   (airframe.wing.strip_ac_offset x sigma, below); wing tip at span {d['L']:g} in.
+#   (the D270A's 225, 262, 298) and, locked, {', '.join(f'{r:g}' for r in c['locked_rpm'])}; wing tip at span {d['L']:g} in.
+# FEATHER-STOP HARDWARE (below): drive shaft inertia {c['shaft_inertia']:g} lbf*s^2*in (x mu lambda^3: 10 % of the blades'
+#   polar inertia); wing strips chord {c['strip_chord']:g} -> {c['strip_tip_chord']:g} in (the airframe wing's chords),
+#   aerodynamic centre {c['strip_ac']:g} in ahead of the elastic axis (airframe.wing.strip_ac_offset x sigma).
 # LOCK NUMBER: {LOCK_COMPUTED[dl]:.3f} (`featherfold show`, sea level, a 5.7 /rad; the D270A deck's 4.860 x {kap*lam/mu:.4f}); report
 #   {LOCK_REPORT[dl]:.1f} (l. 3113; its D270A 6.2): the report's ratio would need blade weight per length x
 #   {kap*lam*LOCK_REPORT[16.8]/LOCK_REPORT[dl]:.4f} instead of x {mu:.4f} (docs/VALIDATION.md, Rotor summary quantities).
@@ -147,6 +147,7 @@ overrides:
     - {{name: inboard engine, span: {g(BASE['engine_spans'][0] * sig)}, weight: 1100, cg_offset: {g(30.0 * sig)}, torsional_inertia: 0}}
     - {{name: outboard engine, span: {g(BASE['engine_spans'][1] * sig)}, weight: 1100, cg_offset: {g(30.0 * sig)}, torsional_inertia: 0}}
   airframe.wing.strip_ac_offset: {{scale: {g(sig)}}}          # sigma (the feather-stop wing strips' aerodynamic centre)
+  drive.shaft_inertia: {c['shaft_inertia']:g}                     # 5.0e4 x mu lambda^3 (10 % of the blades' polar inertia)
   airframe.fuselage.weight: {d['fuselage']:g}
   airframe.fuselage.pitch_inertia: {{scale: {g(d['fus_ratio'])}}}
   airframe.fuselage.yaw_inertia: {{scale: {g(d['fus_ratio'])}}}

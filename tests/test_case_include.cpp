@@ -1,6 +1,7 @@
 // Case files that include an aircraft file and override its keys by path (core/case_include.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -211,7 +212,7 @@ TEST(CaseInclude, Delta3OfTheAircraftReachesTheFeatherStopModel) {
 
 // The feather-stop wing strips' aerodynamic centre is typed once, with the aircraft's wing
 // (airframe.wing.strip_ac_offset): the D270A case takes its 5.35 in, an override of the aircraft reaches every
-// strip, and a value typed in the case's wing_strips is the case's own.
+// strip, and the same property typed in the case's wing_strips as well is an error at its file, line and key.
 TEST(CaseInclude, WingStripsTakeTheAerodynamicCentreOfTheAircraftsWing) {
   const std::string d270a = std::string(FEATHERFOLD_EXAMPLES_DIR) + "/d270a/featherstop_feather_1s.yaml";
   std::ifstream in(d270a);
@@ -230,11 +231,56 @@ TEST(CaseInclude, WingStripsTakeTheAerodynamicCentreOfTheAircraftsWing) {
   o.replace(o.find("aircraft: aircraft.yaml"), 23, "aircraft: aircraft.yaml\noverrides: {airframe.wing.strip_ac_offset: 7.0}");
   strips_ac(o, 7.0);
   std::string typed = t;
-  typed.replace(typed.find("wing_strips: {"), 14, "wing_strips: {ac_offset: 1.0, ");
-  const auto c = io::parse_featherstop_case(typed, d270a);
-  ASSERT_TRUE(c.inputs.wing_strips.has_value());
-  EXPECT_TRUE(c.inputs.wing_strips->ac_offset_given);
-  EXPECT_NEAR(c.inputs.wing_strips->section.ac_ahead_of_elastic_axis, 0.0254, 1e-15);
+  const std::string key = "    damping_ratio: 0.02";
+  const auto at = typed.find(key);
+  ASSERT_NE(at, std::string::npos);
+  typed.insert(at, "    wing_strips: {ac_offset: 1.0}\n");
+  const int line = 1 + static_cast<int>(std::count(typed.begin(), typed.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  try {
+    (void)io::parse_featherstop_case(typed, d270a);
+    ADD_FAILURE() << "the strips' aerodynamic centre typed in the case and the aircraft was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(":" + std::to_string(line) + ": featherstop.wing_pylon.wing_strips.ac_offset"), std::string::npos) << m;
+    EXPECT_NE(m.find("typed once: airframe.wing.strip_ac_offset"), std::string::npos) << m;
+  }
+}
+
+// The feather-stop hardware of the semispan aircraft file reaches the case as read (gimbal stops +-12 deg at
+// 1e5 in-lbf/rad, drive shaft inertia 0.2 lbf s^2 in, the Figure 11 airfoil: the values the cases typed before),
+// and typing one of them in the case as well is an error at the case's line and key (one value, typed once).
+TEST(CaseInclude, FeatherStopHardwareComesFromTheAircraftAndIsTypedOnce) {
+  const std::string semispan = std::string(FEATHERFOLD_EXAMPLES_DIR) + "/semispan/featherstop_feather.yaml";
+  std::ifstream in(semispan);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string t = text.str();
+  const auto c = io::parse_featherstop_case(t, semispan);
+  const auto& R = c.inputs.given.rotor;
+  ASSERT_TRUE(R.gimbal.has_stops);
+  EXPECT_NEAR(R.gimbal.stops.lower, -12.0 * kDegToRad, 1e-15);
+  EXPECT_NEAR(R.gimbal.stops.upper, 12.0 * kDegToRad, 1e-15);
+  EXPECT_NEAR(R.gimbal.stops.stiffness, 1.0e5 * 4.4482216152605 * 0.0254, 1e-6);  // lbf in to N m
+  EXPECT_NEAR(R.speed.drive.shaft_inertia, 0.2 * 4.4482216152605 * 0.0254, 1e-12);  // lbf s^2 in = N m s^2
+  ASSERT_NE(R.airfoils, nullptr);
+  std::string typed = t;
+  const auto insert_after = [&](const std::string& line, const std::string& what) {
+    const auto at = typed.find(line);
+    ASSERT_NE(at, std::string::npos) << line;
+    typed.insert(at + line.size(), what);
+  };
+  insert_after("  rotor:\n", "    stops: {lower_deg: -10, upper_deg: 10, stiffness: 1.0e4}\n    airfoil: thin_airfoil\n");
+  insert_after("    drive:\n", "      shaft_inertia: 0.3\n");
+  try {
+    (void)io::parse_featherstop_case(typed, semispan);
+    ADD_FAILURE() << "hardware typed in the case and the aircraft was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    for (const char* key : {"featherstop.rotor.stops: expected typed once: rotor.flapping_stops",
+                            "featherstop.rotor.airfoil: expected typed once: rotor.airfoil",
+                            "featherstop.speed.drive.shaft_inertia: expected typed once: drive.shaft_inertia"})
+      EXPECT_NE(m.find(key), std::string::npos) << key << "\n" << m;
+  }
 }
 
 // A derived aircraft file: its base's sections, its own keys merged, its overrides applied (core/case_include.hpp).

@@ -1,6 +1,7 @@
 // Each example configuration types its wing and blade tables once: no two tables under examples/ (or in one
 // file, except YAML aliases of one table) hold the same stiffness column; and its scalar properties once: no
-// override restates the value its base already has, and no property override is repeated in two files.
+// override restates the value its base already has, and no property override is repeated in two files; and no
+// analysis case types aircraft hardware (the feather-stop keys kept for older case files).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -225,6 +226,57 @@ std::vector<std::string> scalars_typed_twice(const fs::path& dir) {
   return out;
 }
 
+// ---- aircraft hardware typed in an analysis case ----
+// Keys a feather-stop (or stability) case can still type under featherstop: (read for older case files) that are
+// aircraft hardware, and where the aircraft file holds each. An example case, study override or study sweep that
+// types one types that hardware per case. Not listed (docs/CASE_FILES.md, What a case types): the run and
+// modelling choices, and featherstop.rotor.hub_restraint (the Figure 34 sweep of the simulation's gimbal spring
+// with the blade modes at the aircraft's; a variant, checked against the aircraft's value above) and
+// featherstop.rotor.mast_length (a case without an airframe: section, e.g. examples/whirl_flutter).
+const std::map<std::string, std::string>& case_hardware_keys() {
+  static const std::map<std::string, std::string> k{
+      {"featherstop.rotor.ac_offset", "rotor.ac_offset"},
+      {"featherstop.rotor.airfoil", "rotor.airfoil (or a top-level airfoils: list)"},
+      {"featherstop.rotor.stops", "rotor.flapping_stops"},
+      {"featherstop.speed.drive.shaft_inertia", "drive.shaft_inertia"},
+      {"featherstop.speed.drive.max_engine_torque", "drive.max_engine_torque"},
+      {"featherstop.speed.drive.brake_torque", "drive.brake_torque"},
+      {"featherstop.wing_pylon.wing_strips", "airframe.wing: its chord column, strip_lift_slope, strip_drag, strip_ac_offset"},
+      {"featherstop.interference.wing_chord", "airframe.wing.sections (the tip chord)"},
+      {"featherstop.interference.thickness_ratio", "airframe.wing.sections (the tip thickness_ratio)"},
+      {"featherstop.interference.le_to_conversion_axis", "airframe.wing.sections elastic_axis, airframe.pylon.ca_offset_x"},
+      {"featherstop.interference.sweep_deg", "airframe.wing.sweep_deg"},
+      {"featherstop.interference.span_offset", "airframe.pylon.ca_offset_y"}};
+  return k;
+}
+
+/// Hardware keys typed in case files (their own sections or overrides) and in studies (overrides, sweep keys).
+std::vector<std::string> hardware_in_cases(const fs::path& dir) {
+  std::vector<std::string> out;
+  const auto check = [&](const std::string& where, const std::string& key) {
+    for (const auto& [k, aircraft_key] : case_hardware_keys())
+      if (key == k || key.rfind(k + ".", 0) == 0)
+        out.push_back(where + key + ": aircraft hardware, typed in the aircraft file as " + aircraft_key);
+  };
+  const auto overrides = [&](const YAML::Node& m, const std::string& where) {
+    if (m && m.IsMap())
+      for (const auto& kv : m) check(where, kv.first.as<std::string>());
+  };
+  for (const auto& [file, root] : load_all(dir)) {
+    if (!root.IsMap()) continue;
+    const std::string name = file.string() + ": ";
+    for (const auto& kv : case_hardware_keys())
+      if (walk(root, kv.first)) check(name, kv.first);
+    overrides(root["overrides"], name + "overrides.");
+    if (root["cases"] && root["cases"].IsSequence())
+      for (const auto& c : root["cases"]) overrides(c["overrides"], name + "case " + c["name"].as<std::string>("?") + ": overrides.");
+    if (root["sweeps"] && root["sweeps"].IsSequence())
+      for (const auto& v : root["sweeps"])
+        if (v.IsMap() && v["key"] && v["key"].IsScalar()) check(name + "sweeps: ", v["key"].Scalar());
+  }
+  return out;
+}
+
 }  // namespace
 
 TEST(ExamplesTypedOnce, NoWingOrBladeTableAppearsTwice) {
@@ -272,6 +324,32 @@ TEST(ExamplesTypedOnce, TheScalarCheckFindsRestatedAndRepeatedValuesAndAcceptsVa
   EXPECT_TRUE(scalars_typed_twice(dir).empty());  // a short version beside its full study restates it by design
   fs::rename(dir / "again_short.yaml", dir / "other_short.yaml");
   EXPECT_EQ(scalars_typed_twice(dir).size(), 1u);  // without its full study (other.yaml) it counts
+}
+
+TEST(ExamplesTypedOnce, NoAircraftHardwareIsTypedInAnAnalysisCase) {
+  for (const auto& s : hardware_in_cases(FEATHERFOLD_EXAMPLES_DIR)) ADD_FAILURE() << s;
+}
+
+TEST(ExamplesTypedOnce, TheHardwareCheckFindsCaseKeysOverridesAndSweepsAndAcceptsRunChoices) {
+  const ff::testing_support::ScratchFolder scratch("typed-once-hardware");
+  const fs::path& dir = scratch.dir;
+  const auto write = [&](const char* name, const std::string& text) { scratch.write(name, text); };
+  write("aircraft.yaml", "units: SI\nrotor:\n  ac_offset: 0.0\ndrive:\n  shaft_inertia: 1.0\n");
+  write("case.yaml", "units: SI\naircraft: aircraft.yaml\nfeatherstop:\n  rotor:\n    strip_count: 10\n"
+                     "    flapping: gimbal\n  speed:\n    mode: free\n    drive: {engine_torque: 0}\n"
+                     "  run: {end_time: 1.0}\n");
+  EXPECT_TRUE(hardware_in_cases(dir).empty());  // run and modelling choices only
+  write("case.yaml", "units: SI\naircraft: aircraft.yaml\nfeatherstop:\n  rotor:\n    ac_offset: 0.0\n"
+                     "    stops: {lower_deg: -12, upper_deg: 12, stiffness: 1.0e5}\n  speed:\n    drive: {shaft_inertia: 1.0}\n"
+                     "  wing_pylon:\n    wing_strips: {lift_slope: 6.2832}\n");
+  EXPECT_EQ(hardware_in_cases(dir).size(), 4u);  // ac_offset, stops, shaft_inertia, wing_strips
+  fs::remove(dir / "case.yaml");
+  write("study.yaml", "baseline: aircraft.yaml\ncommand: featherstop\n"
+                      "overrides: {featherstop.rotor.airfoil: naca0012}\n"
+                      "cases:\n  - {name: a, overrides: {featherstop.speed.drive.shaft_inertia: 2.0, featherstop.run.end_time: 2}}\n"
+                      "sweeps:\n  - {key: featherstop.wing_pylon.wing_strips.ac_offset, set: [0, 1]}\n"
+                      "  - {key: featherstop.controls.collective.t2, set: [1, 2]}\n");
+  EXPECT_EQ(hardware_in_cases(dir).size(), 3u);  // the airfoil override, the case's shaft inertia, the sweep key
 }
 
 }  // namespace FEATHERFOLD_TEST_FILE

@@ -219,7 +219,7 @@ TEST(FeatherStopInput, ErrorsNameFileLineKeyExpectedFound) {
   std::string fr = kBasic;
   fr.insert(fr.find("    rpm: 400"), "    mode: free\n");
   const auto e3 = error_of(case_text(fr));
-  EXPECT_NE(e3.find("featherstop.speed.drive: expected a drive: map"), std::string::npos) << e3;
+  EXPECT_NE(e3.find("featherstop.speed.drive: expected a shaft inertia > 0 for mode: free"), std::string::npos) << e3;
   // missing run section
   std::string nr = kBasic;
   nr.erase(nr.find("  run:"));

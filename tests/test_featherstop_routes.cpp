@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -52,6 +53,8 @@ model::Aircraft aircraft_of(const std::string& folder) {
     assembly::fill_from(a, io::read_rotor(r));
     CaseNode f = root.child("airframe");
     assembly::fill_from(a, io::read_airframe(f));
+    CaseNode d = root.child("drive");
+    a.drive = io::read_drive(d);
     root.mark_used("title");
     root.mark_used("folding");
   }
@@ -285,24 +288,32 @@ struct Example {
   std::array<double, 4> typed_interference{};
   assembly::FeatherStopAssembly options;
   model::FlightCondition flight;
-  double shaft_inertia = 0;  ///< aircraft.drive: in the case file it is typed under featherstop.speed.drive
+  /// Checks of the aircraft's hardware that the case files typed before aircraft.yaml carried it.
+  std::function<void(const model::Aircraft&)> hardware;
 };
 
 // The semispan feather-stop cases of examples/semispan (featherstop_feather*.yaml, featherstop_unfeather.yaml)
 // typed in C++.
 Example semispan(const std::string& file) {
-  Example e{"semispan", file, {in(12.0), 0.15, in(3.6), 0.0}, {}, {}, 0};
+  Example e{"semispan", file, {in(12.0), 0.15, in(3.6), 0.0}, {}, {}, {}};
   auto& o = e.options;
   const auto& u = inch();
   o.strip_count = 10;
-  o.ac_offset = 0.0;
-  o.airfoil = "report_fig11";
   o.flapping = featherstop::FlappingModel::gimbal;
   o.hub_restraint = rotor::HubRestraint(u.to_si(338.0, dim::moment), u.to_si(338.0, dim::moment));
-  o.gimbal_stops = rotor::FlappingStops{};
-  o.gimbal_stops->lower = -12.0 * kDegToRad;
-  o.gimbal_stops->upper = 12.0 * kDegToRad;
-  o.gimbal_stops->stiffness = u.to_si(1.0e5, dim::moment);
+  // the hardware the case files typed before aircraft.yaml carried it (checked against the aircraft read)
+  e.hardware = [](const model::Aircraft& a) {
+    near(a.rotor.ac_offset, 0.0, "rotor.ac_offset", 1.0);
+    EXPECT_EQ(a.rotor.airfoil, "report_fig11");
+    ASSERT_TRUE(a.rotor.hub.flapping_stops.has_value());
+    near(a.rotor.hub.flapping_stops->lower, -12.0 * kDegToRad, "stops lower");
+    near(a.rotor.hub.flapping_stops->upper, 12.0 * kDegToRad, "stops upper");
+    near(a.rotor.hub.flapping_stops->stiffness, inch().to_si(1.0e5, dim::moment), "stops stiffness");
+    near(a.drive.shaft_inertia, inch().to_si(0.2, dim::mass_moment_of_inertia), "drive.shaft_inertia");
+    near(a.wing.strip_lift_slope.value_or(0.0), 6.2832, "wing.strip_lift_slope");
+    near(a.wing.strip_drag.value_or(std::array<double, 3>{})[0], 0.008, "wing.strip_drag b1");
+    near(a.wing.strip_ac_offset.value_or(0.0), in(0.6), "wing.strip_ac_offset");
+  };
   o.blade_modes = assembly::BladeBasisOptions{};
   o.blade_modes->rotor_speed = 775.0 * kRpmToRadPerSec;
   o.blade_modes->collective = 55.0 * kDegToRad;
@@ -311,7 +322,6 @@ Example semispan(const std::string& file) {
   o.blade_modes->damping_ratio = 0.01;
   o.speed.mode = featherstop::RotorSpeedMode::free;
   o.speed.schedule = rotor::CollectiveSchedule::constant(775.0 * kRpmToRadPerSec);
-  e.shaft_inertia = u.to_si(0.2, dim::mass_moment_of_inertia);
   o.collective = rotor::CollectiveSchedule::linear_ramp(0.05, 0.0, 0.47, 108.0 * kDegToRad);
   o.windmilling_values = {0};  // from_deg: windmilling
   e.flight.airspeed = 0.365 * 175.0 * kMetresPerKnot;
@@ -324,12 +334,7 @@ Example semispan(const std::string& file) {
   w.options.mode_count = 4;
   w.options.element_count = 20;
   w.damping_ratio = {0.01};
-  w.wing_strips = assembly::WingStripSections{};
-  w.wing_strips->section.chord = in(12.0);
-  w.wing_strips->tip_chord = in(12.0);
-  w.wing_strips->section.lift_slope = 6.2832;
-  w.wing_strips->section.drag_b1 = 0.008;
-  w.wing_strips->section.ac_ahead_of_elastic_axis = in(0.6);
+  // no wing_strips: the aircraft wing's (chord column, strip_lift_slope, strip_drag, strip_ac_offset)
   assembly::ResponsePointRequest hub;
   hub.name = "hub";
   hub.offset = {in(12.5), 0.0, 0.0};
@@ -344,13 +349,21 @@ Example semispan(const std::string& file) {
 
 // The D270A feather-stop cases of examples/d270a (featherstop_feather_1s.yaml, _5s.yaml) typed in C++.
 Example d270a(const std::string& file, double t2) {
-  Example e{"d270a", file, {in(107.0), 0.15, in(38.3), 6.0 * kDegToRad}, {}, {}, 0};
+  Example e{"d270a", file, {in(107.0), 0.15, in(38.3), 6.0 * kDegToRad}, {}, {}, {}};
   auto& o = e.options;
   const auto& u = inch();
   o.strip_count = 10;
-  o.airfoil = "report_fig11";
   o.flapping = featherstop::FlappingModel::gimbal;
   o.lockout.locked_from_start = true;
+  e.hardware = [](const model::Aircraft& a) {
+    near(a.rotor.ac_offset, 0.0, "rotor.ac_offset", 1.0);
+    EXPECT_EQ(a.rotor.airfoil, "report_fig11");
+    EXPECT_FALSE(a.rotor.hub.flapping_stops.has_value());
+    near(a.drive.shaft_inertia, inch().to_si(5.0e4, dim::mass_moment_of_inertia), "drive.shaft_inertia");
+    near(a.wing.strip_lift_slope.value_or(0.0), 5.73, "wing.strip_lift_slope");
+    near(a.wing.strip_drag.value_or(std::array<double, 3>{})[0], 0.008, "wing.strip_drag b1");
+    near(a.wing.strip_ac_offset.value_or(0.0), in(5.35), "wing.strip_ac_offset");
+  };
   o.blade_modes = assembly::BladeBasisOptions{};
   o.blade_modes->rotor_speed = 225.0 * kRpmToRadPerSec;
   o.blade_modes->collective = 52.6 * kDegToRad;
@@ -360,7 +373,6 @@ Example d270a(const std::string& file, double t2) {
   o.blade_modes->damping_ratio = 0.01;
   o.speed.mode = featherstop::RotorSpeedMode::free;
   o.speed.schedule = rotor::CollectiveSchedule::constant(225.0 * kRpmToRadPerSec);
-  e.shaft_inertia = u.to_si(5.0e4, dim::mass_moment_of_inertia);
   o.collective = rotor::CollectiveSchedule::linear_ramp(0.2, 0.0, t2, 106.1 * kDegToRad);
   o.windmilling_values = {0};
   e.flight.airspeed = 175.0 * kMetresPerKnot;
@@ -372,12 +384,7 @@ Example d270a(const std::string& file, double t2) {
   w.options.mode_count = 4;
   w.options.element_count = 20;
   w.damping_ratio = {0.02};
-  w.wing_strips = assembly::WingStripSections{};
-  w.wing_strips->section.chord = in(157.0);
-  w.wing_strips->tip_chord = in(107.0);
-  w.wing_strips->section.lift_slope = 5.73;
-  w.wing_strips->section.drag_b1 = 0.008;
-  w.wing_strips->section.ac_ahead_of_elastic_axis = in(5.35);
+  // no wing_strips: the aircraft wing's (chords 157 to 107 in, strip_lift_slope 5.73, CD 0.008, ac 5.35 in)
   assembly::ResponsePointRequest tip;
   tip.name = "wing_tip";
   tip.on = assembly::ResponsePointRequest::On::wing;
@@ -391,8 +398,8 @@ void expect_routes_agree(Example e, const std::string& title) {
   SCOPED_TRACE(e.folder + "/" + e.file);
   auto from_file = io::load_featherstop_case(example(e.folder + "/" + e.file));
   featherstop::assemble(from_file);
-  auto a = aircraft_of(e.folder);
-  a.drive.shaft_inertia = e.shaft_inertia;
+  const auto a = aircraft_of(e.folder);
+  if (e.hardware) e.hardware(a);
   e.options.title = title;
   std::vector<std::string> notes;
   const auto from_cpp = assembly::featherstop_model(a, e.flight, e.options, &notes);
@@ -454,7 +461,7 @@ TEST(FeatherStopRoutes, InterferenceKeysTypedInTheCaseOverrideTheAircraftsWing) 
   const std::string block = "  interference:\n    enabled: true";
   write(dir / "from_aircraft.yaml", feather);
   write(dir / "typed.yaml", replaced(replaced(feather, block, block + "\n    wing_chord: 10.0\n    span_offset: 0.5"),
-                                     "wing_strips: {", "wing_strips: {tip_chord: 8.0, "));
+                                     "\n    damping_ratio: 0.01", "\n    wing_strips: {tip_chord: 8.0}\n    damping_ratio: 0.01"));
   auto from_aircraft = io::load_featherstop_case((dir / "from_aircraft.yaml").string());
   featherstop::assemble(from_aircraft);
   auto typed = io::load_featherstop_case((dir / "typed.yaml").string());

@@ -1,6 +1,7 @@
 // Aircraft model: the spanwise table and its one quadrature rule, validate() collecting every issue.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "model/aircraft.hpp"
@@ -124,6 +125,27 @@ TEST(ValidateAircraft, ReportsEveryIssueAtOnce) {
   EXPECT_TRUE(has("wing.sections.station[1]"));
   EXPECT_TRUE(has("pylon.mass"));
   EXPECT_NE(r.format().find("pylon.mass = -3, expected >= 0"), std::string::npos) << r.format();
+}
+
+// The feather-stop hardware of the aircraft: gimbal stops the wrong way round and without stiffness, a wing-strip
+// lift slope of 0 and a drag coefficient that is not finite are each reported at their key; sensible ones pass.
+TEST(ValidateAircraft, FeatherStopHardwareIssuesAreReportedAtTheirKeys) {
+  auto a = consistent_aircraft();
+  a.rotor.hub.flapping_stops = FlappingStops{-0.2, 0.2, 1.0e4};
+  a.wing.strip_lift_slope = 6.2832;
+  a.wing.strip_drag = std::array<double, 3>{0.008, 0.0, 0.0};
+  EXPECT_TRUE(validate(a).ok()) << validate(a).format();
+  a.rotor.hub.flapping_stops = FlappingStops{0.2, -0.2, 0.0};  // upper below lower, no stiffness
+  a.wing.strip_lift_slope = 0.0;
+  a.wing.strip_drag = std::array<double, 3>{std::nan(""), 0.0, 0.0};
+  const auto r = validate(a);
+  ASSERT_EQ(r.issues.size(), 4u) << r.format();
+  for (const char* key : {"rotor.hub.flapping_stops.upper", "rotor.hub.flapping_stops.stiffness", "wing.strip_lift_slope",
+                          "wing.strip_drag[0]"}) {
+    bool found = false;
+    for (const auto& i : r.issues) found = found || i.key == key;
+    EXPECT_TRUE(found) << key << "\n" << r.format();
+  }
 }
 
 // A stiffness nine or more orders of magnitude below the rest of its table (1e-300: products of it underflow in

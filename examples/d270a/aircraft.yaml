@@ -170,6 +170,9 @@ rotor:
   delta3_deg: -25           # positive pitch-flap coupling (IV.A.1.c, l. 2935); the blade modes do not use it
   design_gross_weight: 66000  # lbf, shared by two rotors: disc loading 16.8 psf (Table VII l. 3138, l. 3850)
   rotor_count: 2
+  # feather-stop blade hardware (the simulation's strips):
+  ac_offset: 0.0            # blade aerodynamic centre on the feathering axis (assumed)
+  airfoil: report_fig11     # the blade's NACA 64-series tables are not given: Figure 11 everywhere
   blade:
     interpolation: step
     stations: fraction
@@ -217,6 +220,8 @@ airframe:
       - {name: inboard engine, span: 174.3, weight: 1100, cg_offset: 30.0, torsional_inertia: 0}
       - {name: outboard engine, span: 271.2, weight: 1100, cg_offset: 30.0, torsional_inertia: 0}
     strip_ac_offset: 5.35   # feather-stop wing strips: aerodynamic centre 5 % chord ahead of the 30 %-chord EA (0.05 x 107 in)
+    strip_lift_slope: 5.73  # feather-stop wing strips (eqs. 96-107; assumed); the folding wing below has 2 pi
+    strip_drag: [0.008, 0, 0]   # CD 0.008 (assumed)
   fuselage:
     weight: 45093
     pitch_inertia: 7.27e6
@@ -278,3 +283,5 @@ folding:
     interpolation: step
     stations: fraction
     sections: *blade_sections   # twist_deg is not modelled here (feathered chord along the stream)
+drive:                      # drive-train hardware (the feather-stop cases' free rotor)
+  shaft_inertia: 5.0e4      # assumed: hub, shaft, gearbox and cross-shaft share, ~10 % of the blades' polar inertia

@@ -11,8 +11,8 @@
 #   aerodynamic torque at rest: 106.1 deg (see Review below).
 # Assumed (the report is silent): sea-level density; wing angle of attack = root incidence (no washout);
 #   L = 38.3 in from the tip chord (0.3575 x 107 in); the Figure 11 airfoil on the blade; no induced
-#   velocity; 1 % blade and 2 % airframe modal damping; drive train: free rotor, power off, shaft inertia
-#   5e4 lbf*s^2*in (about 10 % of the blades' polar inertia), no brake; wing strips tapering 157 -> 107 in,
+#   velocity; 1 % blade and 2 % airframe modal damping; in aircraft.yaml: drive shaft inertia
+#   5e4 lbf*s^2*in (about 10 % of the blades' polar inertia), wing strips tapering 157 -> 107 in,
 #   lift slope 5.73 /rad, CD 0.008, aerodynamic centre 5 % chord ahead of the 30 %-chord elastic axis
 #   (5.35 in at the mean chord); the gravity force of the free-free modes leaves out the fuselage (gravity
 #   is off here); this deck's fuselage is rigid: the crew-station response of Figure 83 is run on the
@@ -37,8 +37,6 @@ featherstop:
   title: D270A, blade feathering in 5 s at 175 kt, flapping locked (as Figures 81-83)
   rotor:
     strip_count: 10           # the report's maximum number of strips
-    ac_offset: 0.0            # aerodynamic centre on the feathering axis (assumed)
-    airfoil: report_fig11     # the blade's NACA 64-series tables are not given: Figure 11 everywhere
     flapping: gimbal
     lockout: {locked: true}   # flapping locked out before feathering (IV.A.2, l. 2947)
     inflow: none
@@ -54,7 +52,6 @@ featherstop:
     mode: free
     rpm: 225                  # airplane-mode rpm (IV.A.3.b, l. 2989)
     drive:
-      shaft_inertia: 5.0e4    # assumed: hub, shaft, gearbox and cross-shaft share, ~10 % of the blades' polar inertia
       engine_torque: 0        # power off: the rotor windmills and stops as the blades feather
   controls:
     collective:
@@ -78,7 +75,6 @@ featherstop:
     mode_count: 4             # the first four coupled wing-pylon-fuselage modes (l. 3027)
     element_count: 20
     damping_ratio: 0.02       # assumed
-    wing_strips: {lift_slope: 5.73, drag: [0.008, 0, 0]}  # chord and ac offset: the airframe wing's (aircraft.yaml)
     response_points:
       - {name: wing_tip, on: wing, span: 387.36}
   run:

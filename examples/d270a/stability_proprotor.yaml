@@ -19,8 +19,6 @@ featherstop:
   title: "D270A proprotor mode, gimbal free on the 3840 ft-lb/deg hub spring, delta-3 -25 deg (Figure 73)"
   rotor:
     strip_count: 10           # the report's maximum number of strips
-    ac_offset: 0.0            # aerodynamic centre on the feathering axis (assumed)
-    airfoil: report_fig11     # the blade's NACA 64-series tables are not given: Figure 11 everywhere
     flapping: gimbal
     inflow: none
     blade_modes:              # first collective, first and second cyclic (IV.A.5.a, l. 3027)
@@ -52,7 +50,6 @@ featherstop:
     mode_count: 4             # the first four coupled wing-pylon-fuselage modes (l. 3027)
     element_count: 20
     damping_ratio: 0.02       # assumed
-    wing_strips: {lift_slope: 5.73, drag: [0.008, 0, 0]}  # chord and ac offset: the airframe wing's (aircraft.yaml)
     response_points:
       - {name: wing_tip, on: wing, span: 387.36}
 stability:

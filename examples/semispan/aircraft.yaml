@@ -146,6 +146,10 @@ rotor:
   precone_deg: 3.0
   hub_restraint: 338
   pitch_control_stiffness: 243
+  # feather-stop blade hardware (the simulation's strips and gimbal):
+  ac_offset: 0.0            # blade aerodynamic centre on the pitch-change axis (quarter chord, l. 3616)
+  airfoil: report_fig11     # the report's four tables are lost: Figure 11 everywhere (docs/THEORY.md)
+  flapping_stops: {lower_deg: -12, upper_deg: 12, stiffness: 1.0e5}   # gimbal stops, assumed (not given)
   blade:
     interpolation: step
     stations: fraction
@@ -188,6 +192,11 @@ airframe:
       rows:
         - [0.0, 493000, 1241500, 439600, 0.08, 0.0, 0.0025, 12.0, 0.30, 0.15]
         - [33.0, 164300, 827700, 219800, 0.08, 0.0, 0.0025, 12.0, 0.30, 0.15]
+    # the feather-stop wing strips (eqs. 96-107; their chord is the chord column): lift slope 2 pi (also the
+    # folding wing's), CD 0.008, aerodynamic centre 0.6 in ahead of the elastic axis (25 % vs 30 % chord); assumed
+    strip_lift_slope: &wing_lift_slope 6.2832
+    strip_drag: [0.008, 0, 0]
+    strip_ac_offset: 0.6
   pylon:
     weight: 8.8          # Table I-III, includes hub and proprotor (blades as concentrated weights)
     z_p: 7.1             # cg 7.1 in ahead of the conversion axis along the shaft (airplane mode)
@@ -204,7 +213,7 @@ folding:
     length: *wing_length
     sweep_deg: *wing_sweep
     element_count: 5
-    lift_curve_slope: 6.2832
+    lift_curve_slope: *wing_lift_slope
     interpolation: linear
     sections: *wing_sections
   pylon:
@@ -236,3 +245,5 @@ folding:
     interpolation: step
     stations: fraction
     sections: *blade_sections   # twist_deg is not modelled here (feathered chords along the stream)
+drive:                      # drive-train hardware (the feather-stop cases' free rotor)
+  shaft_inertia: 0.2        # assumed: hub, shaft and gimbal, ~10 % of the blades' polar inertia

@@ -17,8 +17,8 @@
 # Assumed (the report is silent): 10 strips (the report's maximum); the Figure 11 airfoil table at every
 #   station (the four report tables are lost); no induced velocity (windmilling to stopped); the first
 #   collective and first elastic cyclic blade modes, computed at 775 rpm and 55 deg; 1 % damping in every
-#   mode; flapping stops at +-12 deg, 1e5 in-lb/rad; drive train: free rotor, no engine torque, hub and shaft
-#   inertia 0.2 lbf*s^2*in (about 10 % of the blades' polar inertia), no brake; wing strips: 12-in chord,
+#   mode; in aircraft.yaml: flapping stops at +-12 deg, 1e5 in-lb/rad, drive train: hub and shaft
+#   inertia 0.2 lbf*s^2*in (about 10 % of the blades' polar inertia), wing strips: 12-in chord,
 #   lift slope 2 pi, CD 0.008, aerodynamic centre 0.6 in ahead of the elastic axis (25 % vs 30 % chord);
 #   interference: t/c 0.15, the conversion axis over the elastic axis at 30 % chord (L = 3.6 in), no sweep;
 #   four wing-pylon modes computed with the blades taken out of the 8.8-lb pylon (they are the simulation's
@@ -37,11 +37,8 @@ featherstop:
   title: semispan model, slow unfeathering (7.3 s model time) at 175 kt simulated, flapping locked (as Figure 48)
   rotor:
     strip_count: 10           # the report's maximum number of strips
-    ac_offset: 0.0            # aerodynamic centre on the pitch-change axis (quarter chord, l. 3616)
-    airfoil: report_fig11     # the report's four tables are lost: Figure 11 everywhere (docs/THEORY.md)
     flapping: gimbal
     lockout: {locked: true}   # flapping locked out before feathering (l. 2526)
-    stops: {lower_deg: -12, upper_deg: 12, stiffness: 1.0e5}   # assumed (not given)
     inflow: none              # windmilling to stopped: the report's choice
     blade_modes:
       source: computed
@@ -54,7 +51,6 @@ featherstop:
     mode: free
     rpm: 0                    # stopped and feathered at the start
     drive:
-      shaft_inertia: 0.2      # assumed: hub, shaft and gimbal, ~10 % of the blades' polar inertia
       engine_torque: 0        # windmilling, no drive
   controls:
     collective:
@@ -79,7 +75,6 @@ featherstop:
     blades_in: pylon          # the 8.8-lb pylon includes the proprotor (Table I-V note 2)
     mode_count: 4
     damping_ratio: 0.01       # assumed
-    wing_strips: {lift_slope: 6.2832, drag: [0.008, 0, 0], ac_offset: 0.6}  # chord: the airframe wing's (aircraft.yaml)
     response_points:
       - {name: hub, on: pylon, offset: [12.5, 0, 0]}
       - {name: wing_mid, on: wing, span: 16.5}

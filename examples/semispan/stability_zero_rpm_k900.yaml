@@ -12,11 +12,8 @@ featherstop:
   title: "semispan model, zero-rpm flapping stability, hub restraint 900 in-lb/rad (uncoupled flapping at the wing-beam frequency in this model), delta-3 -22.5 deg"
   rotor:
     strip_count: 10           # the report's maximum number of strips
-    ac_offset: 0.0            # aerodynamic centre on the pitch-change axis (quarter chord, l. 3616)
-    airfoil: report_fig11     # the report's four tables are lost: Figure 11 everywhere (docs/THEORY.md)
     flapping: gimbal
     hub_restraint: {k_a: 900}  # tested range 0 to 1200 in-lb/rad (l. 3841)
-    stops: {lower_deg: -12, upper_deg: 12, stiffness: 1.0e5}   # assumed (not given)
     inflow: none              # windmilling to stopped: the report's choice
     blade_modes:
       source: computed
@@ -47,7 +44,6 @@ featherstop:
     blades_in: pylon          # the 8.8-lb pylon includes the proprotor (Table I-V note 2)
     mode_count: 4
     damping_ratio: 0.01       # assumed
-    wing_strips: {lift_slope: 6.2832, drag: [0.008, 0, 0], ac_offset: 0.6}  # chord: the airframe wing's (aircraft.yaml)
     response_points:
       - {name: hub, on: pylon, offset: [12.5, 0, 0]}
       - {name: wing_mid, on: wing, span: 16.5}

@@ -14,6 +14,7 @@ rotor:
   blade_count: 4
   radius: 2.0
   root_radius: 0.3
+  airfoil: thin_airfoil     # thin-airfoil lift without drag (report_fig11 would stall the windmilling blade)
   blade:
     interpolation: linear
     stations: fraction

@@ -1,7 +1,7 @@
 # featherfold example: whirl flutter of a rigid propeller on pitch and yaw springs with blade strips
 # (aircraft.yaml). The nacelle: pitch and yaw modes about the pivot, each 6 Hz without the rotor on a
 # generalized inertia of 200 kg m^2, 1 % structural damping. Windmilling at 900, 1200 and 1500 rpm from
-# 40 to 240 m/s; sea level, thin-airfoil lift without drag (report_fig11 would stall the windmilling blade
+# 40 to 240 m/s; sea level, thin-airfoil lift without drag (aircraft.yaml; report_fig11 would stall the windmilling blade
 # at the low airspeeds). `rotor_derivatives: true` writes rotor_derivatives.csv: the pitch and yaw moment
 # derivatives about the pivot (K, C and the K/q, C U/q forms stability_derivatives.yaml takes).
 units: SI
@@ -11,7 +11,6 @@ featherstop:
   rotor:
     strip_count: 10
     mast_length: 1.0          # hub ahead of the nacelle pivot (aircraft.yaml)
-    airfoil: thin_airfoil
     flapping: rigid_hub       # rigid propeller: no flapping freedom, no blade modes
     inflow: none
   speed:

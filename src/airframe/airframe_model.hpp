@@ -9,6 +9,7 @@
 // theta_pc = 90 deg gives helicopter mode (Z up, X aft).
 #pragma once
 
+#include <array>
 #include <limits>
 #include <optional>
 #include <string>
@@ -155,6 +156,10 @@ struct AirframeModel {
   /// The feather-stop wing strips' aerodynamic centre ahead of the elastic axis, one value for every strip
   /// (eqs. 96-107) [m]; none: the case's wing_strips.ac_offset (default 0). Not used by the modes.
   std::optional<double> strip_ac_offset;
+  /// Their lift slope [1/rad] (the strips are on when given) and profile drag b1, b2, b3 (eqs. 96-107); none:
+  /// the case's wing_strips. Not used by the modes.
+  std::optional<double> strip_lift_slope;
+  std::optional<std::array<double, 3>> strip_drag;
 };
 
 /// Throws std::invalid_argument naming the offending quantity when the model is not physical.

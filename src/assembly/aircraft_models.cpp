@@ -71,6 +71,11 @@ rotor::RotorModel rotor_model(const model::Aircraft& a) {
   m.blade.root.radius = r.root_radius;
   m.blade.root.pitch_spring = r.hub.pitch_control_stiffness;
   m.blade.table = blade_section_table(r);
+  m.ac_offset = r.ac_offset;
+  m.airfoil = r.airfoil;
+  if (r.hub.flapping_stops)
+    m.flapping_stops = rotor::FlappingStops{r.hub.flapping_stops->lower, r.hub.flapping_stops->upper,
+                                            r.hub.flapping_stops->stiffness};
   return m;
 }
 
@@ -104,6 +109,8 @@ airframe::AirframeModel airframe_model(const model::Aircraft& a) {
   for (const auto& l : w.lumped_masses) m.lumped_masses.push_back({l.name, l.span, l.mass, l.cg_offset, l.torsional_inertia});
   m.strip_span = w.strip_stations;
   m.strip_ac_offset = w.strip_ac_offset;
+  m.strip_lift_slope = w.strip_lift_slope;
+  m.strip_drag = w.strip_drag;
   const auto& f = a.fuselage;
   m.fuselage = {f.mass, f.roll_inertia, f.pitch_inertia, f.yaw_inertia, f.cg_x, f.cg_z};
   if (f.elastic.present()) {
@@ -238,6 +245,10 @@ void fill_from(model::Aircraft& a, const rotor::RotorModel& m) {
   r.hub.pitch_control_stiffness = m.blade.root.pitch_spring;
   r.root_radius = m.blade.root.radius;
   r.radius = m.blade.table.tip_radius;
+  if (m.ac_offset) r.ac_offset = *m.ac_offset;
+  if (m.airfoil) r.airfoil = *m.airfoil;
+  if (m.flapping_stops)
+    r.hub.flapping_stops = model::FlappingStops{m.flapping_stops->lower, m.flapping_stops->upper, m.flapping_stops->stiffness};
   auto& b = r.blade;
   b.interpolation = m.blade.table.interpolation == structure::SpanwiseInterpolation::step ? model::Interpolation::step
                                                                                           : model::Interpolation::linear;
@@ -289,6 +300,8 @@ void fill_from(model::Aircraft& a, const airframe::AirframeModel& m) {
   for (const auto& l : m.lumped_masses) w.lumped_masses.push_back({l.name, l.span, l.mass, l.cg_offset, l.torsional_inertia});
   w.strip_stations = m.strip_span;
   w.strip_ac_offset = m.strip_ac_offset;
+  w.strip_lift_slope = m.strip_lift_slope;
+  w.strip_drag = m.strip_drag;
   const auto& f = m.fuselage;
   a.fuselage.mass = f.mass;
   a.fuselage.roll_inertia = f.roll_inertia;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -235,12 +236,26 @@ featherstop::FeatherStopModel featherstop_model(const FeatherStopInputs& P, std:
     d.resize(n, 0.0);
     WP.damping_ratio = d;
   }
-  if (P.wing_strips && !span.empty()) {
-    WingStripSections strips = *P.wing_strips;
-    const airframe::AirframeModel* af = P.computed_wing_modes          ? &P.computed_wing_modes->airframe
-                                        : P.interference_from_wing ? &P.interference_from_wing->airframe
-                                                                   : nullptr;
-    // the aerodynamic centre typed once, with the wing (airframe.wing.strip_ac_offset)
+  const airframe::AirframeModel* af = P.computed_wing_modes          ? &P.computed_wing_modes->airframe
+                                      : P.interference_from_wing ? &P.interference_from_wing->airframe
+                                                                 : nullptr;
+  // the wing strips: as requested, else the airframe wing's when it has their lift slope (its aerodynamics)
+  std::optional<WingStripSections> wing_strips = P.wing_strips;
+  if (!wing_strips && af != nullptr && af->strip_lift_slope) {
+    WingStripSections d;
+    d.chord_given = d.tip_chord_given = d.ac_offset_given = d.lift_slope_given = d.drag_given = false;
+    if (P.computed_wing_modes) d.at = P.computed_wing_modes->source_at;
+    wing_strips = d;
+  }
+  if (wing_strips && !span.empty()) {
+    WingStripSections strips = *wing_strips;
+    // the strips' aerodynamics typed once, with the wing (airframe.wing.strip_lift_slope, strip_drag, strip_ac_offset)
+    if (!strips.lift_slope_given) strips.section.lift_slope = af != nullptr && af->strip_lift_slope ? *af->strip_lift_slope : 2.0 * kPi;
+    if (!strips.drag_given && af != nullptr && af->strip_drag) {
+      strips.section.drag_b1 = (*af->strip_drag)[0];
+      strips.section.drag_b2 = (*af->strip_drag)[1];
+      strips.section.drag_b3 = (*af->strip_drag)[2];
+    }
     if (!strips.ac_offset_given && af != nullptr && af->strip_ac_offset)
       strips.section.ac_ahead_of_elastic_axis = *af->strip_ac_offset;
     if (!strips.chord_given || !strips.tip_chord_given) {
@@ -249,7 +264,8 @@ featherstop::FeatherStopModel featherstop_model(const FeatherStopInputs& P, std:
                          at_tip(*af, &airframe::WingSection::chord) > 0.0;
       if (!known)
         issues.push_back(with(strips.at, "wing_pylon.wing_strips.chord",
-                              "a chord > 0: the airframe wing's chord column at the root and the tip, or chord here",
+                              "a chord > 0: the airframe wing's chord column (airframe.wing.sections) at the root and "
+                              "the tip, or wing_strips.chord in the case",
                               af == nullptr || af->wing.sections.empty()
                                   ? std::string("no airframe wing")
                                   : fmt::format("{} at the root, {} at the tip", af->wing.sections.front().chord / P.length_unit,
@@ -401,23 +417,23 @@ FeatherStopInputs featherstop_inputs(const model::Aircraft& a, const model::Flig
     R.airfoils = o.airfoils;
   else if (!a.rotor.airfoils.empty())
     in.airfoils = a.rotor.airfoils;  // resolved by featherstop_model, as a case file's list
-  else if (!o.airfoil.empty())
-    R.airfoils = std::make_shared<const aero::AirfoilSet>(aero::report_thickness_layout(aero::bundled_airfoil(o.airfoil)));
+  else if (!a.rotor.airfoil.empty())
+    R.airfoils = std::make_shared<const aero::AirfoilSet>(aero::report_thickness_layout(aero::bundled_airfoil(a.rotor.airfoil)));
   R.pitch_damping = o.pitch_damping;
   R.torsion_frequency = o.torsion_frequency;
   R.inflow = o.inflow;
   R.flapping = o.flapping;
   R.gimbal.restraint = o.hub_restraint ? *o.hub_restraint : rotor::HubRestraint(a.rotor.hub.hub_restraint, a.rotor.hub.hub_restraint);
   R.gimbal.damping = o.gimbal_damping;
-  R.gimbal.has_stops = o.gimbal_stops.has_value();
-  if (o.gimbal_stops) R.gimbal.stops = *o.gimbal_stops;
+  R.gimbal.has_stops = a.rotor.hub.flapping_stops.has_value();
+  if (const auto& st = a.rotor.hub.flapping_stops) R.gimbal.stops = rotor::FlappingStops{st->lower, st->upper, st->stiffness};
   R.gimbal.lockout = o.lockout;
   R.blade_flap_stops = o.blade_flap_stops;
   R.blade_modes.coupling = o.blade_mode_coupling;
   in.rotor = rotor;
   in.strip_count = o.strip_count;
   in.strip_radii = o.strip_radii;
-  in.ac_offset = o.ac_offset;
+  in.ac_offset = a.rotor.ac_offset;
   if (o.blade_modes) {
     in.blade_modes = FeatherStopInputs::ComputedBladeModes{*o.blade_modes, {}};
     R.blade_modes.reference_rotor_speed = o.blade_modes->rotor_speed;

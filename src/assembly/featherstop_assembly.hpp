@@ -38,7 +38,8 @@ struct WingPylonAssembly {
   std::vector<double> gravity_generalized_force;
   std::vector<double> strip_span, strip_length, strip_mass;
   std::vector<double> damping_ratio{0.0};  ///< tau of eq. 93: one value (every mode) or one per mode
-  std::optional<WingStripSections> wing_strips;  ///< wing airloads on the modes' strips
+  /// Wing airloads on the modes' strips; none: the aircraft wing's when it has wing.strip_lift_slope.
+  std::optional<WingStripSections> wing_strips;
   /// Reported points after the conversion axis (always the first).
   std::vector<ResponsePointRequest> response_points;
 };
@@ -56,18 +57,16 @@ struct FeatherStopAssembly {
   std::string title;            ///< empty: the aircraft's name
   int strip_count = 10;         ///< equal blade strips from the root radius to the tip, or
   std::vector<double> strip_radii;  ///< strips centred on these radii [m] (non-empty: used)
-  double ac_offset = 0;         ///< aerodynamic centre ahead of the feathering axis [m]
-  /// Bundled table over the report's four thickness ranges, used when neither `airfoils` nor the aircraft's
-  /// rotor.airfoils is given; "": no airloads.
-  std::string airfoil = "report_fig11";
-  std::shared_ptr<const aero::AirfoilSet> airfoils;  ///< set: these tables (before the aircraft's and `airfoil`)
+  /// set: these tables (before the aircraft's rotor.airfoils and rotor.airfoil). The blade's aerodynamic
+  /// centre (rotor.ac_offset), gimbal stops (rotor.hub.flapping_stops), wing-strip aerodynamics
+  /// (wing.strip_*) and drive (aircraft.drive) are the aircraft's.
+  std::shared_ptr<const aero::AirfoilSet> airfoils;
   aero::PitchDampingOptions pitch_damping;  ///< eqs. 74-75
   double torsion_frequency = 0;             ///< omega_theta of eq. 75 [rad/s]
   featherstop::InflowModel inflow = featherstop::InflowModel::none;
   featherstop::FlappingModel flapping = featherstop::FlappingModel::rigid_hub;
   std::optional<rotor::HubRestraint> hub_restraint;  ///< none: aircraft.rotor.hub.hub_restraint (eqs. 135-138)
   double gimbal_damping = 0;                          ///< [N m s/rad]
-  std::optional<rotor::FlappingStops> gimbal_stops;   ///< eqs. 139-141
   featherstop::FlappingLockout lockout;
   featherstop::BladeFlapStops blade_flap_stops;       ///< hinged blades represented by modes
   featherstop::BladeModeCoupling blade_mode_coupling = featherstop::BladeModeCoupling::multiblade;

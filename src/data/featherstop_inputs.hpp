@@ -50,12 +50,13 @@ struct BladeBasisOptions {
 
 /// Wing strips (eqs. 96-107) on the strips of the wing-pylon modes: one section, its chord linear from
 /// `section.chord` at the root to `tip_chord` at the outer edge of the last strip. A chord not given is the
-/// airframe wing's (its chord column at the root and at the tip: the planform typed once); an aerodynamic-centre
-/// offset not given is the airframe wing's `strip_ac_offset` when it has one.
+/// airframe wing's (its chord column at the root and at the tip: the planform typed once); a lift slope, drag or
+/// aerodynamic-centre offset not given is the airframe wing's `strip_lift_slope`, `strip_drag`, `strip_ac_offset`
+/// when it has one. Without a request, the strips are made when the airframe wing has a `strip_lift_slope`.
 struct WingStripSections {
   aero::WingStripSection section;  ///< its length: each strip's own
   double tip_chord = 0;
-  bool chord_given = true, tip_chord_given = true, ac_offset_given = true;
+  bool chord_given = true, tip_chord_given = true, ac_offset_given = true, lift_slope_given = true, drag_given = true;
   InputIssue at;
 };
 

@@ -190,6 +190,14 @@ AirframeModel read_airframe(CaseNode& a) {
     if (w.has("strip_stations")) m.strip_span = w.numbers("strip_stations", dim::length, Check::non_negative());
     else w.mark_used("strip_stations");
     if (w.has("strip_ac_offset")) m.strip_ac_offset = w.number("strip_ac_offset", dim::length);
+    // the feather-stop wing strips' aerodynamics (eqs. 96-107), typed with the wing
+    if (w.has("strip_lift_slope")) m.strip_lift_slope = w.number("strip_lift_slope", dim::none, Check::positive());
+    if (w.has("strip_drag")) {
+      const auto d = w.numbers("strip_drag", dim::none);
+      if (d.size() != 3) w.problem("strip_drag", "3 values [b1, b2, b3] (c_d = b1 + b2 alpha + b3 alpha^2)",
+                                   fmt::format("{} values", d.size()));
+      else m.strip_drag = std::array<double, 3>{d[0], d[1], d[2]};
+    }
   }
   if (m.root != RootCondition::cantilever) {
     CaseNode f = a.child("fuselage");
@@ -247,6 +255,14 @@ AirframeModel read_airframe(CaseNode& a) {
   } else {
     a.mark_used("rotor");
   }
+  return m;
+}
+
+model::DriveTrain read_drive(CaseNode& d) {
+  model::DriveTrain m;
+  m.shaft_inertia = d.number_or("shaft_inertia", dim::mass_moment_of_inertia, 0.0, Check::positive());
+  m.max_engine_torque = d.number_or("max_engine_torque", dim::moment, 1e300, Check::positive());
+  m.brake_torque = d.number_or("brake_torque", dim::moment, 0.0, Check::non_negative());
   return m;
 }
 

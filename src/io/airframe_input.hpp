@@ -9,12 +9,16 @@
 #include "airframe/airframe_modes.hpp"
 #include "core/input.hpp"
 #include "core/units.hpp"
+#include "model/aircraft.hpp"
 
 namespace ff::io {
 
 /// Reads `airframe:` into a model (SI). Problems are recorded in the node's diagnostics; the caller throws
 /// them with context().diagnostics.throw_if_any() once the whole file is read.
 [[nodiscard]] airframe::AirframeModel read_airframe(CaseNode& airframe);
+/// Reads the aircraft's top-level `drive:` (drive-train hardware: shaft_inertia, max_engine_torque,
+/// brake_torque; the operating schedule is the analysis case's).
+[[nodiscard]] model::DriveTrain read_drive(CaseNode& drive);
 /// Reads the options map (`modes:` of an airframe case file): mode_count, element_count, mass_model,
 /// conversion_angles_deg.
 [[nodiscard]] airframe::AirframeOptions read_airframe_options(CaseNode& modes);

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "aero/airfoil_set.hpp"
 #include "model/spanwise_table.hpp"
 
 namespace ff::io {
@@ -125,6 +126,18 @@ rotor::RotorModel read_rotor(CaseNode& r) {
   m.rotor_count = r.integer_or("rotor_count", 2, 1, 16);
   m.blade.root.pitch_spring = r.number_or("pitch_control_stiffness", dim::moment,
                                           std::numeric_limits<double>::infinity(), Check::positive());
+  // feather-stop hardware (docs/CASE_FILES.md, Aircraft files): blade aerodynamic centre, airfoil, gimbal stops
+  if (r.has("ac_offset")) m.ac_offset = r.number("ac_offset", dim::length);
+  if (r.has("airfoil")) m.airfoil = r.choice("airfoil", aero::bundled_airfoil_names());
+  if (auto s = r.optional_child("flapping_stops")) {
+    if (!gimballed) r.problem("flapping_stops", "flapping_stops only with type: gimballed", "type " + rotor::to_string(m.type));
+    rotor::FlappingStops st;
+    st.lower = s->angle_deg("lower_deg", Check::in_range(-90, 90));
+    st.upper = s->angle_deg("upper_deg", Check::in_range(-90, 90));
+    st.stiffness = s->number("stiffness", dim::moment, Check::positive());
+    if (!(st.upper > st.lower)) s->problem("upper_deg", "upper_deg > lower_deg", "upper_deg <= lower_deg");
+    m.flapping_stops = st;
+  }
   if (hinged && !(m.blade.root.radius > 0) && m.type == rotor::RotorType::offset_hinge)
     r.problem("root_radius", "a flap hinge offset > 0 for type: offset_hinge", "0");
   if (m.blade.root.radius >= radius && radius > 0)

@@ -12,7 +12,7 @@ CaseNode OpenCase::root() const {
 const std::vector<std::string>& known_sections() {
   static const std::vector<std::string> kSections{"title",          "rotor", "airfoils", "airframe", "blade_modes",
                                                   "airframe_modes", "fan",   "folding",  "flutter", "gust",
-                                                  "featherstop", "stability", "limits", "aircraft", "overrides"};
+                                                  "featherstop", "stability", "limits", "aircraft", "overrides", "drive"};
   return kSections;
 }
 

@@ -84,7 +84,7 @@ std::string resolved_aircraft_yaml(const OpenCase& oc, const std::string& case_p
   }
   std::vector<std::string> sections = f.aircraft_sections;
   if (sections.empty())
-    for (const char* s : {"rotor", "airfoils", "airframe", "folding"})
+    for (const char* s : {"rotor", "airfoils", "airframe", "folding", "drive"})
       if (f.root[s].IsDefined()) sections.emplace_back(s);
   YAML::Emitter out;
   out.SetIndent(2);

@@ -58,6 +58,12 @@ struct Reader {
     return {root.context().file, n.line_of(key), path, "", ""};
   }
   std::string len_label() const { return units().label(dim::length); }
+  // An aircraft property typed in the case as well as in the aircraft file: one value, typed once.
+  template <class V>
+  static void typed_twice(CaseNode& n, const std::string& key, const std::string& aircraft_key, const V& value) {
+    n.problem(key, fmt::format("typed once: {} (the aircraft file) or this key, not both", aircraft_key),
+              fmt::format("{} = {} as well", aircraft_key, value));
+  }
 
   // A list of numbers of a given count, or record a problem.
   std::vector<double> numbers_of(CaseNode& n, const std::string& key, Dim d, std::size_t count, bool degrees = false) {
@@ -144,7 +150,12 @@ struct Reader {
         r.problem("load_station_radius", fmt::format("< the rotor radius {:g}", root.units().from_si(R.radius, dim::length)),
                   fmt::format("{:g}", root.units().from_si(R.load_station_radius, dim::length)));
     }
-    const double ac = r.number_or("ac_offset", dim::length, 0.0);
+    // the blade's aerodynamic centre: the aircraft's rotor.ac_offset; this key is read for older case files
+    double ac = rm.ac_offset.value_or(0.0);
+    if (r.has("ac_offset")) {
+      ac = r.number("ac_offset", dim::length);
+      if (rm.ac_offset) typed_twice(r, "ac_offset", "rotor.ac_offset", units().from_si(*rm.ac_offset, dim::length));
+    }
     const double root_r = rm.blade.root.radius;
     if (r.has("strip_radii")) {
       if (r.has("strip_count")) r.problem("strip_count", "either strip_count or strip_radii, not both", "both");
@@ -170,6 +181,10 @@ struct Reader {
     // airfoils: the top-level `airfoils:` list, else one bundled table over the report's four ranges
     if (root.has("airfoils")) {
       if (r.has("airfoil")) r.problem("airfoil", "either a top-level airfoils: list or featherstop.rotor.airfoil", "both");
+      if (rm.airfoil) {
+        CaseNode rn = root.child("rotor");
+        rn.problem("airfoil", "either a top-level airfoils: list or rotor.airfoil", "both");
+      }
       try {
         auto list = read_airfoils(root, dir, R.radius);
         c.inputs.airfoils = std::move(list.airfoils);
@@ -178,7 +193,12 @@ struct Reader {
         // recorded in the diagnostics already
       }
     } else {
-      const auto name = r.choice_or("airfoil", aero::bundled_airfoil_names(), "report_fig11");
+      // the aircraft's rotor.airfoil; this key is read for older case files
+      std::string name = rm.airfoil.value_or("report_fig11");
+      if (r.has("airfoil")) {
+        name = r.choice("airfoil", aero::bundled_airfoil_names());
+        if (rm.airfoil) typed_twice(r, "airfoil", "rotor.airfoil", *rm.airfoil);
+      }
       try {
         R.airfoils = std::make_shared<const aero::AirfoilSet>(aero::report_thickness_layout(aero::bundled_airfoil(name)));
       } catch (const std::exception& e) {
@@ -249,7 +269,13 @@ struct Reader {
       }
     }
     G.damping = r.number_or("gimbal_damping", dim::moment * dim::time, 0.0, Check::non_negative());
+    // the gimbal's stops: the aircraft's rotor.flapping_stops; this key is read for older case files
+    if (rotor_model && rotor_model->flapping_stops) {
+      G.has_stops = true;
+      G.stops = *rotor_model->flapping_stops;
+    }
     if (auto s = r.optional_child("stops")) {
+      if (G.has_stops) typed_twice(r, "stops", "rotor.flapping_stops", "a map");
       G.has_stops = true;
       G.stops = read_stops(*s);
     }
@@ -329,21 +355,35 @@ struct Reader {
     S.mode = s.choice_or("mode", {"prescribed", "free"}, "prescribed") == "free" ? RotorSpeedMode::free
                                                                                  : RotorSpeedMode::prescribed;
     S.schedule = schedule(s, "rpm", "rpm", kRpmToRadPerSec, false, nullptr);
+    // drive-train hardware: the aircraft's top-level drive: (shaft inertia, maximum engine torque, brake torque);
+    // its keys under speed.drive are read for older case files. The operating schedule is typed here.
+    auto& D = S.drive;
+    auto hw = root.optional_child("drive");
+    if (hw) {
+      const auto train = read_drive(*hw);
+      D.shaft_inertia = train.shaft_inertia;
+      D.max_engine_torque = train.max_engine_torque;
+      D.brake_torque = train.brake_torque;
+    }
+    const auto hardware = [&](CaseNode& d, const char* key, Dim dm, double& v, Check chk) {
+      if (!d.has(key)) return;
+      v = d.number(key, dm, chk);
+      if (hw && hw->has(key)) typed_twice(d, key, std::string("drive.") + key, units().from_si(hw->number(key, dm), dm));
+    };
     if (auto d = s.optional_child("drive")) {
-      auto& D = S.drive;
-      D.shaft_inertia = d->number("shaft_inertia", dim::mass_moment_of_inertia, Check::positive());
+      hardware(*d, "shaft_inertia", dim::mass_moment_of_inertia, D.shaft_inertia, Check::positive());
       D.engine_torque = d->number_or("engine_torque", dim::moment, 0.0, Check::non_negative());
       D.governor_gain = d->number_or("governor_gain", dim::moment * dim::time, 0.0, Check::non_negative());
       D.governed_speed = d->number_or("governed_rpm", dim::none, 0.0, Check::non_negative()) * kRpmToRadPerSec;
-      D.max_engine_torque = d->number_or("max_engine_torque", dim::moment, 1e300, Check::positive());
+      hardware(*d, "max_engine_torque", dim::moment, D.max_engine_torque, Check::positive());
       D.clutch_release_time = d->number_or("clutch_release_time", dim::time, 1e300, Check::non_negative());
       D.brake_time = d->number_or("brake_time", dim::time, 1e300, Check::non_negative());
-      D.brake_torque = d->number_or("brake_torque", dim::moment, 0.0, Check::non_negative());
+      hardware(*d, "brake_torque", dim::moment, D.brake_torque, Check::non_negative());
       D.brake_smoothing_speed =
           d->number_or("brake_smoothing_rpm", dim::none, 0.05 / kRpmToRadPerSec, Check::positive()) * kRpmToRadPerSec;
-    } else if (S.mode == RotorSpeedMode::free) {
-      s.problem("drive", "a drive: map (shaft_inertia at least) for mode: free", "none");
     }
+    if (S.mode == RotorSpeedMode::free && !(D.shaft_inertia > 0.0))
+      s.problem("drive", "a shaft inertia > 0 for mode: free (the aircraft's drive.shaft_inertia)", "none");
   }
 
   void read_controls(CaseNode& f) {
@@ -444,6 +484,17 @@ struct Reader {
     ws.tip_chord_given = s.has("tip_chord") || ws.chord_given;
     if (ws.tip_chord_given) ws.tip_chord = s.number_or("tip_chord", dim::length, sec.chord, Check::positive());
     ws.at = at(s, "chord");
+    // lift slope, drag and aerodynamic centre: the airframe wing's strip_* (aircraft.yaml); these keys are read
+    // for older case files (the assembly takes each one not typed here from the wing)
+    const auto* af = airframe();
+    ws.lift_slope_given = s.has("lift_slope");
+    ws.drag_given = s.has("drag");
+    ws.ac_offset_given = s.has("ac_offset");
+    if (af && ws.lift_slope_given && af->strip_lift_slope)
+      typed_twice(s, "lift_slope", "airframe.wing.strip_lift_slope", *af->strip_lift_slope);
+    if (af && ws.drag_given && af->strip_drag) typed_twice(s, "drag", "airframe.wing.strip_drag", "a list");
+    if (af && ws.ac_offset_given && af->strip_ac_offset)
+      typed_twice(s, "ac_offset", "airframe.wing.strip_ac_offset", units().from_si(*af->strip_ac_offset, dim::length));
     sec.lift_slope = s.number_or("lift_slope", dim::none, 2.0 * kPi, Check::positive());
     if (s.has("drag")) {
       const auto d = numbers_of(s, "drag", dim::none, 3);
@@ -451,7 +502,6 @@ struct Reader {
       sec.drag_b2 = d[1];
       sec.drag_b3 = d[2];
     }
-    ws.ac_offset_given = s.has("ac_offset");  // else the airframe wing's strip_ac_offset, if any (assembly)
     sec.ac_ahead_of_elastic_axis = s.number_or("ac_offset", dim::length, 0.0);
     sec.elastic_axis_to_strip = s.number_or("elastic_axis_to_strip", dim::length, 0.0);
     c.inputs.wing_strips = ws;

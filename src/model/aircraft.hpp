@@ -14,6 +14,7 @@
 //   is positive pitch-flap coupling.
 #pragma once
 
+#include <array>
 #include <limits>
 #include <optional>
 #include <string>
@@ -27,6 +28,13 @@ inline constexpr double kRigid = std::numeric_limits<double>::infinity();
 
 /// Hub type (report Table I): picks the blade root conditions of each mode set.
 enum class RotorType { articulated, offset_hinge, gimballed, hingeless, folding };
+
+/// Flapping stops of a gimbal (eqs. 139-141): a spring of `stiffness` beyond [lower, upper].
+struct FlappingStops {
+  double lower = 0;      ///< [rad]
+  double upper = 0;      ///< [rad], > lower
+  double stiffness = 0;  ///< [N m/rad]
+};
 
 /// Hub and mast (report Figures 13 and 28).
 struct Hub {
@@ -45,6 +53,7 @@ struct Hub {
   bool rigid_hub_elements = true;  ///< folding structure: shaft-to-fold-hinge elements rigid
   double hub_element_ei = 0, hub_element_gj = 0, hub_element_ea = 0;  ///< when not rigid [N m^2, N]
   double mast_ei = 0, mast_gj = 0, mast_ea = 0;  ///< folding structure's mast beam (0 ea: inextensible default)
+  std::optional<FlappingStops> flapping_stops;  ///< gimbal stops (feather-stop model); none: no stops
 };
 
 /// One airfoil table over a radius range of the blade.
@@ -67,6 +76,11 @@ struct Rotor {
   /// (about the feathering axis), cg_offset, twist, chord, elastic_axis (see model::column).
   SpanwiseTable blade;
   std::vector<AirfoilAssignment> airfoils;
+  /// A bundled airfoil table over the report's four thickness ranges (aero::report_thickness_layout), used
+  /// when `airfoils` is empty; "": no blade airloads.
+  std::string airfoil = "report_fig11";
+  /// Blade strips' aerodynamic centre ahead of the feathering axis, every strip (eqs. 63-79) [m].
+  double ac_offset = 0;
   /// Rotor group (blades + hub) lumped at the hub for the non-rotating airframe modes [kg, kg m^2].
   double group_mass = 0;
   double group_diametral_inertia = 0;
@@ -102,6 +116,11 @@ struct Wing {
   /// Feather-stop wing strips' aerodynamic centre ahead of the elastic axis (eqs. 96-107) [m]; none: 0 or the
   /// case's. The folding structure's strips take theirs from the elastic_axis column instead.
   std::optional<double> strip_ac_offset;
+  /// Feather-stop wing strips' lift slope [1/rad] and profile drag c_d = b1 + b2 alpha + b3 alpha^2 (eqs.
+  /// 96-107); the strips are on when the lift slope is given (or a case types them). Not the folding
+  /// structure's `lift_curve_slope` below.
+  std::optional<double> strip_lift_slope;
+  std::optional<std::array<double, 3>> strip_drag;
   double lift_curve_slope = 2.0 * 3.14159265358979323846;  ///< [1/rad]
 };
 

@@ -103,6 +103,13 @@ ValidationReport validate(const Aircraft& a) {
   c.non_negative("rotor.hub.fold_spring", H.fold_spring);
   c.non_negative("rotor.hub.outboard_feathering_spring", H.outboard_feathering_spring);
   c.non_negative("rotor.hub.mass", H.mass);
+  if (const auto& st = H.flapping_stops) {
+    c.range("rotor.hub.flapping_stops.lower", st->lower, -90 * kDeg, 90 * kDeg, "rad (+-90 deg)");
+    c.range("rotor.hub.flapping_stops.upper", st->upper, -90 * kDeg, 90 * kDeg, "rad (+-90 deg)");
+    if (!(st->upper > st->lower)) c.add("rotor.hub.flapping_stops.upper", st->upper, "> flapping_stops.lower");
+    c.positive("rotor.hub.flapping_stops.stiffness", st->stiffness);
+  }
+  c.finite("rotor.ac_offset", R.ac_offset);
   if (H.hub_restraint > 0 && R.type != RotorType::gimballed)
     c.add("rotor.hub.hub_restraint", H.hub_restraint, "0 unless the rotor is gimballed");
   if (!R.blade.station.empty() || R.radius > 0) {
@@ -143,6 +150,9 @@ ValidationReport validate(const Aircraft& a) {
         if (!(e >= 0 && e <= 1)) c.add(fmt::format("wing.sections.elastic_axis[{}]", i), e, "a chord fraction in [0, 1]");
       }
     if (W.strip_ac_offset) c.finite("wing.strip_ac_offset", *W.strip_ac_offset);
+    if (W.strip_lift_slope) c.positive("wing.strip_lift_slope", *W.strip_lift_slope);
+    if (W.strip_drag)
+      for (std::size_t i = 0; i < 3; ++i) c.finite(fmt::format("wing.strip_drag[{}]", i), (*W.strip_drag)[i]);
     if (W.sections.has(column::thickness_ratio))
       for (std::size_t i = 0; i < W.sections.size(); ++i) {
         const double t = W.sections.values(column::thickness_ratio)[i];

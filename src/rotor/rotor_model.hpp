@@ -2,9 +2,11 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "rotor/rotor_type.hpp"
+#include "rotor/special_provisions.hpp"
 #include "structure/blade_structure.hpp"
 
 namespace ff::rotor {
@@ -28,6 +30,12 @@ struct RotorModel {
   /// Design gross weight shared by `rotor_count` rotors [N] for the disc loading W / (n pi R^2); 0: not given.
   double design_gross_weight = 0;
   int rotor_count = 2;
+  /// Feather-stop hardware read with the rotor (the modal analyses do not use it): the blade strips'
+  /// aerodynamic centre ahead of the feathering axis [m], the bundled airfoil table over the report's four
+  /// thickness ranges, the gimbal's flapping stops (eqs. 139-141). None: not typed.
+  std::optional<double> ac_offset;
+  std::optional<std::string> airfoil;
+  std::optional<FlappingStops> flapping_stops;
   /// Blade geometry and properties; blade.root.radius is r_0. The root conditions stored here are
   /// replaced per mode set by blade_for(); the pitch spring is used as given.
   structure::BladeStructure blade;

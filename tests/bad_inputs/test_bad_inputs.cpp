@@ -212,10 +212,11 @@ std::vector<BadInput> table() {
   value("gust_load_report_element_root", "semispan", "gust", "gust.yaml", "gust.yaml", "element: wing element 2, end: i, quantity: bending_normal, report_method: true", "element: wing element 1, end: i, quantity: bending_normal, report_method: true", "gust.loads[3].element");
   value("gust_control_station_on_wing", "d270a", "gust", "gust.yaml", "gust.yaml", "{name: pitch link blade 1, element: blade 1 element 1", "{name: pitch link blade 1, element: wing element 1", "gust.loads[5].element");
   value("wing_thickness_ratio_above_one", "semispan", "featherstop", "featherstop_feather.yaml", "aircraft.yaml", "- [33.0, 164300, 827700, 219800, 0.08, 0.0, 0.0025, 12.0, 0.30, 0.15]", "- [33.0, 164300, 827700, 219800, 0.08, 0.0, 0.0025, 12.0, 0.30, 1.5]", "airframe.wing.sections");
-  // the interference geometry's missing chord is the case's problem (its block asks for the aircraft's value)
+  // the interference geometry's and the wing strips' missing chord: the case's problem (its interference block and
+  // wing_pylon source ask for the aircraft's values)
   add({"wing_tip_chord_zero_interference", "semispan", "featherstop", "featherstop_feather.yaml", "aircraft.yaml", Edit::replace,
        "- [33.0, 164300, 827700, 219800, 0.08, 0.0, 0.0025, 12.0, 0.30, 0.15]", "- [33.0, 164300, 827700, 219800, 0.08, 0.0, 0.0025, 0.0, 0.30, 0.15]",
-       "featherstop.interference", 2, {"featherstop_feather.yaml:72:", "wing chord > 0", "wing_strips.chord: expected a chord > 0"}, "", false});
+       "featherstop.interference", 2, {"featherstop_feather.yaml:70:", "wing chord > 0", "featherstop.wing_pylon.source: expected a chord > 0"}, "", false});
   value("gust_methods_unknown", "semispan", "gust", "gust.yaml", "gust.yaml", "methods: [transfer_function, state_space]", "methods: [magic]", "gust.methods");
   value("blade_station_not_monotonic", "semispan", "modes blade", "blade.yaml", "aircraft.yaml", "- [0.20, 0.03093,", "- [0.12, 0.03093,", "rotor.blade.sections");
   value("blade_station_beyond_tip", "semispan", "modes blade", "blade.yaml", "aircraft.yaml", "- [0.95, 0.02233,", "- [1.5, 0.02233,", "rotor.blade.sections");
@@ -242,7 +243,7 @@ std::vector<BadInput> table() {
   value("stability_rpm_nan", "semispan", "stability", "stability_gimbal_free.yaml", "stability_gimbal_free.yaml", "rotor_speed_rpm: [0, 25,", "rotor_speed_rpm: [.nan, 25,", "stability.rotor_speed_rpm");
   value("stability_airspeed_negative", "semispan", "stability", "stability_gimbal_free.yaml", "stability_gimbal_free.yaml", "airspeed_kt: [40, 60,", "airspeed_kt: [-40, 60,", "stability.airspeed_kt");
   value("stability_method_unknown", "semispan", "stability", "stability_gimbal_free.yaml", "stability_gimbal_free.yaml", "method: automatic", "method: guess", "stability.method");
-  value("featherstop_airfoil_missing", "semispan", "featherstop", "featherstop_feather.yaml", "featherstop_feather.yaml", "airfoil: report_fig11     #", "airfoil: missing.c81     #", "featherstop.rotor.airfoil");
+  value("featherstop_airfoil_missing", "semispan", "featherstop", "featherstop_feather.yaml", "aircraft.yaml", "airfoil: report_fig11     #", "airfoil: missing.c81     #", "rotor.airfoil");
 
   // Keys: unknown, misspelled, missing, duplicated, wrong type.
   value("unknown_top_level_key", "semispan", "modes blade", "blade.yaml", "blade.yaml", "blade_modes:\n", "blade_moods: {}\nblade_modes:\n", "blade_moods");

@@ -35,10 +35,10 @@
 #     (their frequencies per rev kept: mast GJ x mu lambda^2 over the lambda-longer mast).
 # CASE VALUES (not in an aircraft file; the studies of examples/d270a/studies/ type them per deck): rotor speed
 #   170.455 rpm (the D270A's 225 at the same tip speed), stability rotor speeds 170.455, 198.485, 225.758
-#   (the D270A's 225, 262, 298) and, locked, 0, 18.9394, 75.7576, 151.515, 227.273; feather-stop drive shaft
-#   inertia 104310 lbf*s^2*in (x mu lambda^3: 10 % of the blades' polar inertia); wing strips chord
-#   196.097 -> 133.646 in (the airframe wing's chords), aerodynamic centre 6.6823 in ahead of the elastic axis
-#   (airframe.wing.strip_ac_offset x sigma, below); wing tip at span 483.823 in.
+#   (the D270A's 225, 262, 298) and, locked, 0, 18.9394, 75.7576, 151.515, 227.273; wing tip at span 483.823 in.
+# FEATHER-STOP HARDWARE (below): drive shaft inertia 104310 lbf*s^2*in (x mu lambda^3: 10 % of the blades'
+#   polar inertia); wing strips chord 196.097 -> 133.646 in (the airframe wing's chords),
+#   aerodynamic centre 6.6823 in ahead of the elastic axis (airframe.wing.strip_ac_offset x sigma).
 # LOCK NUMBER: 5.357 (`featherfold show`, sea level, a 5.7 /rad; the D270A deck's 4.860 x 1.1024); report
 #   8.7 (l. 3113; its D270A 6.2): the report's ratio would need blade weight per length x
 #   0.7126 instead of x 0.9071 (docs/VALIDATION.md, Rotor summary quantities).
@@ -68,6 +68,7 @@ overrides:
     - {name: inboard engine, span: 217.705, weight: 1100, cg_offset: 37.4708, torsional_inertia: 0}
     - {name: outboard engine, span: 338.736, weight: 1100, cg_offset: 37.4708, torsional_inertia: 0}
   airframe.wing.strip_ac_offset: {scale: 1.24903}          # sigma (the feather-stop wing strips' aerodynamic centre)
+  drive.shaft_inertia: 104310                     # 5.0e4 x mu lambda^3 (10 % of the blades' polar inertia)
   airframe.fuselage.weight: 56478
   airframe.fuselage.pitch_inertia: {scale: 1.25248}
   airframe.fuselage.yaw_inertia: {scale: 1.25248}

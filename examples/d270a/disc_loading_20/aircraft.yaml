@@ -35,10 +35,10 @@
 #     (their frequencies per rev kept: mast GJ x mu lambda^2 over the lambda-longer mast).
 # CASE VALUES (not in an aircraft file; the studies of examples/d270a/studies/ type them per deck): rotor speed
 #   239.362 rpm (the D270A's 225 at the same tip speed), stability rotor speeds 239.362, 278.723, 317.021
-#   (the D270A's 225, 262, 298) and, locked, 0, 26.5957, 106.383, 212.766, 319.149; feather-stop drive shaft
-#   inertia 45930.5 lbf*s^2*in (x mu lambda^3: 10 % of the blades' polar inertia); wing strips chord
-#   149.669 -> 102.004 in (the airframe wing's chords), aerodynamic centre 5.10019 in ahead of the elastic axis
-#   (airframe.wing.strip_ac_offset x sigma, below); wing tip at span 369.273 in.
+#   (the D270A's 225, 262, 298) and, locked, 0, 26.5957, 106.383, 212.766, 319.149; wing tip at span 369.273 in.
+# FEATHER-STOP HARDWARE (below): drive shaft inertia 45930.5 lbf*s^2*in (x mu lambda^3: 10 % of the blades'
+#   polar inertia); wing strips chord 149.669 -> 102.004 in (the airframe wing's chords),
+#   aerodynamic centre 5.10019 in ahead of the elastic axis (airframe.wing.strip_ac_offset x sigma).
 # LOCK NUMBER: 4.389 (`featherfold show`, sea level, a 5.7 /rad; the D270A deck's 4.860 x 0.9030); report
 #   5.0 (l. 3113; its D270A 6.2): the report's ratio would need blade weight per length x
 #   1.2384 instead of x 1.1060 (docs/VALIDATION.md, Rotor summary quantities).
@@ -68,6 +68,7 @@ overrides:
     - {name: inboard engine, span: 166.161, weight: 1100, cg_offset: 28.5992, torsional_inertia: 0}
     - {name: outboard engine, span: 258.537, weight: 1100, cg_offset: 28.5992, torsional_inertia: 0}
   airframe.wing.strip_ac_offset: {scale: 0.953307}          # sigma (the feather-stop wing strips' aerodynamic centre)
+  drive.shaft_inertia: 45930.5                     # 5.0e4 x mu lambda^3 (10 % of the blades' polar inertia)
   airframe.fuselage.weight: 48116
   airframe.fuselage.pitch_inertia: {scale: 1.06704}
   airframe.fuselage.yaw_inertia: {scale: 1.06704}

@@ -16,8 +16,6 @@ featherstop:
   title: hingeless soft-inplane proprotor on the D270A, blade feathering in 4 s at 175 kt (Figures 97-99, Table VIII)
   rotor:
     strip_count: 10           # the report's maximum number of strips
-    ac_offset: 0.0            # aerodynamic centre on the feathering axis (assumed)
-    airfoil: report_fig11     # the blade's NACA 64-series tables are not given: Figure 11 everywhere
     flapping: rigid_hub       # hingeless: no flapping freedom, flap through the blade modes ("flapping freedom
                               # is retained during feathering", l. 3179: the blades' own)
     lockout: {locked: false}  # no gimbal to lock (typed so that the D270A case of a study can lock its gimbal)
@@ -34,7 +32,6 @@ featherstop:
     mode: free
     rpm: 225                  # airplane-mode rpm (IV.A.3.b, l. 2989)
     drive:
-      shaft_inertia: 5.0e4    # assumed: hub, shaft, gearbox and cross-shaft share, ~10 % of the blades' polar inertia
       engine_torque: 0        # power off: the rotor windmills and stops as the blades feather
   controls:
     collective:
@@ -60,7 +57,6 @@ featherstop:
     mode_count: 4             # the first four coupled wing-pylon-fuselage modes (l. 3027)
     element_count: 20
     damping_ratio: 0.02       # assumed
-    wing_strips: {lift_slope: 5.73, drag: [0.008, 0, 0], ac_offset: 5.35}  # chord: the airframe wing's (aircraft.yaml)
     response_points:
       - {name: wing_tip, on: wing, span: 387.36}
   run:

@@ -17,8 +17,6 @@ featherstop:
   title: "Hingeless soft-inplane proprotor on the D270A: stability versus rpm (Figure 92)"
   rotor:
     strip_count: 10           # the report's maximum number of strips
-    ac_offset: 0.0            # aerodynamic centre on the feathering axis (assumed)
-    airfoil: report_fig11     # the blade's NACA 64-series tables are not given: Figure 11 everywhere
     flapping: rigid_hub       # hingeless: flapping through the blade modes only
     inflow: none
     blade_modes:              # first collective, first and second cyclic (IV.A.5.a, l. 3027)
@@ -50,7 +48,6 @@ featherstop:
     mode_count: 4             # the first four coupled wing-pylon-fuselage modes (l. 3027)
     element_count: 20
     damping_ratio: 0.02       # assumed
-    wing_strips: {lift_slope: 5.73, drag: [0.008, 0, 0], ac_offset: 5.35}  # chord: the airframe wing's (aircraft.yaml)
     response_points:
       - {name: wing_tip, on: wing, span: 387.36}
 stability:

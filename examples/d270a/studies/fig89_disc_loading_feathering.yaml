@@ -3,9 +3,9 @@
 # lower wing loading"). Figure 89's curves are lost (caption: "Influence of Disc Loading on Pylon Vibration During
 # Feathering"). Baseline: the D270A's 5-s feathering at 175 kt, flapping locked (../featherstop_feather_5s.yaml);
 # each deck also feathered in 1 s (t2 and end time of ../featherstop_feather_1s.yaml). The DL 12 and DL 20 decks
-# with their case values (scripts/make_disc_loading_decks.py): 225 rpm x 25 ft / R (the same tip speed), drive
-# shaft inertia x mu lambda^3 (10 % of the blades' polar inertia) and the wing-tip point scaled with the span
-# (sigma; the strips' chords and aerodynamic centre are each deck's wing's). The wing angle of attack is the D270A's 3.7 deg in all (the cases fly no load-factor trim,
+# with their case values (scripts/make_disc_loading_decks.py): 225 rpm x 25 ft / R (the same tip speed) and the
+# wing-tip point scaled with the span (sigma); the drive shaft inertia (x mu lambda^3, 10 % of the blades' polar
+# inertia) and the strips' chords and aerodynamic centre are each deck's aircraft's. The wing angle of attack is the D270A's 3.7 deg in all (the cases fly no load-factor trim,
 # so the wing loading enters only through the wing's size and mass). Collected: the pylon (conversion-axis) and
 # wing-tip vibration peaks, the hub moment and the rotor thrust. Results in docs/VALIDATION.md (Studies); the
 # CTest check example.d270a_disc_loading asserts the 1-s ordering (tests/study_disc_loading.cmake).
@@ -18,7 +18,6 @@ cases:
     overrides:
       aircraft: &dl12 disc_loading_12/aircraft.yaml
       featherstop.speed.rpm: &rpm12 170.455
-      featherstop.speed.drive.shaft_inertia: &shaft12 104310
       featherstop.rotor.blade_modes.rotor_speed_rpm: *rpm12
       featherstop.wing_pylon.response_points: &tip12 [{name: wing_tip, on: wing, span: 483.823}]
   - name: dl16.8_5s            # the D270A (the 5-s case as it is)
@@ -26,14 +25,12 @@ cases:
     overrides:
       aircraft: &dl20 disc_loading_20/aircraft.yaml
       featherstop.speed.rpm: &rpm20 239.362
-      featherstop.speed.drive.shaft_inertia: &shaft20 45930.5
       featherstop.rotor.blade_modes.rotor_speed_rpm: *rpm20
       featherstop.wing_pylon.response_points: &tip20 [{name: wing_tip, on: wing, span: 369.273}]
   - name: dl12_1s
     overrides:
       aircraft: *dl12
       featherstop.speed.rpm: *rpm12
-      featherstop.speed.drive.shaft_inertia: *shaft12
       featherstop.rotor.blade_modes.rotor_speed_rpm: *rpm12
       featherstop.wing_pylon.response_points: *tip12
       featherstop.controls.collective.t2: &t2_1s 1.2      # Delta T = 1 s
@@ -44,7 +41,6 @@ cases:
     overrides:
       aircraft: *dl20
       featherstop.speed.rpm: *rpm20
-      featherstop.speed.drive.shaft_inertia: *shaft20
       featherstop.rotor.blade_modes.rotor_speed_rpm: *rpm20
       featherstop.wing_pylon.response_points: *tip20
       featherstop.controls.collective.t2: *t2_1s
