@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <streambuf>
@@ -37,7 +38,7 @@ const Command& command_named(const std::string& name) {
   static const std::map<std::string, Command> table = [] {
     std::map<std::string, Command> t;
     for (auto c : {blade_modes_command(), airframe_modes_command(), fan_command(), flutter_command(), gust_command(),
-                   featherstop_command(), stability_command()})
+                   featherstop_command(), stability_command(), limits_command()})
       t.emplace(c.name, std::move(c));
     return t;
   }();
@@ -71,6 +72,19 @@ class NullBuffer : public std::streambuf {
   int overflow(int c) override { return c; }
 };
 
+// A case's overrides in force on this thread: the baseline's, and those of the case file it names for its model.
+class CaseScopes {
+ public:
+  CaseScopes(const study::Spec& spec, const study::Case& c) {
+    auto files = study::scoped_files(spec, c);
+    baseline_.emplace(files[0].file, std::move(files[0].overrides));
+    if (files.size() > 1) referenced_.emplace(files[1].file, std::move(files[1].overrides));
+  }
+
+ private:
+  std::optional<ScopedCaseOverrides> baseline_, referenced_;  // destroyed in reverse: the inner scope first
+};
+
 struct Loaded {
   study::Spec spec;
   std::vector<study::Case> cases;
@@ -92,10 +106,12 @@ Loaded load(const Invocation& inv, const StudyCluster& cluster) {
   // Each case's resolved inputs (baseline, aircraft and every override): its manifest key. Problems with an
   // override (a scale of a non-number, a path through a non-map) stop the study here, before any case runs.
   parallel_for(l.cases.size(), cluster.size() > 1 ? 1 : inv.common->jobs, [&](std::size_t i) {
-    const ScopedCaseOverrides scope(l.spec.baseline, study::path_overrides(l.spec, l.cases[i]));
-    const auto file = open_case_file(l.spec.baseline);
+    const CaseScopes scope(l.spec, l.cases[i]);
     YAML::Emitter e;
-    e << file.root;
+    e << open_case_file(l.spec.baseline).root;
+    // the case file the baseline runs (a limits case's feather-stop case, a gust case's folding case), resolved too
+    if (const auto ref = study::referenced_case(l.spec, l.cases[i].overrides); !ref.empty() && fs::is_regular_file(ref))
+      e << open_case_file(ref).root;
     l.hashes[i] = study::hash_text(fmt::format("featherfold study case\ncommand: {}\nfolder: {}\n{}\n", l.spec.command,
                                                l.cases[i].name, e.c_str()));
   });
@@ -111,7 +127,7 @@ std::string run_case(const study::Spec& spec, const study::Case& c, const fs::pa
   std::string message;
   int rc = 0;
   try {
-    const ScopedCaseOverrides scope(spec.baseline, study::path_overrides(spec, c));
+    const CaseScopes scope(spec, c);
     const ScopedDerivedStore shared(models);  // derived models computed once for all cases (nullptr: each its own)
     const Invocation case_inv{spec.baseline, folder, &inner};
     rc = command.execute(case_inv);

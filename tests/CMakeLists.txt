@@ -239,7 +239,21 @@ if(Python3_Interpreter_FOUND)
                    ${PROJECT_SOURCE_DIR}/examples/semispan/study_fig52_56_feathering_rate.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/example_out/semispan_fig52_56)
   set_tests_properties(example.semispan_fig52_56 PROPERTIES LABELS example)
+  # Figure 81, the D270A's pylon vibration during feathering (2 feather-stop runs and a 2-point stability case at
+  # 0 rpm, ~1 s of CPU): the ring's frequency against the linearised stopped rotor's wing beam mode (tests/study_fig81.py).
+  add_test(NAME example.d270a_fig81
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_fig81.py $<TARGET_FILE:featherfold_cli>
+                   ${PROJECT_SOURCE_DIR}/examples/d270a/studies/fig81_pylon_time_history.yaml
+                   ${PROJECT_SOURCE_DIR}/examples/d270a/stability_locked.yaml ${CMAKE_CURRENT_BINARY_DIR}/example_out/d270a_fig81)
+  set_tests_properties(example.d270a_fig81 PROPERTIES LABELS example)
 endif()
+# Figure 87, the D270A's feathering limits versus airspeed (the short study: 40 % hover rpm at 175 and 230 kt, ~2 s
+# of CPU): the limit gust falls with airspeed (tests/study_fig87.cmake).
+add_test(NAME example.d270a_fig87
+         COMMAND ${CMAKE_COMMAND} -DFEATHERFOLD=$<TARGET_FILE:featherfold_cli> -DANSWERS_TOOL=$<TARGET_FILE:featherfold_answers>
+                 -DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/examples/d270a
+                 -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/example_out/d270a_fig87 -P ${CMAKE_CURRENT_SOURCE_DIR}/study_fig87.cmake)
+set_tests_properties(example.d270a_fig87 PROPERTIES LABELS example)
 
 # Bad-input suite: >= 100 malformed or hostile inputs (mutations of the examples) through the command line,
 # each asserting the exit code, file, line and key path, and that nothing was written.

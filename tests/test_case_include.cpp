@@ -130,6 +130,7 @@ TEST(CaseInclude, ShowPrintsTheResolvedAircraftOfEveryCommandsCase) {
   auto commands = io::study_commands();
   commands.emplace_back("study");
   for (const auto& command : commands) {
+    if (command == "limits") continue;  // no semispan limits case: the D270A's, below
     ASSERT_TRUE(case_of.count(command)) << "no show test of a `" << command << "` case";
     const auto path = (dir / case_of.at(command)).string();
     std::string shown;
@@ -143,6 +144,13 @@ TEST(CaseInclude, ShowPrintsTheResolvedAircraftOfEveryCommandsCase) {
   // cases without an aircraft file (their own sections; fuzz replay: a lookup of an absent gust section threw)
   for (const char* own : {"uniform_wing/folding.yaml", "whirl_flutter/aircraft.yaml"})
     EXPECT_NO_THROW((void)io::resolved_aircraft_yaml((fs::path(FEATHERFOLD_EXAMPLES_DIR) / own).string())) << own;
+  // a limits case's text is its feather-stop case's, after one line naming it (the D270A: the only limits example)
+  {
+    const fs::path d270a = fs::path(FEATHERFOLD_EXAMPLES_DIR) / "d270a";
+    const auto shown = io::resolved_aircraft_yaml((d270a / "limits_feathering.yaml").string());
+    EXPECT_EQ(shown.substr(shown.find('\n') + 1), io::resolved_aircraft_yaml((d270a / "featherstop_feather_1s.yaml").string()));
+    EXPECT_NE(shown.find("# limits case "), std::string::npos) << shown;
+  }
   // the study's text is its baseline's, and the gust case's its folding case's, after one line naming them
   const auto folding = io::resolved_aircraft_yaml((dir / "folding.yaml").string());
   for (const char* via : {"study_wing_torsion.yaml", "gust.yaml"}) {

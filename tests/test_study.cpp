@@ -270,6 +270,60 @@ TEST(StudyOverrides, ScopedOverridesApplyToTheirCaseFileOnly) {
   EXPECT_EQ(issue.key_path, "sweeps[2]");
 }
 
+// A limits baseline that runs another file's feather-stop model: its own `limits.` keys stay with it, every other
+// key path goes to the file it names (checked against that file, a case's own featherstop_case followed), and the
+// two scopes nest: each file opened sees its own overrides only.
+TEST(StudyOverrides, ALimitsBaselinesOtherKeysGoToItsFeatherStopCase) {
+  Folder f("featherfold_test_referenced_overrides");
+  f.write("fs.yaml", kBaseline);
+  f.write("fs2.yaml", kBaseline);
+  const auto base = f.write("limits.yaml", "units: SI\nlimits:\n  featherstop_case: fs.yaml\n  hover_rpm: 300\n");
+  const auto spec = io::parse_study(R"(baseline: limits.yaml
+command: limits
+cases:
+  - name: a
+    overrides: {limits.hover_rpm: 250, rotor.precone_deg: 2.5}
+  - name: b
+    overrides: {limits.featherstop_case: fs2.yaml, rotor.sections.gj: {scale: 2}}
+)",
+                                    "s.yaml", f.dir.string());
+  EXPECT_EQ(spec.own_section, "limits");
+  const auto fs1 = (f.dir / "fs.yaml").lexically_normal().string(), fs2 = (f.dir / "fs2.yaml").lexically_normal().string();
+  EXPECT_EQ(spec.referenced_case, fs1);
+  const auto cases = study::expand(spec);
+  ASSERT_EQ(cases.size(), 2u);
+  EXPECT_TRUE(study::baseline_key(spec, "limits.hover_rpm"));
+  EXPECT_FALSE(study::baseline_key(spec, "rotor.precone_deg"));
+  EXPECT_FALSE(study::baseline_key(spec, "aircraft"));
+  const auto a = study::scoped_files(spec, cases[0]);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a[0].file, spec.baseline);
+  ASSERT_EQ(a[0].overrides.size(), 1u);
+  EXPECT_EQ(a[0].overrides[0].key_path, "limits.hover_rpm");
+  EXPECT_EQ(a[1].file, fs1);
+  ASSERT_EQ(a[1].overrides.size(), 1u);
+  EXPECT_EQ(study::referenced_case(spec, cases[1].overrides), fs2);  // the case names its own
+  {
+    const ScopedCaseOverrides outer(a[0].file, a[0].overrides);
+    const ScopedCaseOverrides inner(a[1].file, a[1].overrides);
+    EXPECT_EQ(open_case_file(base).root["limits"]["hover_rpm"].as<double>(), 250.0);  // the outer scope's file
+    EXPECT_EQ(open_case_file(fs1).root["rotor"]["precone_deg"].as<double>(), 2.5);
+    EXPECT_EQ(open_case_file(fs2).root["rotor"]["precone_deg"].as<double>(), 1.5);  // neither scope's
+  }
+  EXPECT_EQ(open_case_file(fs1).root["rotor"]["precone_deg"].as<double>(), 1.5);  // both scopes gone
+  // a key path the feather-stop case lacks: reported against it, at the study file's line
+  try {
+    (void)io::parse_study("baseline: limits.yaml\ncommand: limits\ncases:\n  - name: c\n    overrides: {rotor.nothing: 1}\n",
+                          "s.yaml", f.dir.string());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("s.yaml:5"), std::string::npos) << m;
+    EXPECT_NE(m.find("fs.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find("no key 'nothing'"), std::string::npos) << m;
+  }
+}
+
 TEST(StudyInput, ReadsSweepsCasesAndCollect) {
   Folder f("featherfold_test_study_input");
   f.write("base.yaml", kBaseline);

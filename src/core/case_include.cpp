@@ -335,8 +335,9 @@ void resolve_case_includes(CaseFile& file, const std::string& case_path) {
   const YAML::Node& root = file.root;
   const YAML::Node inc = root["aircraft"];
   const YAML::Node ovr = root["overrides"];
-  const ScopedCaseOverrides* extra =
-      active_overrides != nullptr && same_file(active_overrides->case_path, case_path) ? active_overrides : nullptr;
+  const ScopedCaseOverrides* extra = nullptr;
+  for (const auto* s = active_overrides; s != nullptr && extra == nullptr; s = s->previous())
+    if (same_file(s->case_path, case_path)) extra = s;
   if (!inc.IsDefined() && !ovr.IsDefined() && extra == nullptr) return;
   Includer in{file, case_path, {}, {}, {}, {}};
   // a study case (or the Python package) may name another aircraft file: `aircraft` replaces the include

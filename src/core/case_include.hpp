@@ -41,7 +41,8 @@ struct PathOverride {
 };
 
 /// While alive, resolve_case_includes applies `overrides` (after the file's own `overrides:`) to the case
-/// file `case_path` when it is opened on this thread (not to other files it opens, nor on other threads):
+/// file `case_path` when it is opened on this thread (not to other files it opens, nor on other threads; nested
+/// scopes each apply to their own file, the innermost one naming a file winning):
 /// each case of a study is its baseline file opened under its overrides, with no copy of the file written.
 /// An override of the key path `aircraft` (a path relative to the case file's folder) includes that aircraft
 /// file instead of the case's own.
@@ -54,6 +55,8 @@ class ScopedCaseOverrides {
 
   std::string case_path;
   std::vector<PathOverride> overrides;
+  /// The scope alive when this one was made (scopes nest: a study case's baseline and the case file it names).
+  [[nodiscard]] const ScopedCaseOverrides* previous() const { return previous_; }
 
  private:
   const ScopedCaseOverrides* previous_;

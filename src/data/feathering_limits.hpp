@@ -72,6 +72,7 @@ struct LimitsPoint {
   std::string maneuver_load_kind;   ///< "oscillatory" (rotating) or "static" (0 rpm)
   double maneuver_alpha = 0;        ///< [rad] wing and shaft angle increment of the maneuver trim
   double achieved_load_factor = 0;  ///< 1 + lift increment (wing strips + rotor normal force, both sides) / W
+  double wing_lift_1g = 0, rotor_lift_1g = 0;  ///< [N] one side, the no-gust run's (wing strips; rotor normal force)
   double wing_lift_increment = 0;   ///< [N] one side, wing strips
   double rotor_lift_increment = 0;  ///< [N] one side, the rotor's force normal to the flight path
   double alpha_per_g = 0;           ///< [rad] per unit load factor
@@ -91,6 +92,7 @@ struct FeatheringLimitsResult {
   Summary summary;  ///< counters.points: rotor speeds computed; the first failed point's status
   std::vector<LimitsPoint> points;
   std::vector<std::string> notes;
+  double wing_angle_of_attack = 0;  ///< [rad] the runs' steady wing angle (the feather-stop case's)
 };
 
 /// A limits case as read: the feather-stop case it runs (not assembled) and the request.

@@ -82,6 +82,21 @@ std::string resolved_aircraft_yaml(const OpenCase& oc, const std::string& case_p
     if (std::filesystem::is_regular_file(folding_case, no_file))
       return "# gust case " + case_path + ": the aircraft of its folding_case\n" + resolved_aircraft_yaml(folding_case);
   }
+  // A limits case that runs another file's feather-stop model (`limits.featherstop_case`, no featherstop of its
+  // own): the aircraft of that case, as the limits reader takes it.
+  const auto lc = [&]() -> std::string {
+    if (!f.aircraft_file.empty() || !top.IsMap() || top["featherstop"]) return "";
+    const YAML::Node l = top["limits"];
+    if (!l || !l.IsMap()) return "";
+    const YAML::Node c = l["featherstop_case"];
+    return c && c.IsScalar() ? c.Scalar() : "";
+  }();
+  if (!lc.empty()) {
+    const auto featherstop_case = (oc.directory / lc).lexically_normal().string();
+    std::error_code no_file;
+    if (std::filesystem::is_regular_file(featherstop_case, no_file))
+      return "# limits case " + case_path + ": the aircraft of its featherstop_case\n" + resolved_aircraft_yaml(featherstop_case);
+  }
   std::vector<std::string> sections = f.aircraft_sections;
   if (sections.empty())
     for (const char* s : {"rotor", "airfoils", "airframe", "folding", "drive"})

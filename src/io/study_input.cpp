@@ -2,9 +2,11 @@
 #include "io/study_input.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -262,19 +264,46 @@ study::Spec read(const YAML::Node& root, const std::string& name, const std::fil
     }
   if (!r.issues.empty()) throw InputError(r.issues);
 
-  // Every swept and overridden key path exists in the baseline (with its aircraft and overrides).
+  // A baseline that runs another case file's model: overrides outside its own section go to that file.
   const auto base = open_case_file(spec.baseline);
+  for (const auto& [command, section, key] : {std::array<const char*, 3>{"limits", "limits", "featherstop_case"},
+                                              std::array<const char*, 3>{"gust", "gust", "folding_case"}}) {
+    if (spec.command != command) continue;
+    const YAML::Node sec = base.root[section];
+    const YAML::Node ref = sec.IsMap() ? sec[key] : YAML::Node();
+    spec.own_section = section;
+    spec.reference_key = key;
+    if (ref.IsDefined() && ref.IsScalar() && !base.root[command == std::string("limits") ? "featherstop" : "folding"].IsDefined())
+      spec.referenced_case = (std::filesystem::path(spec.baseline).parent_path() / ref.Scalar()).lexically_normal().string();
+  }
+  // Every swept and overridden key path exists in the file it applies to: the baseline (with its aircraft and
+  // overrides), or the case file the baseline (or the case) names for its model.
+  std::map<std::string, YAML::Node> referenced;
+  auto check = [&](const std::string& key_path, const std::string& ref, int line, const std::string& where) {
+    const bool own = study::baseline_key(spec, key_path) || ref.empty();
+    if (!own && !referenced.count(ref)) {
+      std::error_code no_file;
+      if (!std::filesystem::is_regular_file(ref, no_file)) {
+        r.issues.push_back({name, line, where, "a key path of the case file " + ref + " (named by the baseline's " +
+                            spec.own_section + "." + spec.reference_key + ")", "no such file"});
+        return;
+      }
+      referenced.emplace(ref, open_case_file(ref).root);
+    }
+    const std::string file = own ? spec.baseline : ref;
+    if (const auto miss = missing_key(own ? base.root : referenced.at(ref), key_path); !miss.empty())
+      r.issues.push_back({name, line, where, "a key path of the " + std::string(own ? "baseline " : "case file ") + file +
+                          " (or its aircraft file)", miss});
+  };
   for (std::size_t i = 0; i < spec.sweeps.size(); ++i)
-    if (const auto miss = missing_key(base.root, spec.sweeps[i].key_path); !miss.empty())
-      r.issues.push_back({name, study_line(sweeps[i]["key"]), fmt::format("sweeps[{}].key", i),
-                          "a key path of the baseline " + spec.baseline + " (or its aircraft file)", miss});
-  for (const auto& o : spec.overrides)
-    if (const auto miss = missing_key(base.root, o.key_path); !miss.empty())
-      r.issues.push_back({name, o.line, o.where, "a key path of the baseline " + spec.baseline + " (or its aircraft file)", miss});
-  for (const auto& nc : spec.cases)
-    for (const auto& o : nc.overrides)
-      if (const auto miss = missing_key(base.root, o.key_path); !miss.empty())
-        r.issues.push_back({name, o.line, o.where, "a key path of the baseline " + spec.baseline + " (or its aircraft file)", miss});
+    check(spec.sweeps[i].key_path, spec.referenced_case, study_line(sweeps[i]["key"]), fmt::format("sweeps[{}].key", i));
+  for (const auto& o : spec.overrides) check(o.key_path, spec.referenced_case, o.line, o.where);
+  for (const auto& nc : spec.cases) {
+    auto overrides = spec.overrides;
+    overrides.insert(overrides.end(), nc.overrides.begin(), nc.overrides.end());
+    const auto ref = study::referenced_case(spec, overrides);
+    for (const auto& o : nc.overrides) check(o.key_path, ref, o.line, o.where);
+  }
   if (!r.issues.empty()) throw InputError(r.issues);
   return spec;
 }
@@ -282,7 +311,8 @@ study::Spec read(const YAML::Node& root, const std::string& name, const std::fil
 }  // namespace
 
 const std::vector<std::string>& study_commands() {
-  static const std::vector<std::string> k{"modes blade", "modes airframe", "fan", "flutter", "gust", "featherstop", "stability"};
+  static const std::vector<std::string> k{"modes blade", "modes airframe", "fan", "flutter", "gust", "featherstop", "stability",
+                                          "limits"};
   return k;
 }
 

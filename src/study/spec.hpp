@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <system_error>
@@ -88,6 +89,31 @@ struct Spec {
   int combine_line = 0;
   std::vector<NamedCase> cases;
   std::vector<Quantity> collect;
+  /// A baseline that runs the model of another case file (a limits case's `limits.featherstop_case`, a gust
+  /// case's `gust.folding_case`): its own section ("limits", "gust"), the key naming the file, and that file as
+  /// the baseline names it (a path the program opens; "" when the baseline has the model itself). Overrides
+  /// outside the own section (and `title`) apply to that file (study.hpp, scoped_files).
+  std::string own_section, reference_key, referenced_case;
 };
+
+/// Whether an override's key path belongs to the baseline file itself (always, unless the baseline runs another
+/// case file's model: then only its own section and `title`).
+[[nodiscard]] inline bool baseline_key(const Spec& spec, const std::string& key_path) {
+  if (spec.own_section.empty() || spec.referenced_case.empty()) return true;
+  const auto first = key_path.substr(0, key_path.find('.'));
+  return first == spec.own_section || first == "title";
+}
+
+/// The case file a case's model comes from when the baseline names one: spec.referenced_case, or the case's own
+/// override of `<own_section>.<reference_key>` (relative to the baseline's folder); "" when none.
+[[nodiscard]] inline std::string referenced_case(const Spec& spec, const std::vector<Override>& case_overrides) {
+  if (spec.own_section.empty()) return "";
+  std::string ref = spec.referenced_case;
+  const auto key = spec.own_section + "." + spec.reference_key;
+  for (const auto& o : case_overrides)
+    if (o.key_path == key && o.mode == Mode::set && !o.value.yaml)
+      ref = (std::filesystem::path(spec.baseline).parent_path() / o.value.text).lexically_normal().string();
+  return ref;
+}
 
 }  // namespace ff::study

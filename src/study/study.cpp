@@ -208,6 +208,16 @@ std::vector<PathOverride> path_overrides(const Spec& spec, const Case& c) {
   return out;
 }
 
+std::vector<ScopedFile> scoped_files(const Spec& spec, const Case& c) {
+  auto all = path_overrides(spec, c);
+  const auto ref = referenced_case(spec, c.overrides);
+  if (ref.empty()) return {{spec.baseline, std::move(all)}};
+  ScopedFile own{spec.baseline, {}}, other{ref, {}};
+  for (auto& o : all) (baseline_key(spec, o.key_path) ? own : other).overrides.push_back(std::move(o));
+  if (other.overrides.empty()) return {std::move(own)};
+  return {std::move(own), std::move(other)};
+}
+
 std::string hash_text(const std::string& text) {
   std::uint64_t h = 14695981039346656037ULL;  // FNV-1a offset basis
   for (char c : text) {

@@ -47,6 +47,17 @@ constexpr std::size_t kMaxStudyCases = 100000;
 /// thread), in the order they apply: the study's own, then the case's.
 [[nodiscard]] std::vector<PathOverride> path_overrides(const Spec& spec, const Case& c);
 
+/// A file a case opens under overrides, with those overrides in the order they apply.
+struct ScopedFile {
+  std::string file;
+  std::vector<PathOverride> overrides;
+};
+/// The baseline with its overrides, then (when the baseline runs another case file's model and the case
+/// overrides keys outside the baseline's own section) that file with the others: a limits study may vary the
+/// feather-stop case's or the aircraft's keys (`featherstop.flight.airspeed_kt`, `airframe.wing.sections.gj`,
+/// `aircraft`), a gust study the folding case's.
+[[nodiscard]] std::vector<ScopedFile> scoped_files(const Spec& spec, const Case& c);
+
 /// 64-bit FNV-1a of a text, as 16 hex digits (the manifest key of a case's resolved inputs).
 [[nodiscard]] std::string hash_text(const std::string& text);
 

@@ -171,6 +171,7 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
   auto say = [&](const std::string& s) {
     if (progress) *progress << "limits: " << s << "\n" << std::flush;
   };
+  result.wing_angle_of_attack = base.flight.wing_angle_of_attack;
   for (const double omega : q.rotor_speeds) {
     LimitsPoint p;
     p.rotor_speed = omega;
@@ -368,6 +369,8 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
         p.maneuver_load_kind = turning ? "oscillatory" : "static";
         p.maneuver_load_1g = peak_of(H0, Z, w0, w1, 0.0, turning);
         const SideLift l1 = side_lift(op, steady, s0, s1, w0, w1);
+        p.wing_lift_1g = l1.wing;
+        p.rotor_lift_1g = l1.rotor;
         // first angle from the wing strips' lift slope (rigid wing); one secant step on the measured lift
         double lift_slope = 0.0;
         const double qdyn = 0.5 * op.flight.density * q.airspeed * q.airspeed;
