@@ -1,14 +1,17 @@
 // Command `featherstop`: the feather-stop time-domain simulation (ARAP06), progress on stderr.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "analysis/featherstop/featherstop_case.hpp"
 #include "analysis/featherstop/featherstop_harmonics.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
+#include "analysis/limits/feathering_limits.hpp"
 #include "command.hpp"
 #include "io/featherstop_input.hpp"
 #include "io/featherstop_output.hpp"
@@ -16,6 +19,16 @@
 #include "rotor/rotor_summary.hpp"
 
 namespace ff::app {
+
+namespace {
+
+// A feather-stop case as run: the case, its flight trimmed to `flight.load_factor` when that is not 1.
+struct LoadedFeatherStop {
+  io::FeatherStopCase in;
+  std::optional<limits::LoadFactorTrim> trim;
+};
+
+}  // namespace
 
 Command featherstop_command() {
   Command c;
@@ -46,9 +59,21 @@ Command featherstop_command() {
           in.options.end_time = *end_time;
           in.notes.push_back(fmt::format("end time {} s from the command line", *end_time));
         }
-        return in;
+        LoadedFeatherStop l{std::move(in), std::nullopt};
+        if (std::abs(l.in.load_factor - 1.0) > 1e-9) {
+          // the wing and shaft angles for the load factor, as the limits' maneuver (IV.A.5.b, IV.A.6.b)
+          auto trim = limits::load_factor_trim(l.in.model, l.in.options, l.in.load_factor,
+                                               l.in.inputs.rotor->design_gross_weight);
+          if (!trim.summary.ok()) throw SolverError("load-factor trim: " + trim.summary.message);
+          l.in.model = trim.model;
+          l.in.notes.push_back(fmt::format("load factor {:g}: wing and shaft angles raised by {:.4f} deg (achieved n = {:.4f})",
+                                           trim.load_factor, trim.angle / kDegToRad, trim.achieved_load_factor));
+          l.trim = std::move(trim);
+        }
+        return l;
       },
-      [](const io::FeatherStopCase& in, const Invocation&) {
+      [](const LoadedFeatherStop& l, const Invocation&) {
+        const io::FeatherStopCase& in = l.in;
         auto options = in.options;
         double last_shown = -1.0;
         options.progress = [&last_shown](double t, double end) {
@@ -64,8 +89,22 @@ Command featherstop_command() {
         if (last_shown >= 0.0 && (result.time.empty() || result.time.back() < options.end_time)) std::cerr << "\n";
         return result;
       },
-      [](const io::FeatherStopCase& in, const featherstop::FeatherStopResult& result, const Invocation& inv) {
+      [](const LoadedFeatherStop& l, const featherstop::FeatherStopResult& result, const Invocation& inv) {
+        const io::FeatherStopCase& in = l.in;
         nlohmann::json extra;
+        if (l.trim) {
+          const auto& t = *l.trim;
+          const auto& u = *in.units;
+          extra["load_factor_trim"] = {{"load_factor", t.load_factor},
+                                       {"achieved_load_factor", t.achieved_load_factor},
+                                       {"weight", u.from_si(t.weight, dim::force)},
+                                       {"angle_deg", t.angle / kDegToRad},
+                                       {"wing_lift_1g", u.from_si(t.wing_lift_1g, dim::force)},
+                                       {"rotor_lift_1g", u.from_si(t.rotor_lift_1g, dim::force)},
+                                       {"wing_lift_increment", u.from_si(t.wing_lift_increment, dim::force)},
+                                       {"rotor_lift_increment", u.from_si(t.rotor_lift_increment, dim::force)},
+                                       {"runs", t.runs}};
+        }
         extra["case_file"] = inv.input;
         extra["blade_mode_source"] = in.blade_mode_source;
         extra["wing_mode_source"] = in.wing_mode_source;

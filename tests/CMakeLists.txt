@@ -245,7 +245,13 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_fig81.py $<TARGET_FILE:featherfold_cli>
                    ${PROJECT_SOURCE_DIR}/examples/d270a/studies/fig81_pylon_time_history.yaml
                    ${PROJECT_SOURCE_DIR}/examples/d270a/stability_locked.yaml ${CMAKE_CURRENT_BINARY_DIR}/example_out/d270a_fig81)
-  set_tests_properties(example.d270a_fig81 PROPERTIES LABELS example)
+  # Table VIII's and Table VI's load-factor rows, Figures 97 and 99: the feather-stop load-factor trim on the
+  # hingeless and D270A decks (5 feather-stop runs with their trims, ~2 s of CPU; tests/study_load_factor.py).
+  add_test(NAME example.d270a_load_factor
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_load_factor.py $<TARGET_FILE:featherfold_cli>
+                   ${PROJECT_SOURCE_DIR}/examples/d270a/studies/table8_load_factor_feathering.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/example_out/d270a_load_factor)
+  set_tests_properties(example.d270a_fig81 example.d270a_load_factor PROPERTIES LABELS example)
 endif()
 # Figure 87, the D270A's feathering limits versus airspeed (the short study: 40 % hover rpm at 175 and 230 kt, ~2 s
 # of CPU): the limit gust falls with airspeed (tests/study_fig87.cmake).

@@ -258,6 +258,41 @@ TEST(FeatheringLimits, ManeuverTrimGivesTheLoadFactorAndTheLimitRerunReachesTheA
             << c.check_maneuver_load << " N m, allowable " << q.maneuver_allowable.values[0] << " N m\n";
 }
 
+// The feather-stop load-factor trim (flight.load_factor) is the limits' maneuver trim: the same angle for the same
+// load factor, the wing's lift increment q a c dS d alpha, n reached within the trim's 1 % of n - 1, above and below 1 g.
+TEST(FeatheringLimits, LoadFactorTrimIsTheManeuverTrimOfTheLimits) {
+  const FeatherStopModel m = stopped_rotor(true);
+  const double weight = 2.0 * 4.0 * 0.5 * 1.225 * 50.0 * 50.0 * 1.5 * 5.7 * (2.0 * kDegToRad);  // ~2 deg per g
+  const double slope = 0.5 * 1.225 * 50.0 * 50.0 * 5.7 * 1.5 * 4.0;  // q a sum c dS of the four strips
+  auto q = stopped_request();
+  q.maneuver = true;
+  q.linearity_ratio = 0.0;
+  q.weight = weight;
+  q.load_factor = 2.0;
+  const auto limits_run = limits::run(m, tight_run(), q);
+  ASSERT_TRUE(limits_run.points[0].summary.ok()) << limits_run.points[0].summary.message;
+  for (const double n : {2.0, 1.5, 0.5}) {
+    const auto t = limits::load_factor_trim(m, tight_run(), n, weight);
+    ASSERT_TRUE(t.summary.ok()) << t.summary.message;
+    EXPECT_NEAR(t.achieved_load_factor, n, 0.01 * std::abs(n - 1.0)) << n;  // the secant step's tolerance
+    // eqs. 96-105 in steady flow with rigid torsion are linear in alpha: exact to rounding
+    EXPECT_NEAR(t.wing_lift_increment, slope * t.angle, 1e-9 * slope * std::abs(t.angle)) << n;
+    EXPECT_NEAR(2.0 * (t.wing_lift_increment + t.rotor_lift_increment), (t.achieved_load_factor - 1.0) * weight,
+                1e-9 * weight);
+    // the trimmed model: wing, interference and shaft raised together
+    EXPECT_DOUBLE_EQ(t.model.flight.wing_angle_of_attack, m.flight.wing_angle_of_attack + t.angle);
+    EXPECT_DOUBLE_EQ(t.model.interference.placement.angle_of_attack, m.interference.placement.angle_of_attack + t.angle);
+    EXPECT_DOUBLE_EQ(t.model.wing_pylon.conversion_angle, m.wing_pylon.conversion_angle + t.angle);
+    EXPECT_GT(t.angle * (n - 1.0), 0.0) << "more lift, a larger angle";
+    // n = 2: the limits' trim on its own (longer) settled window at rest: the same angle to the window's settling
+    if (n == 2.0) {
+      EXPECT_NEAR(t.angle, limits_run.points[0].maneuver_alpha, 1e-6 * std::abs(t.angle));
+    }
+    std::cout << "load-factor trim n = " << n << ": " << t.angle / kDegToRad << " deg, achieved " << t.achieved_load_factor
+              << " in " << t.runs << " runs\n";
+  }
+}
+
 // A failed point keeps its row: a load station beyond the tip fails the model check of that point's runs.
 TEST(FeatheringLimits, FailedPointKeepsItsRow) {
   auto q = stopped_request();

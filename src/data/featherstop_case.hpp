@@ -22,6 +22,10 @@ struct FeatherStopCase {
   std::string wing_mode_source;        ///< "computed", "pylon_only", "table" or "none"
   std::vector<std::string> notes;      ///< what the assembly derived (removed rotor mass, eq. 134 collective ...)
   HarmonicWindow harmonics;            ///< `run.harmonics`: the window of the harmonic analysis (default: negative)
+  /// `flight.load_factor`: the featherstop command trims the wing and shaft angles to it (limits::load_factor_trim)
+  /// with the rotor's design gross weight; 1: the flight as typed.
+  double load_factor = 1;
+  InputIssue load_factor_at;
   bool assembled = false;
 };
 

@@ -443,6 +443,8 @@ struct Reader {
     F.speed_of_sound = n.number_or("speed_of_sound", dim::velocity, 340.294, Check::positive());
     F.wing_angle_of_attack = n.angle_deg_or("wing_alpha_deg", 0.0, Check::in_range(-30, 30));
     F.gravity = n.flag_or("gravity", false) ? kStandardGravity : 0.0;
+    c.load_factor = n.number_or("load_factor", dim::none, 1.0, Check::in_range(0.05, 10));
+    c.load_factor_at = at(n, "load_factor");
   }
 
   void read_interference(CaseNode& f) {
@@ -749,6 +751,10 @@ struct Reader {
     if (c.inputs.given.title.empty()) c.inputs.given.title = root.optional_text("title").value_or("");
     read_flight(f);
     read_rotor_part(f);
+    if (std::abs(c.load_factor - 1.0) > 1e-9 && !(c.inputs.rotor && c.inputs.rotor->design_gross_weight > 0.0)) {
+      CaseNode n = f.child("flight");
+      n.problem("load_factor", "a rotor.design_gross_weight (the weight the load-factor trim carries)", "none");
+    }
     read_speed(f);
     read_wing_pylon(f);
     read_controls(f);

@@ -115,6 +115,12 @@ FeatheringLimitsCase read_limits_document(const OpenCase& oc, const std::filesys
       CaseNode rr = ref->root();
       c.featherstop = read_featherstop(rr, ref->directory);
     }
+    if (std::abs(c.featherstop.load_factor - 1.0) > 1e-9) {  // the limits hold their own flight (the maneuver trim is theirs)
+      InputIssue i = c.featherstop.load_factor_at;
+      i.expected = "1 (the limits trim their own load factor, limits.load_factor)";
+      i.found = fmt::format("{:g}", c.featherstop.load_factor);
+      (ref ? ref->diagnostics() : oc.diagnostics()).add(i);
+    }
     if (ref) ref->diagnostics().throw_if_any();  // the referenced file's own problems, with its name
     else if (!l.has("featherstop_case")) c.featherstop = read_featherstop(root, dir);
     read_limits_section(l, c);

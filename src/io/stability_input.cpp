@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
@@ -108,6 +109,12 @@ StabilityCase read_stability_file(CaseFile file, const std::filesystem::path& di
       read_stability(s, out);
     }
     out.featherstop = read_featherstop(root, dir);
+    if (std::abs(out.featherstop.load_factor - 1.0) > 1e-9) {  // the stability analysis trims the rotor only
+      InputIssue i = out.featherstop.load_factor_at;
+      i.expected = "1 (the load-factor trim is the featherstop command's)";
+      i.found = fmt::format("{:g}", out.featherstop.load_factor);
+      file.context->diagnostics.add(i);
+    }
   }
   file.context->diagnostics.throw_if_any();
   return out;

@@ -46,6 +46,7 @@ featherstop:
     speed_of_sound: 13397
     wing_alpha_deg: 3.7       # root incidence (Table II-I) at zero fuselage angle of attack (l. 2943)
     gravity: false
+    load_factor: 1            # the flight as typed; studies set 1.5, 2 (Table VIII, Figure 99: the wing and shaft trimmed)
   excitation:                 # none: a zero-amplitude gust, which the gust cases of a study set to 50 ft/s
     gust: {vertical: {shape: one_minus_cosine, amplitude: 0, start_time: 1.2, length: 3925}}
   interference:

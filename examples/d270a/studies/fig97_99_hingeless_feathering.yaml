@@ -7,8 +7,8 @@
 # D270A's rotor, gimbal locked out (as ../featherstop_feather_5s.yaml). Each also with a 50-ft/s vertical 1-cosine gust
 # of 25 wing root chords (the folding gust's, ../gust.yaml; 3925 in, 1.1 s at 175 kt) starting at 1.2 s, a quarter of
 # the way through the feathering (assumed: the report does not say when; the hingeless in-plane resonance near
-# 1/rev comes later, l. 3173). Load factor 1 only: the n = 1.5 rows (and Figure 99) need a maneuver trim during
-# feathering, which the feather-stop case lacks (docs/VALIDATION.md, Studies). Collected: each blade's peak tip
+# 1/rev comes later, l. 3173). Load factor 1 only: the n = 1.5 rows and Figure 99 are table8_load_factor_feathering.yaml
+# (the feather-stop load-factor trim). Collected: each blade's peak tip
 # deflection out of plane and in plane (channels blade<k>_tip_*), the pylon vertical acceleration, the final rotor speed.
 # Checked by example.d270a_hingeless (tests/study_hingeless.cmake); results in docs/VALIDATION.md (Studies).
 # Run: featherfold study examples/d270a/studies/fig97_99_hingeless_feathering.yaml --out out/d270a-hingeless-feathering

@@ -93,11 +93,8 @@ StationHistory difference(const StationHistory& A, const StationHistory& B, doub
   return d;
 }
 
-// The force normal to the flight path (up) on one side's wing strips (eqs. 96-105) and its rotor (the hub force
-// of eqs. 82-88 turned to fixed axes) at the window-mean state of a run [N].
-struct SideLift {
-  double wing = 0, rotor = 0;
-};
+}  // namespace
+
 SideLift side_lift(const FeatherStopModel& m, const FeatherStopResult& r, std::size_t begin, std::size_t end,
                    std::size_t load_begin, std::size_t load_end) {
   SideLift s;
@@ -117,6 +114,42 @@ SideLift side_lift(const FeatherStopModel& m, const FeatherStopResult& r, std::s
   s.rotor = -(P[6] * hx + P[7] * hy + P[8] * hz);
   return s;
 }
+
+FeatherStopModel tilted(const FeatherStopModel& base, double dalpha) {
+  FeatherStopModel m = base;
+  m.flight.wing_angle_of_attack += dalpha;
+  m.interference.placement.angle_of_attack += dalpha;
+  m.wing_pylon.conversion_angle += dalpha;
+  return m;
+}
+
+double maneuver_first_angle(const FeatherStopModel& m, double load_factor, double weight) {
+  double lift_slope = 0.0;
+  const double qdyn = 0.5 * m.flight.density * m.flight.airspeed * m.flight.airspeed;
+  for (const auto& s : m.wing_pylon.strips) lift_slope += qdyn * s.section.lift_slope * s.section.chord * s.section.length;
+  const double need = 0.5 * (load_factor - 1.0) * weight;  // per side (the model is one of two)
+  return need / lift_slope;
+}
+
+ManeuverTrim maneuver_trim(double first_angle, double load_factor,
+                           const std::function<bool(double angle, double& achieved)>& run_at) {
+  ManeuverTrim t;
+  double dalpha = first_angle;
+  for (int pass = 0; pass < 2; ++pass) {
+    double n_at = 0.0;
+    t.last_ok = run_at(dalpha, n_at);
+    ++t.runs;
+    if (!t.last_ok) break;
+    t.load_factor = n_at;
+    t.angle = dalpha;
+    const double err = (n_at - load_factor) / (load_factor - 1.0);
+    if (pass == 1 || std::abs(err) < 0.01 || !((n_at - 1.0) * (load_factor - 1.0) > 0.0)) break;
+    dalpha *= (load_factor - 1.0) / (n_at - 1.0);
+  }
+  return t;
+}
+
+namespace {
 
 std::string describe(const Summary& s) { return std::string(to_string(s.status)) + (s.message.empty() ? "" : ": " + s.message); }
 
@@ -153,6 +186,61 @@ double limit_scale(const StationHistory& B, const StationHistory& D, std::size_t
     (peak_of(B, D, begin, end, s * mid, about_mean) < allowable ? lo : hi) = mid;
   }
   return s * 0.5 * (lo + hi);
+}
+
+LoadFactorTrim load_factor_trim(const FeatherStopModel& model, const featherstop::RunOptions& options,
+                                double load_factor, double weight, double settle_time) {
+  if (!(weight > 0.0) || !(load_factor > 0.0) || std::abs(load_factor - 1.0) <= 1e-9)
+    throw std::invalid_argument("load-factor trim: the weight must be > 0 and the load factor > 0 and not 1");
+  if (model.wing_pylon.strips.empty()) throw std::invalid_argument("load-factor trim: needs wing strips (the wing's lift)");
+  LoadFactorTrim t;
+  t.load_factor = load_factor;
+  t.weight = weight;
+  const double omega = model.rotor.speed.schedule.value(0.0);
+  const FeatherStopModel op = stability::operating_model(model, omega, model.flight.airspeed);
+  const bool turning = omega > 0.0;
+  const double period = turning ? 2.0 * kPi / omega : 0.0;
+  const double end = settle_time + (turning ? period : 0.5);
+  featherstop::RunOptions ro = options;
+  ro.progress = nullptr;
+  ro.stop_requested = nullptr;
+  ro.initial = featherstop::InitialCondition::trimmed;
+  ro.trim.windmilling = false;
+  ro.end_time = end;
+  auto simulate = [&](const FeatherStopModel& m) {
+    ++t.runs;
+    FeatherStopResult r = featherstop::simulate(m, ro);
+    if (!r.summary.ok()) absorb(t.summary, Summary{r.summary.status, "load-factor trim run: " + r.summary.message, {}});
+    return r;
+  };
+  const FeatherStopResult steady = simulate(op);
+  if (!steady.summary.ok()) return t;
+  // the window: whole revolutions ending at the run's end (rotating; the closing sample left out), or the settled part
+  const std::vector<double>& lt = steady.load_time.empty() ? steady.time : steady.load_time;
+  std::size_t w0 = index_at(lt, settle_time);
+  const std::size_t m1 = index_at(lt, end + 1e-12);
+  if (turning) w0 = index_at(lt, end - std::floor((end - settle_time) / period + 1e-9) * period);
+  const std::size_t w1 = turning ? std::max(w0 + 1, m1 > 0 ? m1 - 1 : 0) : m1;
+  const std::size_t s0 = index_at(steady.time, lt[w0]), s1 = index_at(steady.time, lt[std::min(w1, lt.size() - 1)]);
+  const SideLift l1 = side_lift(op, steady, s0, s1, w0, w1);
+  t.wing_lift_1g = l1.wing;
+  t.rotor_lift_1g = l1.rotor;
+  const ManeuverTrim trim =
+      maneuver_trim(maneuver_first_angle(op, load_factor, weight), load_factor, [&](double da, double& achieved) {
+        const FeatherStopModel mm = tilted(op, da);
+        const FeatherStopResult r = simulate(mm);
+        if (!r.summary.ok()) return false;
+        const SideLift ln = side_lift(mm, r, s0, s1, w0, w1);
+        t.wing_lift_increment = ln.wing - l1.wing;
+        t.rotor_lift_increment = ln.rotor - l1.rotor;
+        achieved = 1.0 + 2.0 * (t.wing_lift_increment + t.rotor_lift_increment) / weight;
+        return true;
+      });
+  t.angle = trim.angle;
+  t.achieved_load_factor = trim.load_factor;
+  t.model = tilted(model, trim.angle);
+  if (!trim.last_ok && t.summary.ok()) absorb(t.summary, Summary{Status::not_converged, "load-factor trim: a run failed", {}});
+  return t;
 }
 
 FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunOptions& options,
@@ -283,13 +371,6 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
         v.length = q.gust_length;
         return m;
       };
-      auto tilted = [&](double dalpha) {  // wing and shaft angles of attack together (IV.A.5.b, IV.A.6.b)
-        FeatherStopModel m = op;
-        m.flight.wing_angle_of_attack += dalpha;
-        m.interference.placement.angle_of_attack += dalpha;
-        m.wing_pylon.conversion_angle += dalpha;
-        return m;
-      };
       const FeatherStopResult steady = simulate("steady", op, steady_end);
       if (!steady.summary.ok()) throw SolverError("the no-gust run stopped: " + steady.summary.message);
       const StationHistory H0 = station_history(steady, nb);
@@ -371,17 +452,11 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
         const SideLift l1 = side_lift(op, steady, s0, s1, w0, w1);
         p.wing_lift_1g = l1.wing;
         p.rotor_lift_1g = l1.rotor;
-        // first angle from the wing strips' lift slope (rigid wing); one secant step on the measured lift
-        double lift_slope = 0.0;
-        const double qdyn = 0.5 * op.flight.density * q.airspeed * q.airspeed;
-        for (const auto& s : op.wing_pylon.strips) lift_slope += qdyn * s.section.lift_slope * s.section.chord * s.section.length;
-        const double need = 0.5 * (q.load_factor - 1.0) * q.weight;  // per side (the model is one of two)
-        double dalpha = need / lift_slope;
         // one run at a wing and shaft angle increment: the maneuver load (and its history) and the load factor
         StationHistory Hn;
         double n_at = 0.0;
         auto maneuver_at = [&](const std::string& name, double da) {
-          FeatherStopModel mm = tilted(da);
+          FeatherStopModel mm = tilted(op, da);
           const FeatherStopResult r = simulate(name, mm, maneuver_end);
           if (!r.summary.ok()) return -1.0;
           const SideLift ln = side_lift(mm, r, s0, s1, w0, w1);
@@ -397,16 +472,17 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
           p.runs.back().peak_time = at < Hn.time.size() ? Hn.time[at] : 0.0;
           return p.runs.back().peak;
         };
+        // the first angle from the wing strips' lift slope (rigid wing); one secant step on the measured lift
         double load = -1.0;
-        for (int pass = 0; pass < 2; ++pass) {
-          load = maneuver_at(pass == 0 ? "maneuver" : "maneuver_trimmed", dalpha);
-          if (load < 0.0) break;
-          p.achieved_load_factor = n_at;
-          p.maneuver_alpha = dalpha;
-          const double err = (n_at - q.load_factor) / (q.load_factor - 1.0);
-          if (pass == 1 || std::abs(err) < 0.01 || !(n_at > 1.0)) break;
-          dalpha *= (q.load_factor - 1.0) / (n_at - 1.0);
-        }
+        int pass = 0;
+        const ManeuverTrim trim = maneuver_trim(maneuver_first_angle(op, q.load_factor, q.weight), q.load_factor,
+                                                [&](double da, double& achieved) {
+                                                  load = maneuver_at(pass++ == 0 ? "maneuver" : "maneuver_trimmed", da);
+                                                  achieved = n_at;
+                                                  return load >= 0.0;
+                                                });
+        p.achieved_load_factor = trim.load_factor;
+        p.maneuver_alpha = trim.angle;
         const double wing_lift = p.wing_lift_increment, rotor_lift = p.rotor_lift_increment;
         if (load >= 0.0 && p.achieved_load_factor > 1.0) {
           const std::size_t n = std::min(Hn.time.size(), m1);
