@@ -145,9 +145,13 @@ list(REMOVE_ITEM FEATHERFOLD_APP_SOURCES ${PROJECT_SOURCE_DIR}/app/main.cpp ${PR
 add_library(featherfold_commands OBJECT ${FEATHERFOLD_APP_SOURCES})
 target_link_libraries(featherfold_commands PUBLIC featherfold CLI11::CLI11 PRIVATE featherfold_warnings)
 set_target_properties(featherfold_commands PROPERTIES UNITY_BUILD ${FEATHERFOLD_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 12)
-add_executable(featherfold_cli ${PROJECT_SOURCE_DIR}/app/main.cpp)
+# main.cpp compiled once (CLI11 makes it one of the costlier files), linked by the command line and, in a build with
+# MPI, by its twin without MPI (tests/CMakeLists.txt).
+add_library(featherfold_cli_main OBJECT ${PROJECT_SOURCE_DIR}/app/main.cpp)
+target_link_libraries(featherfold_cli_main PUBLIC featherfold_commands featherfold CLI11::CLI11 PRIVATE featherfold_warnings)
+add_executable(featherfold_cli)
 set_target_properties(featherfold_cli PROPERTIES OUTPUT_NAME featherfold)
-target_link_libraries(featherfold_cli PRIVATE featherfold_commands featherfold CLI11::CLI11 featherfold_warnings)
+target_link_libraries(featherfold_cli PRIVATE featherfold_cli_main featherfold_commands featherfold CLI11::CLI11 featherfold_warnings)
 if(FEATHERFOLD_MPI)
   # the one file that sees mpi.h; it registers itself with the study command (app/study_cluster.hpp)
   target_sources(featherfold_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/study_mpi.cpp)

@@ -6,7 +6,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}
 shift || true
 
-packages=(build-essential cmake libeigen3-dev libyaml-cpp-dev libfmt-dev nlohmann-json3-dev libcli11-dev
+packages=(build-essential cmake ninja-build libeigen3-dev libyaml-cpp-dev libfmt-dev nlohmann-json3-dev libcli11-dev
           libsundials-dev libgtest-dev libgmock-dev libbenchmark-dev
           liblapacke-dev libopenblas-dev
           libopenmpi-dev openmpi-bin  # mpirun -n N featherfold study (FEATHERFOLD_MPI)
@@ -35,7 +35,11 @@ if [ ! -f "$here/web/node_modules/.package-lock.json" ] ||
   (cd "$here/web" && npm ci --no-audit --no-fund --loglevel=error)
 fi
 
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+# Ninja for a new build folder: it starts a target's objects while the library they link still compiles (make
+# waits for the link), so both cores stay busy; a folder configured before keeps its generator.
+generator=()
+[ -f "$build/CMakeCache.txt" ] || generator=(-G Ninja)
+cmake -S "$here" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
 # FEATHERFOLD_BUILD_TARGETS: only these targets (scripts/test.sh's sanitizer pass); default: all.
 read -r -a targets <<< "${FEATHERFOLD_BUILD_TARGETS:-}"
 cmake --build "$build" -j"$(nproc)" ${targets[@]:+--target "${targets[@]}"}

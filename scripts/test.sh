@@ -19,12 +19,15 @@ if [ "$sanitizers" = 1 ]; then
   # The sanitizer build runs beside the normal tests, which leave about half of the two cores idle (serial
   # example chains, Chromium, file output). -O1 (the sanitizers' recommended level): about half the compile
   # time of -O3 on this code. -Wmaybe-uninitialized is off in this pass only: at -O1 GCC 12's weaker flow
-  # analysis reports it inside Eigen's headers; the -O3 pass keeps it. Only what the pass runs is built.
+  # analysis reports it inside Eigen's headers; the -O3 pass keeps it. Without AddressSanitizer's use-after-scope
+  # check (a stack variable used after its block ends; heap overflows and use-after-free, stack and global
+  # overflows and leaks are all still caught): it poisons every Eigen temporary's stack slot and cost 30 % of
+  # the compile time of the costliest file (docs/VALIDATION.md, "Test command"). Only what the pass runs is built.
   # Without MPI: its test (label example) runs in the normal pass only, and the pass then covers the build
   # without it.
   FEATHERFOLD_BUILD_TARGETS="featherfold_tests featherfold_cli featherfold_answers featherfold_fuzz" \
     "$here/scripts/setup.sh" "$here/build-asan" -DFEATHERFOLD_WERROR=ON -DFEATHERFOLD_SANITIZE=ON \
-    -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG -Wno-maybe-uninitialized" \
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG -Wno-maybe-uninitialized -fno-sanitize-address-use-after-scope" \
     -DFEATHERFOLD_BUILD_BENCHMARKS=OFF -DFEATHERFOLD_PYTHON=OFF -DFEATHERFOLD_MPI=OFF -DBUILD_TESTING=ON > "$asan_log" 2>&1 &
   asan_build=$!
   trap 'kill "$asan_build" 2>/dev/null || true' EXIT

@@ -121,8 +121,8 @@ set_tests_properties(study.mpi PROPERTIES LABELS example SKIP_REGULAR_EXPRESSION
 # (tests/study_no_mpi.cmake; 4 short runs). In a build with MPI, a twin of the command line without
 # app/study_mpi.cpp (the one file that differs) stands for the build without it.
 if(FEATHERFOLD_MPI)
-  add_executable(featherfold_cli_no_mpi ${PROJECT_SOURCE_DIR}/app/main.cpp)
-  target_link_libraries(featherfold_cli_no_mpi PRIVATE featherfold_commands featherfold CLI11::CLI11 featherfold_warnings)
+  add_executable(featherfold_cli_no_mpi)
+  target_link_libraries(featherfold_cli_no_mpi PRIVATE featherfold_cli_main featherfold_commands featherfold CLI11::CLI11 featherfold_warnings)
   set(study_no_mpi_cli $<TARGET_FILE:featherfold_cli_no_mpi>)
 else()
   set(study_no_mpi_cli $<TARGET_FILE:featherfold_cli>)
