@@ -641,6 +641,37 @@ TEST(Myklestad, PreconedBladeOnAnInPlanePinAtTheShaftRotatesFreely) {
   EXPECT_GT(modes.modes[1].frequency, 1.0);
 }
 
+TEST(Myklestad, FastRotatingCantileverHasNoSpuriousRigidModes) {
+  // A soft cantilevered blade spinning fast (Omega_bar = Omega sqrt(m L^4 / EI) = 40): the tension fields grow
+  // like exp(sqrt(T / EI) L), so the nonzero singular values of B(0) fell below 1e-9 of the largest and were
+  // reported as zero-frequency modes of a root without any free freedom (the hingeless D270A blade's cyclic set at
+  // 298 rpm: three 0 Hz modes before 2.86 Hz). Reference: the finite-element solver (an eigenproblem, no
+  // transfer-matrix conditioning) on the same continuous model. Tolerance: this file's discretisation tolerance
+  // (100 Myklestad segments, 40 cubic elements; measured below 1e-4 on these modes). Before the fix: 0, 0, 0 and
+  // 12.535 against 12.535, 41.09, 100.1, 102.4. Limitation: near Omega_bar = 80 the growth reaches round-off and
+  // the determinant is noise (spurious divergent roots); the hingeless blade at 298 rpm is far from it.
+  BladeSection s = unit_section();
+  s.ei_lag = 3.0;
+  s.gj = 1e4;
+  const auto blade = uniform_blade(1.0, s);  // cantilevered flap and lag, torsion clamped
+  BladeOperatingPoint op;
+  op.rotor_speed = 40.0;
+  BladeModalOptions opt;
+  opt.mode_count = 4;
+  opt.segments = kSegments;
+  const auto myk = solve_myklestad(blade, op, opt);
+  opt.segments = 40;
+  const auto fe = solve_rotating_beam_fe(blade, op, opt);
+  ASSERT_EQ(myk.modes.size(), 4u);
+  ASSERT_EQ(fe.modes.size(), 4u);
+  for (std::size_t n = 0; n < 4; ++n) {
+    ::testing::Test::RecordProperty("myklestad_over_fe_" + std::to_string(n),
+                                    std::to_string(myk.modes[n].frequency / fe.modes[n].frequency));
+    EXPECT_GT(fe.modes[n].frequency, 0.1 * op.rotor_speed) << "mode " << n + 1;
+    EXPECT_LT(rel(myk.modes[n].frequency, fe.modes[n].frequency), kDiscretisationTol) << "mode " << n + 1;
+  }
+}
+
 TEST(Myklestad, PropellerMomentDivergenceReportedAsNegativeFrequency) {
   // At theta = 90 deg the propeller moment -Omega^2 I_f phi^2 destabilises pitch on a weak control
   // spring: omega^2 = K_theta / I - Omega^2 < 0, reported as -sqrt(Omega^2 - K_theta / I), before the

@@ -415,13 +415,21 @@ BladeModes solve_myklestad(const BladeStructure& blade, const BladeOperatingPoin
     found += static_cast<std::size_t>(multiplicity);
   };
 
-  // Zero-frequency (rigid-body) modes: the determinant vanishes identically at omega = 0.
-  {
+  // Zero-frequency (rigid-body) modes: the determinant vanishes identically at omega = 0. Each needs a root
+  // freedom without a restoring spring (a pin without spring, no control spring), so their number is at most the
+  // count of such freedoms. The cap matters when rotating: the tension fields grow like exp(sqrt(T / EI) L), so
+  // B(0)'s nonzero singular values fall below kNullTol of the largest on a soft blade (8e-11 on the hingeless
+  // D270A blade at 298 rpm) and would be taken as rigid modes of a cantilevered root.
+  const int free_root_freedoms = (blade.root.flap == RootBending::pinned && blade.root.flap_spring == 0.0 ? 1 : 0) +
+                                 (blade.root.lag == RootBending::pinned && blade.root.lag_spring == 0.0 ? 1 : 0) +
+                                 (blade.root.pitch_spring == 0.0 ? 1 : 0);
+  if (free_root_freedoms > 0) {
     const Eigen::JacobiSVD<Mat5> svd(model.boundary(0.0));
     const auto& sv = svd.singularValues();
     int nullity = 0;
     for (int i = 0; i < 5; ++i)
       if (sv(i) <= kNullTol * sv(0)) ++nullity;
+    nullity = std::min(nullity, free_root_freedoms);
     if (nullity > 0) add(0.0, nullity);
   }
   const bool zero_is_root = !roots.empty();
