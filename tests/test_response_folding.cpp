@@ -99,6 +99,36 @@ TEST(ResponseFolding, QuasiSteadyTransferFunctionEqualsQuasiSteadyStateSpaceOnTh
   }
 }
 
+TEST(ResponseFolding, PkTransferFunctionKeepsTheOverdampedBladePairOfTheHinglessDeck) {
+  // The hingeless D270A at zero fold: the air overdamps the soft blades' lowest modes, their p-k tracks end
+  // aperiodic, and the quasi-steady system has a slow heavily damped pair (-1.15 +- 0.36i 1/s with 20 modes) beside
+  // two real roots. The p-k transfer function took only the real ones and lost the pair: its in-plane tip peak was
+  // 0.49 of the state space's (128.5 against 264.3 in, 20 modes). Reference: the state-space method (independent:
+  // Wagner and Kussner lag states, exact stepping). Tolerance 15 %: the methods' unsteady modelling differs (p-k
+  // roots and a quasi-steady gust force against indicial lags), 8 % on the typical section's 1-cosine peak
+  // (ResponseTypicalSection.MethodsCompareOnSharpEdgedAndOneMinusCosineGusts); measured 0.96 on the example.
+  auto c = ff::io::parse_folding_gust_case(
+      "units: in-lbf-s\ngust:\n  folding_case: d270a/hingeless/folding.yaml\n  fold_angles_deg: [0]\n"
+      "  airspeeds: [3544.4]\n  density: 1.1463e-7\n  modal_basis: 20\n  amplitude: 600\n  wing_chord: 157\n"
+      "  shapes: [one_minus_cosine]\n  maneuver: false\n  methods: [transfer_function, state_space]\n"
+      "  aircraft: {weight: 66000, rigid_body_vertical: true}\n"
+      "  loads:\n    - {name: lug, element: blade 1 element 1, end: i, quantity: bending}\n",
+      "test.yaml", kExamples);
+  const auto r = run_folding_gust(c.model, c.request);
+  ASSERT_EQ(r.points.size(), 1u);
+  ASSERT_EQ(r.points[0].runs.size(), 2u);
+  const auto& tf = r.points[0].runs[0];
+  const auto& ss = r.points[0].runs[1];
+  ASSERT_EQ(tf.method, "transfer_function");
+  ASSERT_FALSE(tf.tip_peaks.empty());
+  const double ratio = tf.tip_peaks[0].peak / ss.tip_peaks[0].peak;  // blade 1 tip, in plane
+  ::testing::Test::RecordProperty("hingeless_tip_in_plane_tf_over_ss", fmt::format("{:.6g}", ratio));
+  EXPECT_NEAR(ratio, 1.0, 0.15) << tf.tip_peaks[0].station;
+  bool noted = false;
+  for (const auto& n : tf.notes) noted = noted || n.find("no p-k track ends on") != std::string::npos;
+  EXPECT_TRUE(noted) << "the kept quasi-steady pair is named in the run's notes";
+}
+
 TEST(ResponseFolding, UnknownElementAndMissingKeysAreReported) {
   // the reader checks the name against the structure's elements (file, line, key path) ...
   try {

@@ -122,21 +122,47 @@ Eigen::Index nearest(const Eigen::VectorXcd& v, cd p, bool upper_only) {
 // Real (aperiodic) roots: those of the quasi-steady (C = 1) model. The p-k equations cannot supply them: at
 // k -> 0 their Q_I / k term grows like ln k and turns every root into a spurious overdamped pair, and
 // solve_pk_method does not track rigid-body modes. They are the roots of free rigid-body freedoms (p = 0 and the
-// aerodynamic damping -c/m of the fuselage plunge), whose lift lag is immaterial at the low frequencies involved.
+// aerodynamic damping -c/m of the fuselage plunge) and of elastic modes the air overdamps, whose lift lag is
+// immaterial at the low frequencies involved. With `supplied` (the p-k roots), the quasi-steady complex roots
+// left over when each supplied root takes its nearest one are kept too: the overdamped modes of several blades
+// can couple into a slow, heavily damped oscillatory pair of the quasi-steady system (the hingeless D270A at
+// zero fold: -1.15 +- 0.36i 1/s beside two real roots) whose p-k tracks end aperiodic, so neither list had it.
 std::vector<ModalTerm> quasi_steady_terms(const ResponseSystem& s, const Eigen::MatrixXd& forces,
-                                          const Eigen::MatrixXd& ch, bool real_only) {
+                                          const Eigen::MatrixXd& ch, bool real_only,
+                                          const std::vector<cd>* supplied = nullptr) {
   Excitation e;
   for (Eigen::Index j = 0; j < forces.cols(); ++j) e.forces.push_back({forces.col(j), {}});
   const auto ss = build_state_space(s, e, {false, false});
   const auto eg = eigen_with_left(ss.a, "quasi-steady system");
+  // Upper-half complex roots taken by the supplied roots: closest pairs first, one each.
+  std::vector<bool> taken(static_cast<std::size_t>(eg.values.size()), false);
+  if (supplied != nullptr) {
+    struct Pair {
+      double d;
+      std::size_t sup;
+      Eigen::Index qs;
+    };
+    std::vector<Pair> pairs;
+    for (std::size_t j = 0; j < supplied->size(); ++j)
+      for (Eigen::Index i = 0; i < eg.values.size(); ++i) {
+        const cd p = eg.values(i);
+        if (p.imag() > kRealRootTol * std::abs(p)) pairs.push_back({std::abs(p - (*supplied)[j]), j, i});
+      }
+    std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.d < y.d; });
+    std::vector<bool> used(supplied->size(), false);
+    for (const auto& pr : pairs)
+      if (!used[pr.sup] && !taken[static_cast<std::size_t>(pr.qs)]) used[pr.sup] = taken[static_cast<std::size_t>(pr.qs)] = true;
+  }
   std::vector<ModalTerm> out;
   for (Eigen::Index i = 0; i < eg.values.size(); ++i) {
     const cd p = eg.values(i);
     const bool real = std::abs(p.imag()) <= kRealRootTol * std::max(std::abs(p), 1e-300);
     if (p.imag() < 0.0 && !real) continue;
-    if (real_only && !real) continue;
+    if (real_only && !real && (supplied == nullptr || taken[static_cast<std::size_t>(i)])) continue;
     auto t = state_root_term(eg, i, ch, ss.b, s.model.size());
-    t.name = real ? fmt::format("aperiodic root {:.4g} 1/s", p.real()) : fmt::format("root {}", out.size() + 1);
+    t.name = real ? fmt::format("aperiodic root {:.4g} 1/s", p.real())
+                  : real_only ? fmt::format("quasi-steady root {:.4g} {:+.4g}i 1/s", p.real(), p.imag())
+                              : fmt::format("root {}", out.size() + 1);
     out.push_back(std::move(t));
   }
   return out;
@@ -187,11 +213,19 @@ TransferFunction build_transfer_function(const ResponseSystem& s, const Eigen::M
     terms = quasi_steady_terms(s, forces, ch, false);
   } else {
     // aperiodic (rigid-body) roots: neither the k-method nor the p-k tracking has them
-    terms = quasi_steady_terms(s, forces, ch, true);
     std::vector<PkRoot> roots;
     if (o.source == RootSource::pk) {
       roots = pk_roots_at_speed(s);
+      std::vector<cd> supplied;
+      for (const auto& r : roots) supplied.push_back(r.p);
+      terms = quasi_steady_terms(s, forces, ch, true, &supplied);
+      for (const auto& t : terms)
+        if (!t.first_order)
+          tf.notes.push_back(fmt::format("{} ({:.4g} Hz, damping ratio {:.3g}): a root of the quasi-steady system that no "
+                                         "p-k track ends on (their tracks went aperiodic): kept",
+                                         t.name, t.frequency / (2 * kPi), t.damping));
     } else {
+      terms = quasi_steady_terms(s, forces, ch, true);
       KMethodOptions ko;
       ko.reduced_frequencies = o.reduced_frequencies;
       if (ko.reduced_frequencies.empty())
