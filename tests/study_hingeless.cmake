@@ -126,10 +126,11 @@ ff_expect_between("blade EI_flap x 2: divergence dynamic pressure ratio at 10 de
 # Table VIII, folding in a 50-ft/s gust (studies/table8_hingeless_folding_gust.yaml, 2 gust cases at zero fold, ~1.4 s):
 # tip deflections "large compared to those for the gimbaled semirigid type", fold hinge loads "somewhat lower, due to
 # the relieving effect of the blade motion" (l. 3177). 1-cosine gust, transfer-function method: largest in-plane tip
-# deflection 128.5 in against the D270A's 12.3 (x 10.4; report 153.0 against Table VI's 19.4, x 7.9); largest fold
-# hinge lug moment 83.2 against 718.4 klbf in (x 0.116). The soft blade (flap EI 2.2 %, lag 5.3 % of the D270A's)
-# deflects instead of carrying the gust's airload into the hinge. Bounds: > 3 and < 0.5 (the report's direction with
-# a margin; the program's load relief is larger than the report's "somewhat").
+# deflection 253.7 in against the D270A's 12.3 (x 20.6; report 153.0 against Table VI's 19.4, x 7.9); largest fold
+# hinge lug moment 354.7 against 718.4 klbf in (x 0.494). The soft blade (flap EI 2.2 %, lag 5.3 % of the D270A's)
+# deflects instead of carrying the gust's airload into the hinge. Bounds: > 3 and < 0.8 (the report's direction with
+# a margin: "somewhat lower"). Before the p-k transfer function kept the blades' overdamped quasi-steady pair
+# (docs/VALIDATION.md) these were 128.5 in (x 10.4) and 83.2 klbf in (x 0.116) and the bound was 0.5.
 ff_run_study(${EXAMPLE_DIR}/studies/table8_hingeless_folding_gust.yaml table8)
 foreach(i 0 1)
   set(tip_${i} 0)
@@ -148,4 +149,4 @@ endforeach()
 ff_ratio(${tip_0} ${tip_1} rt)
 ff_expect_between("folding gust, hingeless / D270A in-plane tip deflection" ${rt} 3 1000 "large compared to the gimbaled, l. 3177")
 ff_ratio(${hinge_0} ${hinge_1} rh)
-ff_expect_between("folding gust, hingeless / D270A fold hinge moment" ${rh} 0 0.5 "fold hinge loads lower, l. 3177")
+ff_expect_between("folding gust, hingeless / D270A fold hinge moment" ${rh} 0 0.8 "fold hinge loads lower, l. 3177")
