@@ -185,6 +185,43 @@ TEST(Stability, DerivativeRotorAerodynamicsReproduceTheStripEigenvalues) {
   EXPECT_NEAR(d.stiffness(0, 1), -d.stiffness(1, 0), 1e-6 * std::abs(d.stiffness(0, 1)) + 1e-9);
 }
 
+TEST(Stability, ASweepBuildsOneSystemAndEachPointIsTheSystemBuiltForIt) {
+  // One const system per sweep plus a reusable workspace: a sweep of 2 rotor speeds x 3 airspeeds with the
+  // windmilling trim, the rotor derivatives (with and without the blade strips) and the boundary search builds
+  // one FeatherStopDynamics (its construction counter). An operating point is a parameter of the workspace,
+  // so its linearisation must be the Jacobian of a system built from that point's own model (operating_model
+  // at the rotor speed and airspeed, the trimmed collective) to the last bit: the same arithmetic, no tolerance.
+  RotorSpec spec;
+  spec.chord = 0.12;
+  auto m = stability_test::strip_rotor(spec, 60.0, 40.0);
+  stability_test::pivoted_pylon(m, 40.0, 12.0, 12.0, 0.8, 0.01);
+  StabilityOptions o;
+  o.rotor_speeds = {36.0, 40.0};
+  o.airspeeds = {50.0, 60.0, 70.0};
+  o.trim.windmilling = true;
+  o.rotor_derivatives = true;
+  const long before = featherstop::FeatherStopDynamics::built_count();
+  const StabilityResult r = stability::run(m, o);
+  EXPECT_EQ(featherstop::FeatherStopDynamics::built_count() - before, 1);
+  ASSERT_EQ(r.sweeps.size(), 2u);
+  for (const auto& sw : r.sweeps)
+    for (const auto& p : sw.points) EXPECT_TRUE(p.ok()) << p.summary.message;
+
+  OperatingSystem system(m, 36.0, 50.0);  // built at another point than the one analysed
+  const double omega = 40.0, U = 70.0, t = 0.3;  // t > 0: the azimuth Omega t enters
+  const Equilibrium eq = trim_equilibrium(system, omega, U, o.trim);
+  const LinearModel lm(system, eq);
+  featherstop::FeatherStopModel own = operating_model(m, omega, U);
+  own.rotor.controls.collective = rotor::CollectiveSchedule::constant(eq.collective);
+  const featherstop::FeatherStopDynamics rebuilt(own);
+  const Eigen::MatrixXd a = lm.A(t), a_rebuilt = state_jacobian(rebuilt, lm.selection(), t, eq.x, eq.gimbal_locked);
+  ASSERT_EQ(a.rows(), a_rebuilt.rows());
+  EXPECT_TRUE(a == a_rebuilt) << "largest difference " << (a - a_rebuilt).cwiseAbs().maxCoeff();
+  const Eigen::MatrixXd mass = lm.dynamics().mass_matrix(t, eq.x, lm.workspace()), mass_rebuilt = rebuilt.mass_matrix(t, eq.x);
+  EXPECT_TRUE(mass == mass_rebuilt) << "largest difference " << (mass - mass_rebuilt).cwiseAbs().maxCoeff();
+  EXPECT_EQ(lm.dynamics().rotor_motion(t, eq.x, lm.workspace()).psi, rebuilt.rotor_motion(t, eq.x).psi);
+}
+
 namespace {
 
 // Strip-theory derivatives of a rigid windmilling propeller in axial flow whose twist gives alpha = 0 at

@@ -194,7 +194,8 @@ TEST(StabilityTrim, ContinuationTrimsTheSemispanPointWhereNewtonFromEveryStartFa
   bare.continuation = false;
   EXPECT_THROW((void)trim_equilibrium(model, bare), SolverError);
   const auto eq = trim_equilibrium(model, t);
-  featherstop::FeatherStopModel m = eq.model;
+  featherstop::FeatherStopModel m = operating_model(c.featherstop.model, omega, U);  // a system of its own
+  m.rotor.controls.collective = rotor::CollectiveSchedule::constant(eq.collective);
   m.interference.enabled = false;  // the trim's axisymmetric equilibrium
   const featherstop::FeatherStopDynamics dyn(m);
   Eigen::VectorXd xd;

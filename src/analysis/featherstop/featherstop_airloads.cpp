@@ -29,24 +29,24 @@ const aero::AirfoilTable& airfoil_at(const aero::AirfoilSet& set, double r_over_
 }  // namespace
 
 template <class S>
-Vec3S<S> wing_interference_velocity_of(const FeatherStopModel& model, const Vec3S<S>& offset_from_ca) {
+Vec3S<S> wing_interference_velocity_of(const FeatherStopModel& model, double airspeed, const Vec3S<S>& offset_from_ca) {
   using ff::value_of;
   const Eigen::Vector3d off(value_of(offset_from_ca[0]), value_of(offset_from_ca[1]), value_of(offset_from_ca[2]));
   constexpr bool is_double = std::is_same_v<S, double>;
   Eigen::Matrix3d G;
   const Eigen::Vector3d w = aero::wing_perturbation_and_gradient_fixed(
-      model.interference.section, model.interference.placement, model.flight.airspeed, off, is_double ? nullptr : &G);
+      model.interference.section, model.interference.placement, airspeed, off, is_double ? nullptr : &G);
   Vec3S<S> out{S(w(0)), S(w(1)), S(w(2))};
   if constexpr (!is_double)
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) out[a] += G(a, b) * (offset_from_ca[b] - off(b));
   return out;
 }
-template Vec3S<double> wing_interference_velocity_of(const FeatherStopModel&, const Vec3S<double>&);
-template Vec3S<JacobianDual> wing_interference_velocity_of(const FeatherStopModel&, const Vec3S<JacobianDual>&);
+template Vec3S<double> wing_interference_velocity_of(const FeatherStopModel&, double, const Vec3S<double>&);
+template Vec3S<JacobianDual> wing_interference_velocity_of(const FeatherStopModel&, double, const Vec3S<JacobianDual>&);
 
 template <class S>
-BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, const BladeStation& station,
+BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, double airspeed, const BladeStation& station,
                                               const BladeStripKinematicsOf<S>& k, const S& inflow,
                                               bool want_pitching_moment, const Vec3S<S>* interference) {
   using ff::value_of;
@@ -57,7 +57,7 @@ BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, con
   out.loaded = true;
 
   // eq. 63: air velocity relative to the element
-  Vec3S<S> air{S(-flight.airspeed), S(0.0), S(0.0)};
+  Vec3S<S> air{S(-airspeed), S(0.0), S(0.0)};
   if (!k.gust.isZero(0.0))  // eq. 142 (skipped when zero: the no-gust sum stays bitwise)
     for (int a = 0; a < 3; ++a) air[a] = air[a] + k.gust(a);
   if (interference != nullptr) {  // the wing's perturbation at the element's position (eqs. 108-133)
@@ -103,10 +103,10 @@ BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, con
   out.couple = d.moment + d.pitch_damping_moment;
   return out;
 }
-template BladeStripAirloadOf<double> blade_strip_airload_of(const FeatherStopModel&, const BladeStation&,
+template BladeStripAirloadOf<double> blade_strip_airload_of(const FeatherStopModel&, double, const BladeStation&,
                                                             const BladeStripKinematicsOf<double>&, const double&, bool,
                                                             const Vec3S<double>*);
-template BladeStripAirloadOf<JacobianDual> blade_strip_airload_of(const FeatherStopModel&, const BladeStation&,
+template BladeStripAirloadOf<JacobianDual> blade_strip_airload_of(const FeatherStopModel&, double, const BladeStation&,
                                                                   const BladeStripKinematicsOf<JacobianDual>&,
                                                                   const JacobianDual&, bool, const Vec3S<JacobianDual>*);
 
@@ -126,9 +126,9 @@ BladeStripAirload blade_strip_airload(const FeatherStopModel& model, const Blade
   ks.flap = k.flap;
   ks.gust = k.gust;
   Vec3S<double> w{0.0, 0.0, 0.0};
-  if (model.interference.enabled) w = wing_interference_velocity_of(model, ks.offset_from_ca);
+  if (model.interference.enabled) w = wing_interference_velocity_of(model, model.flight.airspeed, ks.offset_from_ca);
   const BladeStripAirloadOf<double> a =
-      blade_strip_airload_of(model, station, ks, inflow, true, model.interference.enabled ? &w : nullptr);
+      blade_strip_airload_of(model, model.flight.airspeed, station, ks, inflow, true, model.interference.enabled ? &w : nullptr);
   BladeStripAirload out;
   if (!a.loaded) return out;
   out.force = Eigen::Vector3d(a.force[0], a.force[1], a.force[2]);
@@ -155,7 +155,7 @@ BladeStripAirload blade_strip_airload(const FeatherStopModel& model, const Blade
 }
 
 template <class S>
-WingStripAirloadOf<S> wing_strip_airload_of(const FeatherStopModel& model, std::size_t strip, const S* q,
+WingStripAirloadOf<S> wing_strip_airload_of(const FeatherStopModel& model, double airspeed, std::size_t strip, const S* q,
                                             const S* q_dot, const Eigen::Vector3d& gust) {
   const auto& wp = model.wing_pylon;
   const std::size_t n = wp.modes.size();
@@ -173,7 +173,7 @@ WingStripAirloadOf<S> wing_strip_airload_of(const FeatherStopModel& model, std::
     torsion_rate += sd.phi_theta[strip] * q_dot[j];
   }
   aero::generic::WingMotion<S> m;
-  m.airspeed = S(flight.airspeed);
+  m.airspeed = S(airspeed);
   m.wing_alpha = flight.wing_angle_of_attack;
   // Eq. 96 reads V_P = -eta_dot - ...: that is the physics (a wing moving down meets the air from below)
   // only with eta positive up, so eta_dot is the upward rate, -phi_z q_dot (docs/THEORY.md's open question).
@@ -195,9 +195,9 @@ WingStripAirloadOf<S> wing_strip_airload_of(const FeatherStopModel& model, std::
   out.pitching_moment = out.detail.pitching;
   return out;
 }
-template WingStripAirloadOf<double> wing_strip_airload_of(const FeatherStopModel&, std::size_t, const double*,
+template WingStripAirloadOf<double> wing_strip_airload_of(const FeatherStopModel&, double, std::size_t, const double*,
                                                           const double*, const Eigen::Vector3d&);
-template WingStripAirloadOf<JacobianDual> wing_strip_airload_of(const FeatherStopModel&, std::size_t,
+template WingStripAirloadOf<JacobianDual> wing_strip_airload_of(const FeatherStopModel&, double, std::size_t,
                                                                 const JacobianDual*, const JacobianDual*,
                                                                 const Eigen::Vector3d&);
 
@@ -220,7 +220,7 @@ WingStripAirload wing_strip_airload(const FeatherStopModel& model, std::size_t s
     check.density = model.flight.density;
     (void)aero::wing_strip_loads(sec, check);  // throws naming the property
   }
-  const WingStripAirloadOf<double> a = wing_strip_airload_of(model, strip, q.data(), q_dot.data(), gust);
+  const WingStripAirloadOf<double> a = wing_strip_airload_of(model, model.flight.airspeed, strip, q.data(), q_dot.data(), gust);
   const auto& g = a.detail;
   out.detail = {g.v_P, g.v_T, g.inflow_angle, g.alpha, g.speed, g.cl, g.cd, g.lift, g.drag, g.thrust, g.inplane, g.pitching};
   out.force = Eigen::Vector3d(a.force_x, 0.0, a.force_z);

@@ -91,15 +91,16 @@ struct BladeStripAirloadOf {
 /// Without want_pitching_moment, pitching_moment (eq. 79, not needed by the equations of motion) stays zero.
 /// interference: the wing's perturbation velocity at the point (wing_interference_velocity_of), added to
 /// eq. 63's air velocity; null: none (the caller decides whether model.interference is enabled).
+/// airspeed: U in place of model.flight.airspeed (the equations' operating point; the double API passes the model's).
 template <class S>
-BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, const BladeStation& station,
+BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, double airspeed, const BladeStation& station,
                                               const BladeStripKinematicsOf<S>& k, const S& inflow,
                                               bool want_pitching_moment = true,
                                               const Vec3S<S>* interference = nullptr);
 /// The wing's perturbation velocity (eqs. 108-133) at offset_from_ca (X_F Y_F Z_F from the CA) [m/s]; for
 /// duals its derivative along the offset by the field's analytic gradient.
 template <class S>
-Vec3S<S> wing_interference_velocity_of(const FeatherStopModel& model, const Vec3S<S>& offset_from_ca);
+Vec3S<S> wing_interference_velocity_of(const FeatherStopModel& model, double airspeed, const Vec3S<S>& offset_from_ca);
 /// wing_strip_airload's force X, Z and pitching moment from the strip motion (q, q_dot of the modes).
 template <class S>
 struct WingStripAirloadOf {
@@ -107,7 +108,7 @@ struct WingStripAirloadOf {
   aero::generic::WingLoads<S> detail;
 };
 template <class S>
-WingStripAirloadOf<S> wing_strip_airload_of(const FeatherStopModel& model, std::size_t strip, const S* q,
+WingStripAirloadOf<S> wing_strip_airload_of(const FeatherStopModel& model, double airspeed, std::size_t strip, const S* q,
                                             const S* q_dot, const Eigen::Vector3d& gust);
 template <class S>
 S induced_velocity_rate_of(const FeatherStopModel& model, const S& nu, const S& thrust, double axial_velocity);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -49,7 +50,14 @@ double schedule_integral(const rotor::CollectiveSchedule& s, double t) {
 
 }  // namespace
 
+namespace {
+std::atomic<long> systems_built{0};
+}  // namespace
+
+long FeatherStopDynamics::built_count() { return systems_built.load(); }
+
 FeatherStopDynamics::FeatherStopDynamics(const FeatherStopModel& model) : model_(model) {
+  ++systems_built;
   validate(model_);
   const Rotor& rotor = model_.rotor;
   const int nw = static_cast<int>(model_.wing_pylon.modes.size());
@@ -643,7 +651,10 @@ struct Evaluation {
   S spring_torque_psi{0.0}, drive{0.0};
   S psi{0.0}, omega{0.0}, omega_dot{0.0};
   double collective = 0, collective_rate = 0, collective_offset = 0;
-  const BladeModeStiffness* stiffness = nullptr;  // the workspace's (its collective offset), else the system's
+  const BladeModeStiffness* stiffness = nullptr;  // the workspace's (its collective), else the system's
+  // The workspace's operating point (DynamicsWorkspace::set_*): NaN / true: the model's.
+  double fixed_collective = std::nan(""), rotor_speed = std::nan(""), airspeed = 0;
+  bool interference = true, blade_aero = true;
   bool gimbal_locked = false, want_outputs = false;
   bool cyclic_active = false;
   CyclicPitch cyclic;
@@ -683,6 +694,7 @@ struct Evaluation {
     nu = d.local_coordinates();
     nb = d.model().rotor.blade_count;
     modes = nu - kFirstMode;
+    airspeed = d.model().flight.airspeed;
     state = L.state_size;
     const auto sz = [](int k) { return static_cast<std::size_t>(k); };
     x.assign(sz(state), S(0.0));
@@ -727,13 +739,20 @@ struct DynamicsWorkspace::Impl {
   std::optional<Eigen::LDLT<MatrixXd>> ldlt[2];
   std::vector<JacobianDual> x_dot_dual;
   std::vector<double> x_dot;
-  // The evaluation parameter: collective offset and the blade stiffness at that collective (none: offset 0).
+  // The evaluation parameters: collective offset or constant collective and the blade stiffness at that
+  // collective (none: the system's), the operating point (rotor speed, airspeed, interference, blade strips).
   const FeatherStopDynamics* dynamics = nullptr;
-  double collective_offset = 0;
+  double collective_offset = 0, fixed_collective = std::nan(""), rotor_speed = std::nan(""), airspeed = 0;
+  bool interference = true, blade_aero = true;
   std::optional<BladeModeStiffness> stiffness;
   template <class S>
   void parameters(Evaluation<S>& e) const {
     e.collective_offset = collective_offset;
+    e.fixed_collective = fixed_collective;
+    e.rotor_speed = rotor_speed;
+    e.airspeed = airspeed;
+    e.interference = interference;
+    e.blade_aero = blade_aero;
     e.stiffness = stiffness ? &*stiffness : nullptr;
   }
 };
@@ -741,6 +760,7 @@ struct DynamicsWorkspace::Impl {
 DynamicsWorkspace::DynamicsWorkspace(const FeatherStopDynamics& d) : impl(std::make_unique<Impl>()) {
   Impl& w = *impl;
   w.dynamics = &d;
+  w.airspeed = d.model().flight.airspeed;
   w.value.size(d);
   w.dual.size(d);
   const auto& L = d.layout();
@@ -760,15 +780,49 @@ DynamicsWorkspace::DynamicsWorkspace(const FeatherStopDynamics& d) : impl(std::m
   for (auto& p : w.value.points) p.J.resize(3, d.local_coordinates());
 }
 DynamicsWorkspace::~DynamicsWorkspace() = default;
+void DynamicsWorkspace::update_stiffness() {
+  Impl& w = *impl;
+  w.stiffness.reset();
+  const FeatherStopDynamics& d = *w.dynamics;
+  if (d.modes_ == 0) return;
+  if (!std::isnan(w.fixed_collective)) w.stiffness = d.blade_stiffness(w.fixed_collective);
+  else if (w.collective_offset != 0.0)
+    w.stiffness = d.blade_stiffness(d.model_.rotor.controls.collective.value(0.0) + w.collective_offset);
+}
 void DynamicsWorkspace::set_collective_offset(double offset) {
   if (offset == impl->collective_offset) return;
   impl->collective_offset = offset;
-  impl->stiffness.reset();
-  const FeatherStopDynamics& d = *impl->dynamics;
-  if (offset != 0.0 && d.modes_ > 0) impl->stiffness = d.blade_stiffness(d.model_.rotor.controls.collective.value(0.0) + offset);
+  update_stiffness();
 }
 double DynamicsWorkspace::collective_offset() const { return impl->collective_offset; }
+void DynamicsWorkspace::set_collective(double collective) {
+  // NaN == NaN is false: compare the bits' meaning
+  const double old = impl->fixed_collective;
+  if (collective == old || (std::isnan(collective) && std::isnan(old))) return;
+  impl->fixed_collective = collective;
+  update_stiffness();
+}
+void DynamicsWorkspace::set_rotor_speed(double omega) {
+  if (!std::isnan(omega) && impl->dynamics->layout().psi >= 0)
+    throw std::logic_error("featherstop: a rotor speed parameter on a system whose rotor speed is free");
+  impl->rotor_speed = omega;
+}
+void DynamicsWorkspace::set_airspeed(double airspeed) {
+  impl->airspeed = std::isnan(airspeed) ? impl->dynamics->model().flight.airspeed : airspeed;
+}
+void DynamicsWorkspace::set_interference(bool on) { impl->interference = on; }
+void DynamicsWorkspace::set_blade_aerodynamics(bool on) { impl->blade_aero = on; }
 DynamicsWorkspace::DynamicsWorkspace(DynamicsWorkspace&&) noexcept = default;
+
+FeatherStopDynamics::RotorMotion FeatherStopDynamics::rotor_motion(double t, const VectorXd& x,
+                                                                  const DynamicsWorkspace& ws) const {
+  const double omega = ws.impl->rotor_speed;
+  if (layout_.psi >= 0 || std::isnan(omega)) return rotor_motion(t, x);
+  RotorMotion m;
+  m.psi = omega * t;  // as a constant schedule's integral
+  m.omega = omega;
+  return m;
+}
 DynamicsWorkspace& DynamicsWorkspace::operator=(DynamicsWorkspace&&) noexcept = default;
 
 namespace {
@@ -824,7 +878,7 @@ struct FeatherStopDynamics::Excitation {
   template <class S>
   void add(const Context<S>& c, Evaluation<S>& e) const {
     const FeatherStopModel& model = c.d.model_;
-    e.gust = gust_active(model) ? gust_velocity(model, e.time) : Vector3d::Zero();
+    e.gust = gust_active(model) ? gust_velocity(model, e.time, e.airspeed) : Vector3d::Zero();
     e.cyclic_active = cyclic_excitation_active(model);
     for (auto& v : e.cyclic_pitch_rate) v = S(0.0);
     e.cyclic = cyclic_pitch(model, e.time);
@@ -963,12 +1017,12 @@ struct FeatherStopDynamics::WingInterference {
   template <class S>
   void add(const Context<S>& c, Evaluation<S>& e) const {
     const BladeKinematics<S>& b = *c.blade;
-    e.strip_interference_on = b.has_strip && c.d.model_.interference.enabled;
+    e.strip_interference_on = b.has_strip && c.d.model_.interference.enabled && e.interference;
     if (!e.strip_interference_on) return;
     S off[3];
     b.mul3_a(b.strip.b, off);
     const Vec3S<S> o{off[0], off[1], off[2]};
-    e.strip_interference = wing_interference_velocity_of(c.d.model_, o);
+    e.strip_interference = wing_interference_velocity_of(c.d.model_, e.airspeed, o);
   }
   template <class S>
   void end_blade(const Context<S>&, Evaluation<S>&) const {}
@@ -1006,7 +1060,7 @@ struct FeatherStopDynamics::BladeAero {
     bk.flap = b.bv;
     bk.gust = e.gust;
     const BladeStripAirloadOf<S> load = blade_strip_airload_of(
-        d.model_, d.model_.rotor.stations[b.station], bk, e.inflow, false,
+        d.model_, e.airspeed, d.model_.rotor.stations[b.station], bk, e.inflow, false,
         e.strip_interference_on ? &e.strip_interference : nullptr);
     // The force acts at the quarter-chord point, so only the couple of eqs. 73-74 goes on the pitch
     // (the force's arm about the feathering axis supplies the rest of eq. 79's dQ).
@@ -1077,7 +1131,7 @@ struct FeatherStopDynamics::WingAero {
     const auto& wp = d.model_.wing_pylon;
     if (!(d.model_.flight.density > 0.0) || wp.strips.empty() || d.layout_.wing_modes == 0) return;
     for (std::size_t s = 0; s < wp.strips.size(); ++s) {
-      const WingStripAirloadOf<S> w = wing_strip_airload_of(d.model_, s, e.q(), e.qd(), e.gust);
+      const WingStripAirloadOf<S> w = wing_strip_airload_of(d.model_, e.airspeed, s, e.q(), e.qd(), e.gust);
       for (int i = 0; i < d.layout_.wing_modes; ++i) {
         const auto& sd = wp.modes[static_cast<std::size_t>(i)].strips;
         const S gi = sd.phi_x[s] * w.force_x + sd.phi_z[s] * w.force_z + sd.phi_theta[s] * w.pitching_moment;
@@ -1096,7 +1150,7 @@ struct FeatherStopDynamics::Vane {
     const FeatherStopDynamics& d = c.d;
     if (!vane_active(d.model_) || !(d.model_.flight.density > 0.0) || d.layout_.wing_modes == 0) return;
     const auto& vane = d.model_.excitation.vane;
-    const VaneLoadOf<S> vl = vane_load_of(d.model_, e.time, e.q(), e.qd());
+    const VaneLoadOf<S> vl = vane_load_of(d.model_, e.airspeed, e.time, e.q(), e.qd());
     for (int j = 0; j < d.layout_.wing_modes; ++j) {
       const auto jj = static_cast<std::size_t>(j);
       const S gf = vane.phi_x[jj] * vl.force[0] + vane.phi_y[jj] * vl.force[1] + vane.phi_z[jj] * vl.force[2];
@@ -1247,7 +1301,7 @@ void FeatherStopDynamics::blade_terms(Evaluation<S>& e) const {
   const Rotor& rotor = model_.rotor;
   const auto& st = rotor.stations;
   const int n = layout_.n, nu = local_;
-  const bool aero_on = model_.flight.density > 0.0 && rotor.airfoils != nullptr;
+  const bool aero_on = model_.flight.density > 0.0 && rotor.airfoils != nullptr && e.blade_aero;
   // The blade's own coordinates' jets sized for the usual few blade modes, or for the most.
   constexpr int kFew = 8, kMost = kMaxLocalCoordinates - kPsiK;
   BladeKinematics<S>& b = e.blade;
@@ -1328,16 +1382,25 @@ void FeatherStopDynamics::evaluate(double t, const S* x, bool gimbal_locked, Eva
     e.psi = x[L.psi];
     e.omega = x[n + L.psi];
     e.omega_dot = S(0.0);
+  } else if (!std::isnan(e.rotor_speed)) {  // the workspace's constant speed: a constant schedule's motion
+    e.psi = S(e.rotor_speed * t);
+    e.omega = S(e.rotor_speed);
+    e.omega_dot = S(0.0);
   } else {
     const RotorMotion m = rotor_motion(t, Eigen::VectorXd());
     e.psi = S(m.psi);
     e.omega = S(m.omega);
     e.omega_dot = S(m.omega_dot);
   }
-  e.collective = rotor.controls.collective.value(t);
-  if (e.collective_offset != 0.0) e.collective += e.collective_offset;
-  e.collective_rate = std::isnan(collective_rate_override) ? rotor.controls.collective.rate(t)
-                                                           : collective_rate_override;
+  if (!std::isnan(e.fixed_collective)) {
+    e.collective = e.fixed_collective;
+    e.collective_rate = std::isnan(collective_rate_override) ? 0.0 : collective_rate_override;
+  } else {
+    e.collective = rotor.controls.collective.value(t);
+    if (e.collective_offset != 0.0) e.collective += e.collective_offset;
+    e.collective_rate = std::isnan(collective_rate_override) ? rotor.controls.collective.rate(t)
+                                                             : collective_rate_override;
+  }
   e.inflow = L.inflow >= 0 ? x[L.inflow] : S(0.0);
   // The subsystems in their fixed order (for_each_subsystem), each adding to M and Q - bias (and to the
   // energies and powers) through one signature.
@@ -1403,8 +1466,8 @@ bool FeatherStopDynamics::finish(double t, const S* x, bool gimbal_locked, Evalu
   if (L.inflow >= 0) {
     // Free-stream velocity through the disk along -e3 (the direction of the induced flow): (-U E1).(-e3).
     const auto pf = kin::pylon_frame(model_.wing_pylon.conversion_angle, 0.0);
-    double axial = model_.flight.airspeed * pf[2];  // e3 . E1 (row-major)
-    if (gust_active(model_)) axial -= gust_velocity(model_, t).dot(Vector3d(pf[2], pf[5], pf[8]));  // eq. 142
+    double axial = e.airspeed * pf[2];  // e3 . E1 (row-major)
+    if (gust_active(model_)) axial -= gust_velocity(model_, t, e.airspeed).dot(Vector3d(pf[2], pf[5], pf[8]));  // eq. 142
     x_dot[L.inflow] = induced_velocity_rate_of(model_, e.inflow, e.thrust, axial);
   }
 
@@ -1513,19 +1576,24 @@ MatrixXd FeatherStopDynamics::jacobian(double t, const VectorXd& x, bool gimbal_
 
 void FeatherStopDynamics::state_outputs(double t, const double* xp, DynamicsOutputs& o) const {
   const CoordinateLayout& Lay = layout_;
-  const int n = Lay.n;
-  const Eigen::Map<const VectorXd> q(xp, n);
-  const Rotor& rotor = model_.rotor;
-  const int nb = rotor.blade_count;
   if (Lay.psi >= 0) {
     o.azimuth = xp[Lay.psi];
-    o.rotor_speed = xp[n + Lay.psi];
+    o.rotor_speed = xp[Lay.n + Lay.psi];
   } else {
     const RotorMotion m = rotor_motion(t, VectorXd());
     o.azimuth = m.psi;
     o.rotor_speed = m.omega;
   }
-  o.collective = rotor.controls.collective.value(t);
+  o.collective = model_.rotor.controls.collective.value(t);
+  blade_outputs(xp, o);
+}
+
+void FeatherStopDynamics::blade_outputs(const double* xp, DynamicsOutputs& o) const {
+  const CoordinateLayout& Lay = layout_;
+  const int n = Lay.n;
+  const Eigen::Map<const VectorXd> q(xp, n);
+  const Rotor& rotor = model_.rotor;
+  const int nb = rotor.blade_count;
   const double a_p = Lay.a_prime >= 0 ? q(Lay.a_prime) : 0.0, b_p = Lay.b_prime >= 0 ? q(Lay.b_prime) : 0.0;
   const auto& st = rotor.stations;
   const std::size_t tip = st.size() - 1;
@@ -1570,13 +1638,13 @@ void FeatherStopDynamics::fill_outputs(const double* xp, const Evaluation<double
   const int n = Lay.n, nu = local_;
   const Eigen::Map<const VectorXd> q(xp, n);
   const Rotor& rotor = model_.rotor;
-  state_outputs(e.time, xp, o);
+  o.azimuth = e.psi;  // the evaluation's motion and collective (the workspace's parameters)
+  o.rotor_speed = e.omega;
+  o.collective = e.collective;
+  blade_outputs(xp, o);
   o.q_ddot = Eigen::Map<const VectorXd>(e.qdd.data(), n);
   const VectorXd& qdd = o.q_ddot;
-  o.rotor_speed = e.omega;
   o.rotor_acceleration = Lay.psi >= 0 ? qdd(Lay.psi) : e.omega_dot;
-  o.azimuth = e.psi;
-  o.collective = e.collective;
   o.kinetic_energy = e.kinetic;
   o.potential_energy = e.potential;
   o.nonconservative_power = e.p_nc;
@@ -1714,6 +1782,7 @@ VectorXd FeatherStopDynamics::collective_corner(double t, const VectorXd& x, dou
   const CoordinateLayout& L = layout_;
   DynamicsWorkspace ws(*this);
   Evaluation<double>& e = ws.impl->value;
+  ws.impl->parameters(e);
   evaluate(t, x.data(), gimbal_locked, e, false, rate_before);
   VectorXd b = VectorXd::Zero(L.n);  // d p / d theta_c_dot
   const int nu = local_;
@@ -1740,6 +1809,7 @@ VectorXd FeatherStopDynamics::collective_corner(double t, const VectorXd& x, dou
 
 double FeatherStopDynamics::kinetic_energy(double t, const VectorXd& x, double collective_rate, bool gimbal_locked) const {
   DynamicsWorkspace ws(*this);
+  ws.impl->parameters(ws.impl->value);
   evaluate(t, x.data(), gimbal_locked, ws.impl->value, false, collective_rate);
   return ws.impl->value.kinetic;
 }

@@ -90,8 +90,30 @@ class DynamicsWorkspace {
   void set_collective_offset(double offset);
   [[nodiscard]] double collective_offset() const;
 
+  // The operating point of a system built once for many (the stability sweep: every rotor speed, airspeed
+  // and trim collective on one system): parameters of the evaluation, each as in a system built from the
+  // model with that value. NaN: the model's.
+  /// A constant rotor speed [rad/s] in place of the prescribed schedule: psi = Omega t, Omega_dot = 0.
+  /// Throws std::logic_error on a system whose rotor speed is free (a coordinate).
+  void set_rotor_speed(double omega);
+  /// The airspeed U [m/s] in place of the model's flight.airspeed (blade and wing strips, interference,
+  /// vane, inflow, gust timing).
+  void set_airspeed(double airspeed);
+  /// A constant collective [rad] in place of the schedule and the offset (its rate zero), the blade modes'
+  /// stiffness and damping at it (as set_collective_offset).
+  void set_collective(double collective);
+  /// false: the wing-blade interference off although the model has it on (the stability trim's
+  /// axisymmetric equilibrium).
+  void set_interference(bool on);
+  /// false: no blade airloads, as a model without airfoils (the stability's rotor derivatives: with and
+  /// without the blade strips).
+  void set_blade_aerodynamics(bool on);
+
   struct Impl;
   std::unique_ptr<Impl> impl;
+
+ private:
+  void update_stiffness();  // the blade stiffness at the collective the parameters give
 };
 
 /// The assembled system (built once from the model; const afterwards). Its equations are a fixed list
@@ -103,6 +125,9 @@ class FeatherStopDynamics {
   /// Validates the model (validate()) and precomputes the point data, foreshortening forms and the
   /// elastic blade stiffness K_el = diag(m_e omega_ref^2) - K_cf(Omega_ref).
   explicit FeatherStopDynamics(const FeatherStopModel& model);
+  /// Systems built so far in this process (constructor calls, any thread): what shows that a sweep builds
+  /// its system once, not once per point.
+  [[nodiscard]] static long built_count();
 
   [[nodiscard]] const CoordinateLayout& layout() const { return layout_; }
   [[nodiscard]] const FeatherStopModel& model() const { return model_; }
@@ -151,6 +176,8 @@ class FeatherStopDynamics {
     double psi = 0, omega = 0, omega_dot = 0;
   };
   [[nodiscard]] RotorMotion rotor_motion(double t, const Eigen::VectorXd& x) const;
+  /// The same at the workspace's rotor speed (set_rotor_speed).
+  [[nodiscard]] RotorMotion rotor_motion(double t, const Eigen::VectorXd& x, const DynamicsWorkspace& ws) const;
 
   /// Effective mass m_e of each blade mode (eq. 53, blade at rest, initial collective) [kg].
   [[nodiscard]] const std::vector<double>& blade_effective_masses() const { return stiffness_.effective_mass; }
@@ -213,6 +240,8 @@ class FeatherStopDynamics {
   static void for_each_subsystem(F&& f);
   template <class S>
   void blade_terms(Evaluation<S>& e) const;  // the blade loop of the blade-station subsystems
+  // The blade flap, lag and elastic pitch and the tip-path plane at o.azimuth.
+  void blade_outputs(const double* x, DynamicsOutputs& o) const;
   void fill_outputs(const double* x, const Evaluation<double>& e, double prescribed_power, double holding_torque,
                     DynamicsOutputs& o) const;
   void station_loads(const Eigen::Ref<const Eigen::VectorXd>& q, const Evaluation<double>& e,

@@ -84,8 +84,11 @@ SweptValue swept_harmonic(const SweptHarmonic& h, SweepPhase phase, double t0, d
 }
 
 Eigen::Vector3d gust_velocity(const FeatherStopModel& model, double t) {
+  return gust_velocity(model, t, model.flight.airspeed);
+}
+
+Eigen::Vector3d gust_velocity(const FeatherStopModel& model, double t, double U) {
   const Gust& g = model.excitation.gust;
-  const double U = model.flight.airspeed;
   // eq. 142
   return {-component_velocity(g.head_on, t, U), 0.0, -component_velocity(g.vertical, t, U)};
 }
@@ -127,7 +130,7 @@ bool vane_active(const FeatherStopModel& model) {
 }
 
 template <class S>
-VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, double t, const S* q, const S* q_dot) {
+VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, double airspeed, double t, const S* q, const S* q_dot) {
   using std::atan2;
   using std::cos;
   using std::sin;
@@ -147,8 +150,8 @@ VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, double t, const S* q, 
     theta_p += wp.modes[j].ca.phi_theta * q[j];  // the vane pitches with the pylon
   }
   // Air relative to the vane: free stream, gust (the vane is in the same air as wing and rotor), motion.
-  const Eigen::Vector3d g = gust_velocity(model, t);
-  const S air_x = (-model.flight.airspeed + g.x()) - v[0];
+  const Eigen::Vector3d g = gust_velocity(model, t, airspeed);
+  const S air_x = (-airspeed + g.x()) - v[0];
   const S air_z = (0.0 + g.z()) - v[2];
   const S v_T = -air_x;  // along the flight path, as the wing strips' eq. 97
   const S v_P = -air_z;  // upward into the lower surface (Z_F down), as eq. 96
@@ -162,8 +165,8 @@ VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, double t, const S* q, 
   r.force[2] = r.lift * (-cos(phi));
   return r;
 }
-template VaneLoadOf<double> vane_load_of(const FeatherStopModel&, double, const double*, const double*);
-template VaneLoadOf<JacobianDual> vane_load_of(const FeatherStopModel&, double, const JacobianDual*,
+template VaneLoadOf<double> vane_load_of(const FeatherStopModel&, double, double, const double*, const double*);
+template VaneLoadOf<JacobianDual> vane_load_of(const FeatherStopModel&, double, double, const JacobianDual*,
                                                const JacobianDual*);
 
 VaneLoad vane_load(const FeatherStopModel& model, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot) {
@@ -176,7 +179,7 @@ VaneLoad vane_load(const FeatherStopModel& model, double t, const Eigen::VectorX
   if (q.size() != n || q_dot.size() != n)
     throw std::invalid_argument("vane load: expected " + std::to_string(n) + " modal coordinates and rates, found " +
                                 std::to_string(q.size()) + " and " + std::to_string(q_dot.size()));
-  const VaneLoadOf<double> l = vane_load_of(model, t, q.data(), q_dot.data());
+  const VaneLoadOf<double> l = vane_load_of(model, model.flight.airspeed, t, q.data(), q_dot.data());
   r.incidence = l.incidence;
   r.lift = l.lift;
   r.force = Eigen::Vector3d(l.force[0], l.force[1], l.force[2]);

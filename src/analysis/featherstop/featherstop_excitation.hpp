@@ -21,6 +21,8 @@ struct SweptValue {
 
 /// Gust velocity V_g of eq. 142 in X_F Y_F Z_F [m/s] at time t (wing and rotor meet it together).
 [[nodiscard]] Eigen::Vector3d gust_velocity(const FeatherStopModel& model, double t);
+/// The same at airspeed U (a 1-cosine gust lasts length / U) in place of model.flight.airspeed.
+[[nodiscard]] Eigen::Vector3d gust_velocity(const FeatherStopModel& model, double t, double airspeed);
 /// True when a gust component has a shape and a nonzero amplitude.
 [[nodiscard]] bool gust_active(const FeatherStopModel& model);
 
@@ -43,14 +45,15 @@ struct VaneLoad {
 [[nodiscard]] VaneLoad vane_load(const FeatherStopModel& model, double t, const Eigen::VectorXd& q,
                                  const Eigen::VectorXd& q_dot);
 /// The vane's incidence, lift and force for any scalar type S (double, or Dual for the Jacobian), from
-/// the wing-pylon coordinates q and rates q_dot (arrays of the mode count); vane_load calls this.
+/// the wing-pylon coordinates q and rates q_dot (arrays of the mode count), at airspeed U in place of
+/// model.flight.airspeed; vane_load calls this with the model's.
 template <class S>
 struct VaneLoadOf {
   S incidence{0.0}, lift{0.0};
   S force[3] = {S(0.0), S(0.0), S(0.0)};
 };
 template <class S>
-VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, double t, const S* q, const S* q_dot);
+VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, double airspeed, double t, const S* q, const S* q_dot);
 /// True when the vane has area and lift slope > 0 (its airload acts even at zero incidence: damping).
 [[nodiscard]] bool vane_active(const FeatherStopModel& model);
 

@@ -24,10 +24,6 @@ using featherstop::FeatherStopModel;
 
 namespace {
 
-bool gimbal_locked_in(const FeatherStopModel& m) {
-  return m.rotor.flapping == featherstop::FlappingModel::gimbal && m.rotor.gimbal.lockout.locked_from_start;
-}
-
 double twist_at(const featherstop::Rotor& r, double radius) {
   const auto& s = r.stations;
   if (s.empty()) return 0.0;
@@ -51,35 +47,24 @@ struct InnerTrim {
   }
 };
 
-// The trim's one system: the model without interference (axisymmetric equilibrium), built once; the
-// collective is the workspace's parameter (an offset from the model's), not a rebuilt model. The one copy of
-// the model stays: interference is read by the built system (FeatherStopDynamics), not a workspace parameter,
-// and the linearisation after the trim needs the system with it.
+// The trim at one operating point on the sweep's system: interference off (axisymmetric equilibrium), every
+// collective tried a parameter of the system's workspace (an offset from the system's), not a rebuilt model.
 struct TrimSystem {
-  explicit TrimSystem(const FeatherStopModel& m)
-      : dyn(without_interference(m)),
-        ws(dyn),
-        locked(gimbal_locked_in(m)),
-        sel(select_states(dyn, locked)),
-        base_collective(m.rotor.controls.collective.value(0.0)) {}
-  TrimSystem(const TrimSystem&) = delete;  // ws points at dyn
-  TrimSystem& operator=(const TrimSystem&) = delete;
-  static FeatherStopModel without_interference(FeatherStopModel m) {
-    m.interference.enabled = false;
-    return m;
-  }
-  void set_collective(double c) { ws.set_collective_offset(c - base_collective); }
-  const FeatherStopDynamics dyn;
-  featherstop::DynamicsWorkspace ws;
+  TrimSystem(OperatingSystem& s, double rotor_speed, double airspeed)
+      : sys(s), dyn(s.dynamics()), omega(rotor_speed), U(airspeed), locked(s.gimbal_locked(rotor_speed)),
+        sel(select_states(dyn, locked)) {}
+  featherstop::DynamicsWorkspace& at(double c) { return sys.trim_workspace(omega, U, c); }
+  OperatingSystem& sys;
+  const FeatherStopDynamics& dyn;
+  const double omega, U;
   const bool locked;
   const StateSelection sel;
-  const double base_collective;
 };
 
 // Newton on q_ddot = 0 (and the induced-velocity rate) over the selected coordinates at t = 0, at the
 // collective c. start: a neighbouring equilibrium's state (continuation), else the undeflected state.
 InnerTrim solve_coordinates(TrimSystem& sys, double c, const TrimSettings& s, const VectorXd* start = nullptr) {
-  sys.set_collective(c);
+  featherstop::DynamicsWorkspace& ws = sys.at(c);
   const FeatherStopDynamics& dyn = sys.dyn;
   const bool locked = sys.locked;
   const StateSelection& sel = sys.sel;
@@ -89,7 +74,7 @@ InnerTrim solve_coordinates(TrimSystem& sys, double c, const TrimSettings& s, co
   r.x = dyn.undeflected_state();
   VectorXd xd(dyn.layout().state_size);
   auto residual = [&](const VectorXd& x, featherstop::DynamicsOutputs* o) {
-    if (!dyn.rhs(0.0, x.data(), locked, xd.data(), sys.ws, o))
+    if (!dyn.rhs(0.0, x.data(), locked, xd.data(), ws, o))
       throw PointError(Status::not_finite, "stability trim: the equations of motion are not finite");
     VectorXd res(nu);
     for (int k = 0; k < nc; ++k) res(k) = xd(sel.states[static_cast<std::size_t>(nc + k)]);
@@ -110,7 +95,7 @@ InnerTrim solve_coordinates(TrimSystem& sys, double c, const TrimSettings& s, co
   }
   bool step_met = nu == 0;
   for (int it = 0; it < s.max_iterations && nu > 0; ++it) {
-    const MatrixXd J = state_jacobian(dyn, sel, 0.0, r.x, locked, &sys.ws);
+    const MatrixXd J = state_jacobian(dyn, sel, 0.0, r.x, locked, &ws);
     MatrixXd Jr(nu, nu);
     for (int a = 0; a < nu; ++a)
       for (int b = 0; b < nu; ++b)
@@ -148,24 +133,35 @@ InnerTrim solve_coordinates(TrimSystem& sys, double c, const TrimSettings& s, co
 
 }  // namespace
 
-FeatherStopModel operating_model(const FeatherStopModel& base, double rotor_speed, double airspeed) {
-  // One model per operating point, the one copy of it: the rotor speed (prescribed schedule, gimbal lockout)
-  // and the airspeed are read by the system built from it (FeatherStopDynamics: the speed schedule, the
-  // airloads' flight condition), which has no workspace parameter for them; trim_equilibrium takes it over.
-  FeatherStopModel m = base;
-  m.rotor.speed.mode = featherstop::RotorSpeedMode::prescribed;
-  m.rotor.speed.schedule = rotor::CollectiveSchedule::constant(rotor_speed);
-  m.rotor.controls.collective = rotor::CollectiveSchedule::constant(base.rotor.controls.collective.value(0.0));
-  m.flight.airspeed = airspeed;
-  m.excitation.gust = featherstop::Gust{};
-  m.excitation.cyclic = featherstop::CyclicExcitation{};
-  m.excitation.vane.oscillation.amplitude = 0.0;
-  auto& lock = m.rotor.gimbal.lockout;
-  if (lock.at_time == 0.0 || (lock.below_rotor_speed >= 0.0 && rotor_speed < lock.below_rotor_speed))
-    lock.locked_from_start = true;
-  lock.at_time = -1.0;
-  lock.below_rotor_speed = -1.0;
-  return m;
+OperatingSystem::OperatingSystem(const FeatherStopModel& base, double rotor_speed, double airspeed)
+    : flapping_(base.rotor.flapping),
+      lockout_(base.rotor.gimbal.lockout),
+      dyn_(operating_model(base, rotor_speed, airspeed)),
+      ws_(dyn_),
+      base_collective_(dyn_.model().rotor.controls.collective.value(0.0)) {}
+
+bool OperatingSystem::gimbal_locked(double rotor_speed) const {
+  return featherstop::gimbal_locked_at(flapping_, lockout_, rotor_speed);
+}
+
+featherstop::DynamicsWorkspace& OperatingSystem::trim_workspace(double rotor_speed, double airspeed, double collective) {
+  ws_.set_rotor_speed(rotor_speed);
+  ws_.set_airspeed(airspeed);
+  ws_.set_interference(false);
+  ws_.set_blade_aerodynamics(true);
+  ws_.set_collective(std::nan(""));
+  ws_.set_collective_offset(collective - base_collective_);
+  return ws_;
+}
+
+featherstop::DynamicsWorkspace& OperatingSystem::linear_workspace(double rotor_speed, double airspeed, double collective,
+                                                                  bool blade_aerodynamics) {
+  ws_.set_rotor_speed(rotor_speed);
+  ws_.set_airspeed(airspeed);
+  ws_.set_interference(true);
+  ws_.set_blade_aerodynamics(blade_aerodynamics);
+  ws_.set_collective(collective);  // in place of the schedule and the offset
+  return ws_;
 }
 
 namespace {
@@ -173,7 +169,7 @@ namespace {
 // Static stability of an equilibrium: the sign of det(-d q_ddot / d q) over the coordinates (rates zero),
 // and the largest blade flap |beta_k| = |a' cos psi_k + b' sin psi_k| at t = 0 against the gimbal's stops.
 std::string static_state(TrimSystem& sys, double c, const VectorXd& x) {
-  sys.set_collective(c);
+  featherstop::DynamicsWorkspace& ws = sys.at(c);
   const FeatherStopDynamics& dyn = sys.dyn;
   const FeatherStopModel& base = dyn.model();
   const bool locked = sys.locked;
@@ -181,7 +177,7 @@ std::string static_state(TrimSystem& sys, double c, const VectorXd& x) {
   const int nc = sel.displacement_count();
   std::string out;
   if (nc > 0) {
-    const MatrixXd J = state_jacobian(dyn, sel, 0.0, x, locked, &sys.ws);
+    const MatrixXd J = state_jacobian(dyn, sel, 0.0, x, locked, &ws);
     // det(s I - A) at s = 0 is det(-d q_ddot/d q) (rates zero); the polynomial grows without bound, so a
     // negative value means a real root s > 0 in the coordinates' frame (rotating coordinates included).
     const double d = (-J.block(nc, 0, nc, nc)).determinant();
@@ -207,17 +203,25 @@ std::string static_state(TrimSystem& sys, double c, const VectorXd& x) {
 
 }  // namespace
 
-Equilibrium trim_equilibrium(FeatherStopModel model, const TrimSettings& settings) {
-  const double omega = model.rotor.speed.schedule.value(0.0);
+Equilibrium trim_equilibrium(const FeatherStopModel& model, const TrimSettings& settings) {
+  const double omega = model.rotor.speed.schedule.value(0.0), U = model.flight.airspeed;
+  OperatingSystem system(model, omega, U);
+  return trim_equilibrium(system, omega, U, settings);
+}
+
+Equilibrium trim_equilibrium(OperatingSystem& system, double omega, double airspeed, const TrimSettings& settings) {
+  const FeatherStopModel& model = system.model();
   const bool aero = model.flight.density > 0.0 && model.rotor.airfoils != nullptr;
-  const bool wind = settings.windmilling && aero && (omega > 0.0 || model.flight.airspeed > 0.0);
+  const bool wind = settings.windmilling && aero && (omega > 0.0 || airspeed > 0.0);
   Equilibrium eq;
-  eq.gimbal_locked = gimbal_locked_in(model);
-  double c = model.rotor.controls.collective.value(0.0);
+  eq.rotor_speed = omega;
+  eq.airspeed = airspeed;
+  eq.gimbal_locked = system.gimbal_locked(omega);
+  double c = system.base_collective();
   InnerTrim in;
-  const std::string where = fmt::format("{:.2f} rpm, {:.3f} m/s", omega / kRpmToRadPerSec, model.flight.airspeed);
+  const std::string where = fmt::format("{:.2f} rpm, {:.3f} m/s", omega / kRpmToRadPerSec, airspeed);
   const VectorXd* neighbour = settings.continuation && settings.start_state.size() > 0 ? &settings.start_state : nullptr;
-  TrimSystem sys(model);  // built once; every collective below is a parameter of its workspace
+  TrimSystem sys(system, omega, airspeed);  // every collective below is a parameter of the system's workspace
   if (!wind) {
     in = solve_coordinates(sys, c, settings);
     if (!in.converged && neighbour != nullptr) in = solve_coordinates(sys, c, settings, neighbour);
@@ -226,7 +230,7 @@ Equilibrium trim_equilibrium(FeatherStopModel model, const TrimSettings& setting
     // Holding torque against collective: bracketed and solved by Illinois steps; first guess zero angle
     // of attack at 3/4 R (the eq. 134 idea) or the caller's (a neighbouring point's) collective.
     const double r75 = 0.75 * model.rotor.radius;
-    if (model.flight.airspeed > 0.0) c = std::atan2(model.flight.airspeed, omega * r75) - twist_at(model.rotor, r75);
+    if (airspeed > 0.0) c = std::atan2(airspeed, omega * r75) - twist_at(model.rotor, r75);
     if (std::isfinite(settings.initial_collective)) c = settings.initial_collective;
     // Every converged equilibrium of this point by collective. A collective's Newton starts from the one of
     // the nearest collective, then the undeflected state, then the neighbouring point's; failing those, a
@@ -342,8 +346,6 @@ Equilibrium trim_equilibrium(FeatherStopModel model, const TrimSettings& setting
     if (!in.converged) in = solve_at(c);
     if (!in.converged) throw PointError(Status::not_converged, "stability trim at " + where + ": " + in.failure());
   }
-  model.rotor.controls.collective = rotor::CollectiveSchedule::constant(c);  // the point's model, not a copy
-  eq.model = std::move(model);
   eq.collective = c;
   eq.x = in.x;
   eq.torque = in.torque;
@@ -542,21 +544,28 @@ MatrixXd MultibladeTransform::transform(const MatrixXd& A, double psi, double om
 
 // ------------------------------------------------------------------------------------ linear model
 
-// The equilibrium is moved in; dyn_ keeps a copy of its model (a FeatherStopDynamics owns what it is built from).
-LinearModel::LinearModel(Equilibrium eq, DerivativeAerodynamics aero)
-    : eq_(std::move(eq)),
+// On the sweep's system: the equilibrium's operating point and collective are its workspace's parameters.
+LinearModel::LinearModel(OperatingSystem& system, Equilibrium eq, DerivativeAerodynamics aero, bool blade_aerodynamics)
+    : sys_(&system),
+      eq_(std::move(eq)),
       aero_(std::move(aero)),
-      dyn_(eq_.model),
-      sel_(select_states(dyn_, eq_.gimbal_locked)),
-      mbc_(dyn_, sel_),
-      omega_(eq_.model.rotor.speed.schedule.value(0.0)) {}
+      blade_aero_(blade_aerodynamics),
+      sel_(select_states(system.dynamics(), eq_.gimbal_locked)),
+      mbc_(system.dynamics(), sel_),
+      omega_(eq_.rotor_speed) {}
+
+featherstop::DynamicsWorkspace& LinearModel::workspace() const {
+  return sys_->linear_workspace(eq_.rotor_speed, eq_.airspeed, eq_.collective, blade_aero_);
+}
 
 MatrixXd LinearModel::A(double t) const {
-  MatrixXd a = state_jacobian(dyn_, sel_, t, eq_.x, eq_.gimbal_locked);
+  const FeatherStopDynamics& dyn = dynamics();
+  featherstop::DynamicsWorkspace& ws = workspace();
+  MatrixXd a = state_jacobian(dyn, sel_, t, eq_.x, eq_.gimbal_locked, &ws);
   if (aero_.enabled) {
     // Derivative rotor aerodynamics on the wing-pylon coordinates: q_ddot += M^-1 E (-K q - C q_dot).
     const int n = sel_.displacement_count();
-    const MatrixXd M = dyn_.mass_matrix(t, eq_.x);
+    const MatrixXd M = dyn.mass_matrix(t, eq_.x, ws);
     MatrixXd Ms(n, n);
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
@@ -577,13 +586,13 @@ MatrixXd LinearModel::A(double t) const {
 
 MatrixXd LinearModel::A_fixed(double t) const {
   if (!mbc_.rotating_coordinates() || omega_ == 0.0) return A(t);
-  const double psi = dyn_.rotor_motion(t, eq_.x).psi;
+  const double psi = dynamics().rotor_motion(t, eq_.x, workspace()).psi;
   return mbc_.transform(A(t), psi, omega_);
 }
 
 MatrixXd LinearModel::fixed_mass() const {
   const int n = sel_.displacement_count();
-  const MatrixXd M = dyn_.mass_matrix(0.0, eq_.x);
+  const MatrixXd M = dynamics().mass_matrix(0.0, eq_.x, workspace());
   MatrixXd Ms(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
@@ -596,10 +605,11 @@ double LinearModel::base_state_drift(int samples) const {
   if (omega_ == 0.0) samples = 1;
   const double period = omega_ > 0.0 ? 2.0 * kPi / omega_ : 0.0;
   double worst = 0.0;
-  VectorXd xd;
+  VectorXd xd(dynamics().layout().state_size);
+  featherstop::DynamicsWorkspace& ws = workspace();
   for (int j = 0; j < samples; ++j) {
     const double t = period * j / samples;
-    if (!dyn_.rhs(t, eq_.x, eq_.gimbal_locked, xd)) return std::nan("");
+    if (!dynamics().rhs(t, eq_.x.data(), eq_.gimbal_locked, xd.data(), ws)) return std::nan("");
     for (int s = sel_.displacement_count(); s < sel_.size(); ++s)
       worst = std::max(worst, std::abs(xd(sel_.states[static_cast<std::size_t>(s)])));
   }
@@ -653,7 +663,7 @@ FloquetResult floquet(const LinearModel& model, int steps) {
   const auto& dyn = model.dynamics();
   for (int k = 0; k < steps; ++k) {
     const double t = k * h;
-    const double psi = dyn.rotor_motion(t, model.equilibrium().x).psi;
+    const double psi = dyn.rotor_motion(t, model.equilibrium().x, model.workspace()).psi;
     const MatrixXd s = model.multiblade().rotating_coordinates() ? model.multiblade().S(psi, omega) : MatrixXd::Identity(m, m);
     sinv[static_cast<std::size_t>(k)] = s.inverse().cast<std::complex<double>>() * phi[static_cast<std::size_t>(k)].cast<std::complex<double>>();
   }

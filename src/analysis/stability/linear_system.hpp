@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "analysis/featherstop/featherstop_dynamics.hpp"
+#include "analysis/featherstop/featherstop_operating.hpp"  // operating_model
 #include "core/diagnostics.hpp"
 #include "core/summary.hpp"
 #include "data/featherstop_model.hpp"
@@ -32,9 +33,47 @@ class PointError : public SolverError {
   Status status;
 };
 
+using featherstop::operating_model;
+
+/// The stability analysis' one system, built once for a sweep: the feather-stop system of the model at a
+/// prescribed constant rotor speed and collective without excitation (operating_model), and one reusable
+/// workspace. An operating point (rotor speed, airspeed), the trim's collective, the trim's interference off
+/// and the rotor derivatives' blade strips off are parameters of that workspace
+/// (featherstop::DynamicsWorkspace::set_*), each as in a system built from a model with that value: no model
+/// copy or rebuilt system per point, per trim residual or per linearisation.
+class OperatingSystem {
+ public:
+  /// base: the case's model (any rotor speed mode and schedules); the system is built from
+  /// operating_model(base, rotor_speed, airspeed) (which values matters only for the check of the model).
+  OperatingSystem(const featherstop::FeatherStopModel& base, double rotor_speed, double airspeed);
+  OperatingSystem(const OperatingSystem&) = delete;  // the workspace points at the system
+  OperatingSystem& operator=(const OperatingSystem&) = delete;
+  [[nodiscard]] const featherstop::FeatherStopDynamics& dynamics() const { return dyn_; }
+  [[nodiscard]] const featherstop::FeatherStopModel& model() const { return dyn_.model(); }
+  /// The collective the system is built at (the case's at t = 0) [rad].
+  [[nodiscard]] double base_collective() const { return base_collective_; }
+  /// The gimbal held (locked from the start, or by its lockout at this rotor speed).
+  [[nodiscard]] bool gimbal_locked(double rotor_speed) const;
+  /// The workspace at the operating point with the trim's settings: interference off (axisymmetric
+  /// equilibrium), blade strips on, the collective an offset from base_collective().
+  featherstop::DynamicsWorkspace& trim_workspace(double rotor_speed, double airspeed, double collective);
+  /// The workspace at the operating point for the linearisation: interference as the model has it, the
+  /// collective constant at `collective`, blade strips on or off.
+  featherstop::DynamicsWorkspace& linear_workspace(double rotor_speed, double airspeed, double collective,
+                                                   bool blade_aerodynamics = true);
+
+ private:
+  featherstop::FlappingModel flapping_;  // the base's, for gimbal_locked()
+  featherstop::FlappingLockout lockout_;
+  featherstop::FeatherStopDynamics dyn_;
+  featherstop::DynamicsWorkspace ws_;
+  double base_collective_ = 0;
+};
+
 /// The equilibrium the linearisation is taken about.
 struct Equilibrium {
-  featherstop::FeatherStopModel model;  ///< constant rotor speed and airspeed, collective offset applied
+  double rotor_speed = 0;               ///< [rad/s] (constant)
+  double airspeed = 0;                  ///< [m/s]
   Eigen::VectorXd x;                    ///< full first-order state at t = 0 (rotating-frame coordinates)
   double collective = 0;                ///< collective at the equilibrium [rad]
   double torque = 0;                    ///< rotor holding torque at the equilibrium [N m]
@@ -44,12 +83,6 @@ struct Equilibrium {
   int torque_evaluations = 0;           ///< collectives tried by the windmilling trim (0: not windmilling)
   bool gimbal_locked = false;
 };
-
-/// The model at a constant rotor speed and airspeed: prescribed speed (the rotor speed is not a degree
-/// of freedom of the linear analysis), constant collective (the schedule's value at t = 0), no gusts or
-/// swept excitation (the steady vane incidence stays).
-[[nodiscard]] featherstop::FeatherStopModel operating_model(const featherstop::FeatherStopModel& base,
-                                                            double rotor_speed, double airspeed);
 
 /// Static equilibrium of every coordinate at t = 0 with rates zero (Newton on q_ddot with the state
 /// Jacobian), the collective for zero holding torque when windmilling (the rotor turning). Interference
@@ -62,9 +95,12 @@ struct Equilibrium {
 /// Throws SolverError, with the reason, when the coordinates' Newton does not converge or no zero-torque
 /// collective exists in the search; that message gives the torque range of the converged equilibria and
 /// the static stability of the one nearest zero torque (divergent, blade on a flapping stop).
-/// The model is taken by value: an operating_model() passed as a temporary becomes the equilibrium's model
-/// (with the trimmed collective) without a copy.
-[[nodiscard]] Equilibrium trim_equilibrium(featherstop::FeatherStopModel model, const TrimSettings& settings);
+/// On the sweep's system at (rotor_speed, airspeed): every collective and Newton step a parameter of its workspace.
+[[nodiscard]] Equilibrium trim_equilibrium(OperatingSystem& system, double rotor_speed, double airspeed,
+                                           const TrimSettings& settings);
+/// The same for one model at its own rotor speed (the schedule's at t = 0) and airspeed: an operating model
+/// (operating_model()) built into a system of its own.
+[[nodiscard]] Equilibrium trim_equilibrium(const featherstop::FeatherStopModel& model, const TrimSettings& settings);
 
 /// Which states of the feather-stop first-order state the linear analysis keeps: coordinates except psi
 /// and a clamped gimbal, their rates, the induced velocity; not the work state.
@@ -121,11 +157,16 @@ class MultibladeTransform {
   bool rotating_ = false, two_bladed_ = false;
 };
 
-/// Builds the dynamics of an equilibrium once per operating point.
+/// The linearisation about an equilibrium on the sweep's system (its workspace set to the equilibrium's
+/// operating point and collective before every evaluation). blade_aerodynamics false: without the blade
+/// strips (the rotor derivatives' reference).
 class LinearModel {
  public:
-  explicit LinearModel(Equilibrium eq, DerivativeAerodynamics aero = {});
-  [[nodiscard]] const featherstop::FeatherStopDynamics& dynamics() const { return dyn_; }
+  LinearModel(OperatingSystem& system, Equilibrium eq, DerivativeAerodynamics aero = {},
+              bool blade_aerodynamics = true);
+  [[nodiscard]] const featherstop::FeatherStopDynamics& dynamics() const { return sys_->dynamics(); }
+  /// The system's workspace at this model's point (valid until the system's workspace is set elsewhere).
+  [[nodiscard]] featherstop::DynamicsWorkspace& workspace() const;
   [[nodiscard]] const StateSelection& selection() const { return sel_; }
   [[nodiscard]] const MultibladeTransform& multiblade() const { return mbc_; }
   [[nodiscard]] const Equilibrium& equilibrium() const { return eq_; }
@@ -141,9 +182,10 @@ class LinearModel {
   [[nodiscard]] double base_state_drift(int samples) const;
 
  private:
+  OperatingSystem* sys_;
   Equilibrium eq_;
   DerivativeAerodynamics aero_;
-  featherstop::FeatherStopDynamics dyn_;
+  bool blade_aero_ = true;
   StateSelection sel_;
   MultibladeTransform mbc_;
   double omega_ = 0;

@@ -15,21 +15,20 @@ Eigen::MatrixXd RotorDerivatives::damping_per_q(double airspeed) const {
 RotorDerivatives rotor_derivatives(const featherstop::FeatherStopModel& base, double omega, double U,
                                    const TrimSettings& trim) {
   if (base.wing_pylon.modes.empty()) throw std::invalid_argument("rotor derivatives: the model has no wing-pylon modes");
-  return rotor_derivatives(trim_equilibrium(operating_model(base, omega, U), trim));
+  OperatingSystem system(base, omega, U);
+  return rotor_derivatives(system, trim_equilibrium(system, omega, U, trim));
 }
 
-RotorDerivatives rotor_derivatives(const Equilibrium& eq) {
-  const auto& base = eq.model;
+RotorDerivatives rotor_derivatives(OperatingSystem& system, const Equilibrium& eq) {
+  const auto& base = system.model();
   const int nw = static_cast<int>(base.wing_pylon.modes.size());
   if (nw == 0) throw std::invalid_argument("rotor derivatives: the model has no wing-pylon modes");
-  const double U = base.flight.airspeed;
-  Equilibrium bare = eq;
-  bare.model.rotor.airfoils = nullptr;
-  const LinearModel with(eq), without(bare);
+  const double U = eq.airspeed;
+  const LinearModel with(system, eq), without(system, eq, {}, false);  // without: no blade strips
   const Eigen::MatrixXd a1 = with.A(0.0), a0 = without.A(0.0);
   const auto& sel = with.selection();
   const int n = sel.displacement_count();
-  const Eigen::MatrixXd M = with.dynamics().mass_matrix(0.0, eq.x);
+  const Eigen::MatrixXd M = with.dynamics().mass_matrix(0.0, eq.x, with.workspace());
   Eigen::MatrixXd Ms(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)

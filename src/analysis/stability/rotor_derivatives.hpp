@@ -31,7 +31,8 @@ struct RotorDerivatives {
 [[nodiscard]] RotorDerivatives rotor_derivatives(const featherstop::FeatherStopModel& base, double rotor_speed,
                                                  double airspeed, const TrimSettings& trim);
 
-/// The same about an equilibrium already found (its model at the operating point).
-[[nodiscard]] RotorDerivatives rotor_derivatives(const Equilibrium& eq);
+/// The same about an equilibrium already found on the sweep's system (with and without the blade strips:
+/// a parameter of its workspace).
+[[nodiscard]] RotorDerivatives rotor_derivatives(OperatingSystem& system, const Equilibrium& eq);
 
 }  // namespace ff::stability

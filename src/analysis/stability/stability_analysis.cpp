@@ -29,10 +29,15 @@ CoordinateInfo coordinate_info(const LinearModel& model) {
 
 PointResult analyse_point(const featherstop::FeatherStopModel& base, double omega, double airspeed,
                           const StabilityOptions& o) {
+  OperatingSystem system(base, omega, airspeed);
+  return analyse_point(system, omega, airspeed, o);
+}
+
+PointResult analyse_point(OperatingSystem& system, double omega, double airspeed, const StabilityOptions& o) {
   PointResult r;
   r.rotor_speed = omega;
   r.airspeed = airspeed;
-  Equilibrium eq = trim_equilibrium(operating_model(base, omega, airspeed), o.trim);  // one model copy per point
+  Equilibrium eq = trim_equilibrium(system, omega, airspeed, o.trim);  // on the sweep's system: no model copy
   r.collective = eq.collective;
   r.torque = eq.torque;
   r.trim_residual = eq.residual;
@@ -43,14 +48,14 @@ PointResult analyse_point(const featherstop::FeatherStopModel& base, double omeg
   r.summary.counters.evaluations = eq.torque_evaluations;
   r.summary.counters.points = 1;
   r.trim_state = eq.x;
-  if (o.rotor_derivatives && !eq.model.wing_pylon.modes.empty() && eq.model.rotor.airfoils) {
-    const RotorDerivatives d = rotor_derivatives(eq);
+  if (o.rotor_derivatives && !system.model().wing_pylon.modes.empty() && system.model().rotor.airfoils) {
+    const RotorDerivatives d = rotor_derivatives(system, eq);
     r.rotor_stiffness = d.stiffness;
     r.rotor_damping = d.damping;
     r.dynamic_pressure = d.dynamic_pressure;
   }
   DerivativeAerodynamics aero = o.derivative_law ? o.derivative_law(omega, airspeed) : o.derivative_aero;
-  const LinearModel lm(std::move(eq), std::move(aero));
+  const LinearModel lm(system, std::move(eq), std::move(aero));
   const CoordinateInfo info = coordinate_info(lm);
   r.coordinates = info.names;
   r.base_drift = lm.base_state_drift(o.residual_samples);
@@ -112,10 +117,10 @@ double margin_of(const Mode& m, double threshold) {
   return m.damping_ratio - threshold;
 }
 
-PointResult safe_point(const featherstop::FeatherStopModel& base, double omega, double U, const StabilityOptions& o) {
+PointResult safe_point(OperatingSystem& system, double omega, double U, const StabilityOptions& o) {
   PointResult r;
   try {
-    r = analyse_point(base, omega, U, o);
+    r = analyse_point(system, omega, U, o);
   } catch (const PointError& e) {
     r = PointResult{};
     r.summary.status = e.status;
@@ -156,15 +161,16 @@ struct Crossing {
 
 // Bisection on the tracked mode between a stable lower and an unstable upper airspeed; each trial point is
 // continued by MAC from the stable side's mode.
-Crossing refine(const featherstop::FeatherStopModel& base, double omega, double a, double b, Mode lo, Mode hi,
+Crossing refine(OperatingSystem& system, double omega, double a, double b, Mode lo, Mode hi,
                 const PointResult& lo_point, const StabilityOptions& o) {
+  const featherstop::FeatherStopModel& base = system.model();
   Crossing c;
   double ga = margin_of(lo, o.damping_threshold), gb = margin_of(hi, o.damping_threshold);
   while (b - a > o.boundary_tolerance && c.evaluations < 60) {
     const double m = 0.5 * (a + b);
     StabilityOptions trial = warm_started(o, base, &lo_point, omega, m);
     trial.rotor_derivatives = false;  // written for the grid points only
-    const PointResult p = safe_point(base, omega, m, trial);
+    const PointResult p = safe_point(system, omega, m, trial);
     ++c.evaluations;
     if (!p.ok()) ++c.failed;
     const int k = p.ok() ? continue_mode(lo, p.modes, o.tracking) : -1;
@@ -192,7 +198,7 @@ Crossing refine(const featherstop::FeatherStopModel& base, double omega, double 
   return c;
 }
 
-Boundary locate_boundary(const featherstop::FeatherStopModel& base, RpmSweep& s, const StabilityOptions& o) {
+Boundary locate_boundary(OperatingSystem& system, RpmSweep& s, const StabilityOptions& o) {
   Boundary bd;
   const auto& pts = s.points;
   for (std::size_t j = 0; j < pts.size(); ++j) {
@@ -220,7 +226,7 @@ Boundary locate_boundary(const featherstop::FeatherStopModel& base, RpmSweep& s,
       const int k0 = s.tracks[t].index[jp], k1 = s.tracks[t].index[j];
       Crossing c;
       if (k0 >= 0 && pts[jp].ok() && o.locate_boundary) {
-        c = refine(base, s.rotor_speed, pts[jp].airspeed, pts[j].airspeed, pts[jp].modes[static_cast<std::size_t>(k0)],
+        c = refine(system, s.rotor_speed, pts[jp].airspeed, pts[j].airspeed, pts[jp].modes[static_cast<std::size_t>(k0)],
                    pts[j].modes[static_cast<std::size_t>(k1)], pts[jp], o);
         bd.skipped = static_cast<int>(j - jp - 1);
       } else {  // the track appears unstable, or no refinement: the grid point
@@ -255,17 +261,20 @@ StabilityResult run(const featherstop::FeatherStopModel& base, const StabilityOp
   for (std::size_t j = 1; j < o.airspeeds.size(); ++j)
     if (!(o.airspeeds[j] > o.airspeeds[j - 1])) throw std::invalid_argument("stability: airspeeds must increase");
   featherstop::validate(base);
+  for (double omega : o.rotor_speeds)
+    if (!(omega >= 0.0)) throw std::invalid_argument("stability: rotor speeds must be >= 0");
   StabilityResult res;
+  // The one system of the sweep (built at its first point; every point is a parameter of its workspace).
+  OperatingSystem system(base, o.rotor_speeds.front(), o.airspeeds.front());
   std::size_t done = 0;
   const std::size_t total = o.rotor_speeds.size() * o.airspeeds.size();
   for (double omega : o.rotor_speeds) {
-    if (!(omega >= 0.0)) throw std::invalid_argument("stability: rotor speeds must be >= 0");
     RpmSweep s;
     s.rotor_speed = omega;
     std::ptrdiff_t warm = -1;  // index of the last trimmed point of this rotor speed
     for (double U : o.airspeeds) {
       const PointResult* near = warm >= 0 ? &s.points[static_cast<std::size_t>(warm)] : nullptr;
-      PointResult p = safe_point(base, omega, U, warm_started(o, base, near, omega, U));
+      PointResult p = safe_point(system, omega, U, warm_started(o, base, near, omega, U));
       s.points.push_back(std::move(p));
       if (s.points.back().ok()) warm = static_cast<std::ptrdiff_t>(s.points.size()) - 1;
       ++done;
@@ -281,7 +290,7 @@ StabilityResult run(const featherstop::FeatherStopModel& base, const StabilityOp
       failed.push_back(!p.ok());
     }
     s.tracks = track_modes(modes, o.tracking, failed);
-    s.boundary = locate_boundary(base, s, o);
+    s.boundary = locate_boundary(system, s, o);
     if (o.limit_speed > 0.0) {
       const double need = o.limit_factor * o.limit_speed;
       if (s.boundary.kind == "none") {

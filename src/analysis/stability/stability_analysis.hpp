@@ -16,12 +16,16 @@ namespace ff::stability {
 /// Coordinate names and weights of the fixed-frame modes of a linear model.
 [[nodiscard]] CoordinateInfo coordinate_info(const LinearModel& model);
 
-/// Eigen-analysis at one rotor speed and airspeed of the model (trim, linearise, method, modes). Throws
-/// PointError (its status: not_converged, not_finite, failed) where the point has no result.
+/// Eigen-analysis at one rotor speed and airspeed on the sweep's system (trim, linearise, method, modes).
+/// Throws PointError (its status: not_converged, not_finite, failed) where the point has no result.
+[[nodiscard]] PointResult analyse_point(OperatingSystem& system, double rotor_speed, double airspeed,
+                                        const StabilityOptions& options);
+/// The same on a system built for this point alone.
 [[nodiscard]] PointResult analyse_point(const featherstop::FeatherStopModel& base, double rotor_speed, double airspeed,
                                         const StabilityOptions& options);
 
-/// The whole sweep. A failed point is recorded (its Summary: the PointError's status and message; any other
+/// The whole sweep, on one system built once (OperatingSystem: every point, boundary bisection and trim
+/// on its workspace). A failed point is recorded (its Summary: the PointError's status and message; any other
 /// exception: failed) and the sweep goes on; the result's Summary is the first failed point's.
 [[nodiscard]] StabilityResult run(const featherstop::FeatherStopModel& base, const StabilityOptions& options);
 
