@@ -1,17 +1,12 @@
 // Command `featherstop`: the feather-stop time-domain simulation (ARAP06), progress on stderr.
 #include <fmt/format.h>
 
-#include <cmath>
 #include <iostream>
 #include <memory>
-#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "analysis/featherstop/featherstop_case.hpp"
-#include "analysis/featherstop/featherstop_harmonics.hpp"
-#include "analysis/featherstop/featherstop_simulation.hpp"
-#include "analysis/limits/feathering_limits.hpp"
 #include "command.hpp"
 #include "io/featherstop_input.hpp"
 #include "io/featherstop_output.hpp"
@@ -19,16 +14,6 @@
 #include "rotor/rotor_summary.hpp"
 
 namespace ff::app {
-
-namespace {
-
-// A feather-stop case as run: the case, its flight trimmed to `flight.load_factor` when that is not 1.
-struct LoadedFeatherStop {
-  io::FeatherStopCase in;
-  std::optional<limits::LoadFactorTrim> trim;
-};
-
-}  // namespace
 
 Command featherstop_command() {
   Command c;
@@ -59,21 +44,9 @@ Command featherstop_command() {
           in.options.end_time = *end_time;
           in.notes.push_back(fmt::format("end time {} s from the command line", *end_time));
         }
-        LoadedFeatherStop l{std::move(in), std::nullopt};
-        if (std::abs(l.in.load_factor - 1.0) > 1e-9) {
-          // the wing and shaft angles for the load factor, as the limits' maneuver (IV.A.5.b, IV.A.6.b)
-          auto trim = limits::load_factor_trim(l.in.model, l.in.options, l.in.load_factor,
-                                               l.in.inputs.rotor->design_gross_weight);
-          if (!trim.summary.ok()) throw SolverError("load-factor trim: " + trim.summary.message);
-          l.in.model = trim.model;
-          l.in.notes.push_back(fmt::format("load factor {:g}: wing and shaft angles raised by {:.4f} deg (achieved n = {:.4f})",
-                                           trim.load_factor, trim.angle / kDegToRad, trim.achieved_load_factor));
-          l.trim = std::move(trim);
-        }
-        return l;
+        return in;
       },
-      [](const LoadedFeatherStop& l, const Invocation&) {
-        const io::FeatherStopCase& in = l.in;
+      [](const io::FeatherStopCase& in, const Invocation&) {
         auto options = in.options;
         double last_shown = -1.0;
         options.progress = [&last_shown](double t, double end) {
@@ -85,41 +58,30 @@ Command featherstop_command() {
           }
         };
         options.stop_requested = [] { return interrupted(); };
-        auto result = featherstop::run(in.model, options);
+        // the load-factor trim where the case asks for one, the run, its harmonic analysis
+        auto run = featherstop::run_case(in, options);
+        const auto& result = run.result;
         if (last_shown >= 0.0 && (result.time.empty() || result.time.back() < options.end_time)) std::cerr << "\n";
-        return result;
+        return run;
       },
-      [](const LoadedFeatherStop& l, const featherstop::FeatherStopResult& result, const Invocation& inv) {
-        const io::FeatherStopCase& in = l.in;
+      [](const io::FeatherStopCase& in, const featherstop::FeatherStopCaseRun& run, const Invocation& inv) {
+        const auto& result = run.result;
+        const auto& model = run.model(in);
         nlohmann::json extra;
-        if (l.trim) {
-          const auto& t = *l.trim;
-          const auto& u = *in.units;
-          extra["load_factor_trim"] = {{"load_factor", t.load_factor},
-                                       {"achieved_load_factor", t.achieved_load_factor},
-                                       {"weight", u.from_si(t.weight, dim::force)},
-                                       {"angle_deg", t.angle / kDegToRad},
-                                       {"wing_lift_1g", u.from_si(t.wing_lift_1g, dim::force)},
-                                       {"rotor_lift_1g", u.from_si(t.rotor_lift_1g, dim::force)},
-                                       {"wing_lift_increment", u.from_si(t.wing_lift_increment, dim::force)},
-                                       {"rotor_lift_increment", u.from_si(t.rotor_lift_increment, dim::force)},
-                                       {"runs", t.runs}};
-        }
+        if (run.trim) extra["load_factor_trim"] = io::load_factor_trim_json(*run.trim, *in.units);
         extra["case_file"] = inv.input;
         extra["blade_mode_source"] = in.blade_mode_source;
         extra["wing_mode_source"] = in.wing_mode_source;
-        extra["notes"] = in.notes;
+        extra["notes"] = run.notes;
         if (in.inputs.rotor)  // at the flight density and the initial rotor speed
           extra["rotor_summary"] = io::rotor_summary_json(
-              rotor::summarize(*in.inputs.rotor, in.model.flight.density, {in.model.rotor.speed.schedule.value(0.0)}),
+              rotor::summarize(*in.inputs.rotor, model.flight.density, {model.rotor.speed.schedule.value(0.0)}),
               *in.units);
-        // 1, N and 2N per rev over the steady window (run.harmonics, else the default: docs/THEORY.md)
-        const auto harmonics = featherstop::harmonic_analysis(result, in.model.rotor.blade_count, in.harmonics);
-        io::write_featherstop(in.model, in.options, result, inv.out, *in.units, extra, &harmonics);
+        io::write_featherstop(model, in.options, result, inv.out, *in.units, extra, &run.harmonics);
         const double t_end = result.time.empty() ? 0.0 : result.time.back();
         std::cout << fmt::format("feather-stop: {} samples to t = {:.4f} s, {} integrator steps; status {}\n",
                                  result.time.size(), t_end, result.statistics.steps, to_string(result.summary.status));
-        for (const auto& n : in.notes) std::cout << "  note: " << n << "\n";
+        for (const auto& n : run.notes) std::cout << "  note: " << n << "\n";
         std::cout << "results written to " << inv.out.string() << "\n";
         if (!result.summary.ok()) {
           std::cerr << "featherfold: the feather-stop run stopped early at t = " << t_end << " s: " << result.summary.message

@@ -272,7 +272,7 @@ TEST(FeatheringLimits, LoadFactorTrimIsTheManeuverTrimOfTheLimits) {
   const auto limits_run = limits::run(m, tight_run(), q);
   ASSERT_TRUE(limits_run.points[0].summary.ok()) << limits_run.points[0].summary.message;
   for (const double n : {2.0, 1.5, 0.5}) {
-    const auto t = limits::load_factor_trim(m, tight_run(), n, weight);
+    const auto t = featherstop::load_factor_trim(m, tight_run(), n, weight);
     ASSERT_TRUE(t.summary.ok()) << t.summary.message;
     EXPECT_NEAR(t.achieved_load_factor, n, 0.01 * std::abs(n - 1.0)) << n;  // the secant step's tolerance
     // eqs. 96-105 in steady flow with rigid torsion are linear in alpha: exact to rounding

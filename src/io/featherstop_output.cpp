@@ -61,6 +61,18 @@ CsvTable time_history_table(const FeatherStopResult& r) { return channel_table(r
 
 CsvTable loads_history_table(const FeatherStopResult& r) { return channel_table(r, r.load_time, false, true); }
 
+nlohmann::json load_factor_trim_json(const featherstop::LoadFactorTrim& t, const UnitSystem& u) {
+  return {{"load_factor", t.load_factor},
+          {"achieved_load_factor", t.achieved_load_factor},
+          {"weight", u.from_si(t.weight, dim::force)},
+          {"angle_deg", t.angle / kDegToRad},
+          {"wing_lift_1g", u.from_si(t.wing_lift_1g, dim::force)},
+          {"rotor_lift_1g", u.from_si(t.rotor_lift_1g, dim::force)},
+          {"wing_lift_increment", u.from_si(t.wing_lift_increment, dim::force)},
+          {"rotor_lift_increment", u.from_si(t.rotor_lift_increment, dim::force)},
+          {"runs", t.runs}};
+}
+
 nlohmann::json featherstop_summary(const FeatherStopModel& m, const RunOptions& o, const FeatherStopResult& r,
                                    const UnitSystem& u, const nlohmann::json& extra) {
   using nlohmann::json;

@@ -8,6 +8,7 @@
 
 #include "core/output.hpp"
 #include "core/units.hpp"
+#include "data/featherstop_case.hpp"  // LoadFactorTrim
 #include "data/featherstop_model.hpp"
 #include "data/featherstop_run.hpp"
 
@@ -41,6 +42,10 @@ using featherstop::RunOptions;
 /// The summary's `harmonics`: window, revolutions, mean rotor speed, orders, note, and the amplitudes of the
 /// hub loads and blade 1's channels.
 [[nodiscard]] nlohmann::json harmonics_summary(const featherstop::HarmonicAnalysis& h, const UnitSystem& units);
+
+/// The summary's `load_factor_trim`: the load factor asked for and reached, the weight, the angle increment
+/// [deg], the one-side wing and rotor lifts at 1 g and their increments (force in the case's units), runs.
+[[nodiscard]] nlohmann::json load_factor_trim_json(const featherstop::LoadFactorTrim& trim, const UnitSystem& units);
 
 /// Writes out_dir/time_history.csv, out_dir/loads_history.csv (loads below the state rate only),
 /// out_dir/harmonics.csv (with a harmonic analysis that was done) and out_dir/summary.json (whatever the run

@@ -10,12 +10,11 @@
 
 #include <fmt/format.h>
 
-#include "analysis/featherstop/featherstop_airloads.hpp"
+#include "analysis/featherstop/featherstop_operating.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
-#include "analysis/stability/linear_system.hpp"
+#include "analysis/stability/linear_system.hpp"  // trim_equilibrium: the windmilling collective
 #include "core/diagnostics.hpp"
 #include "core/units.hpp"
-#include "rotor/blade_kinematics.hpp"
 
 namespace ff::limits {
 
@@ -30,19 +29,8 @@ const featherstop::Channel* find_channel(const FeatherStopResult& r, const std::
   return nullptr;
 }
 
-// Window mean of a channel over samples [begin, end) of its own time base.
-double channel_mean(const FeatherStopResult& r, const std::string& name, std::size_t begin, std::size_t end) {
-  const auto* c = find_channel(r, name);
-  if (c == nullptr || end <= begin || end > c->values.size()) throw std::logic_error("limits: no channel " + name);
-  double s = 0.0;
-  for (std::size_t i = begin; i < end; ++i) s += c->values[i];
-  return s / static_cast<double>(end - begin);
-}
-
 // First sample index at or after t (samples of `time`).
-std::size_t index_at(const std::vector<double>& time, double t) {
-  return static_cast<std::size_t>(std::lower_bound(time.begin(), time.end(), t - 1e-9) - time.begin());
-}
+std::size_t index_at(const std::vector<double>& time, double t) { return featherstop::first_sample_at(time, t); }
 
 // max over blades and samples of |B + u D| (about the window means when about_mean).
 double peak_of(const StationHistory& B, const StationHistory& D, std::size_t begin, std::size_t end, double u,
@@ -95,60 +83,6 @@ StationHistory difference(const StationHistory& A, const StationHistory& B, doub
 
 }  // namespace
 
-SideLift side_lift(const FeatherStopModel& m, const FeatherStopResult& r, std::size_t begin, std::size_t end,
-                   std::size_t load_begin, std::size_t load_end) {
-  SideLift s;
-  const auto nw = m.wing_pylon.modes.size();
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nw)), qd = q;
-  for (std::size_t i = 0; i < nw; ++i) q(static_cast<Eigen::Index>(i)) = channel_mean(r, r.coordinate_names[i], begin, end);
-  for (std::size_t j = 0; j < m.wing_pylon.strips.size(); ++j)
-    s.wing -= featherstop::wing_strip_airload(m, j, q, qd).force.z();  // force along Z_F (down)
-  const double hx = channel_mean(r, "hub_force_X", load_begin, load_end), hy = channel_mean(r, "hub_force_Y", load_begin, load_end),
-               hz = channel_mean(r, "hub_force_Z", load_begin, load_end);
-  double theta = m.wing_pylon.conversion_angle, psi = 0.0;
-  for (std::size_t i = 0; i < nw; ++i) {
-    theta += m.wing_pylon.modes[i].ca.phi_theta * q(static_cast<Eigen::Index>(i));
-    psi += m.wing_pylon.modes[i].ca.phi_psi * q(static_cast<Eigen::Index>(i));
-  }
-  const auto P = rotor::kin::pylon_frame(theta, psi);  // row-major; fixed = P * pylon axes (as the hub loads)
-  s.rotor = -(P[6] * hx + P[7] * hy + P[8] * hz);
-  return s;
-}
-
-FeatherStopModel tilted(const FeatherStopModel& base, double dalpha) {
-  FeatherStopModel m = base;
-  m.flight.wing_angle_of_attack += dalpha;
-  m.interference.placement.angle_of_attack += dalpha;
-  m.wing_pylon.conversion_angle += dalpha;
-  return m;
-}
-
-double maneuver_first_angle(const FeatherStopModel& m, double load_factor, double weight) {
-  double lift_slope = 0.0;
-  const double qdyn = 0.5 * m.flight.density * m.flight.airspeed * m.flight.airspeed;
-  for (const auto& s : m.wing_pylon.strips) lift_slope += qdyn * s.section.lift_slope * s.section.chord * s.section.length;
-  const double need = 0.5 * (load_factor - 1.0) * weight;  // per side (the model is one of two)
-  return need / lift_slope;
-}
-
-ManeuverTrim maneuver_trim(double first_angle, double load_factor,
-                           const std::function<bool(double angle, double& achieved)>& run_at) {
-  ManeuverTrim t;
-  double dalpha = first_angle;
-  for (int pass = 0; pass < 2; ++pass) {
-    double n_at = 0.0;
-    t.last_ok = run_at(dalpha, n_at);
-    ++t.runs;
-    if (!t.last_ok) break;
-    t.load_factor = n_at;
-    t.angle = dalpha;
-    const double err = (n_at - load_factor) / (load_factor - 1.0);
-    if (pass == 1 || std::abs(err) < 0.01 || !((n_at - 1.0) * (load_factor - 1.0) > 0.0)) break;
-    dalpha *= (load_factor - 1.0) / (n_at - 1.0);
-  }
-  return t;
-}
-
 namespace {
 
 std::string describe(const Summary& s) { return std::string(to_string(s.status)) + (s.message.empty() ? "" : ": " + s.message); }
@@ -188,61 +122,6 @@ double limit_scale(const StationHistory& B, const StationHistory& D, std::size_t
   return s * 0.5 * (lo + hi);
 }
 
-LoadFactorTrim load_factor_trim(const FeatherStopModel& model, const featherstop::RunOptions& options,
-                                double load_factor, double weight, double settle_time) {
-  if (!(weight > 0.0) || !(load_factor > 0.0) || std::abs(load_factor - 1.0) <= 1e-9)
-    throw std::invalid_argument("load-factor trim: the weight must be > 0 and the load factor > 0 and not 1");
-  if (model.wing_pylon.strips.empty()) throw std::invalid_argument("load-factor trim: needs wing strips (the wing's lift)");
-  LoadFactorTrim t;
-  t.load_factor = load_factor;
-  t.weight = weight;
-  const double omega = model.rotor.speed.schedule.value(0.0);
-  const FeatherStopModel op = stability::operating_model(model, omega, model.flight.airspeed);
-  const bool turning = omega > 0.0;
-  const double period = turning ? 2.0 * kPi / omega : 0.0;
-  const double end = settle_time + (turning ? period : 0.5);
-  featherstop::RunOptions ro = options;
-  ro.progress = nullptr;
-  ro.stop_requested = nullptr;
-  ro.initial = featherstop::InitialCondition::trimmed;
-  ro.trim.windmilling = false;
-  ro.end_time = end;
-  auto simulate = [&](const FeatherStopModel& m) {
-    ++t.runs;
-    FeatherStopResult r = featherstop::simulate(m, ro);
-    if (!r.summary.ok()) absorb(t.summary, Summary{r.summary.status, "load-factor trim run: " + r.summary.message, {}});
-    return r;
-  };
-  const FeatherStopResult steady = simulate(op);
-  if (!steady.summary.ok()) return t;
-  // the window: whole revolutions ending at the run's end (rotating; the closing sample left out), or the settled part
-  const std::vector<double>& lt = steady.load_time.empty() ? steady.time : steady.load_time;
-  std::size_t w0 = index_at(lt, settle_time);
-  const std::size_t m1 = index_at(lt, end + 1e-12);
-  if (turning) w0 = index_at(lt, end - std::floor((end - settle_time) / period + 1e-9) * period);
-  const std::size_t w1 = turning ? std::max(w0 + 1, m1 > 0 ? m1 - 1 : 0) : m1;
-  const std::size_t s0 = index_at(steady.time, lt[w0]), s1 = index_at(steady.time, lt[std::min(w1, lt.size() - 1)]);
-  const SideLift l1 = side_lift(op, steady, s0, s1, w0, w1);
-  t.wing_lift_1g = l1.wing;
-  t.rotor_lift_1g = l1.rotor;
-  const ManeuverTrim trim =
-      maneuver_trim(maneuver_first_angle(op, load_factor, weight), load_factor, [&](double da, double& achieved) {
-        const FeatherStopModel mm = tilted(op, da);
-        const FeatherStopResult r = simulate(mm);
-        if (!r.summary.ok()) return false;
-        const SideLift ln = side_lift(mm, r, s0, s1, w0, w1);
-        t.wing_lift_increment = ln.wing - l1.wing;
-        t.rotor_lift_increment = ln.rotor - l1.rotor;
-        achieved = 1.0 + 2.0 * (t.wing_lift_increment + t.rotor_lift_increment) / weight;
-        return true;
-      });
-  t.angle = trim.angle;
-  t.achieved_load_factor = trim.load_factor;
-  t.model = tilted(model, trim.angle);
-  if (!trim.last_ok && t.summary.ok()) absorb(t.summary, Summary{Status::not_converged, "load-factor trim: a run failed", {}});
-  return t;
-}
-
 FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunOptions& options,
                            const FeatheringLimitsRequest& q, std::ostream* progress) {
   if (!(q.gust_amplitude > 0.0) || !(q.gust_length > 0.0) || !(q.airspeed > 0.0))
@@ -275,7 +154,7 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
     try {
       // Constant rpm at the windmilling collective (zero rotor torque: the collective a slow feathering passes
       // through at this rpm; at 0 rpm zero aerodynamic torque at rest, the feathered collective).
-      FeatherStopModel op = stability::operating_model(base, omega, q.airspeed);
+      FeatherStopModel op = featherstop::operating_model(base, omega, q.airspeed);
       op.rotor.load_station_radius = q.load_station_radius;
       stability::TrimSettings ts = q.trim;
       ts.windmilling = true;

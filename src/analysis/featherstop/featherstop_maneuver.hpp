@@ -1,0 +1,54 @@
+// The maneuver trim of feather-stop runs (report IV.A.5.b, IV.A.6.b): wing and shaft angles raised together
+// until the wing strips and the rotor carry the load factor; the feathering limits' maneuver and a case's
+// `flight.load_factor` both use it.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "data/featherstop_case.hpp"  // LoadFactorTrim
+#include "data/featherstop_model.hpp"
+#include "data/featherstop_run.hpp"
+
+namespace ff::featherstop {
+
+/// First sample index at or after t (1e-9 s early counts) of an increasing time base.
+[[nodiscard]] std::size_t first_sample_at(const std::vector<double>& time, double t);
+
+/// The force normal to the flight path (up) on one side's wing strips (eqs. 96-105) and its rotor (the hub force of
+/// eqs. 82-88 turned to fixed axes) at the window-mean state of a run [N]: coordinates over samples [begin, end) of
+/// r.time, hub forces over [load_begin, load_end) of the load channels' time base.
+struct SideLift {
+  double wing = 0, rotor = 0;
+};
+[[nodiscard]] SideLift side_lift(const FeatherStopModel& m, const FeatherStopResult& r, std::size_t begin,
+                                 std::size_t end, std::size_t load_begin, std::size_t load_end);
+
+/// The model with the wing and shaft angles of attack raised together by dalpha [rad] (the wing, the
+/// interference's wing and the pylon's conversion angle: "the wing and shaft angles of attack were adjusted to
+/// provide the required lift", IV.A.6.b; the load-factor calculation of IV.A.5.b).
+[[nodiscard]] FeatherStopModel tilted(const FeatherStopModel& m, double dalpha);
+
+/// The maneuver trim's first angle: (n - 1) W / 2 over the wing strips' lift slope q sum a c dL (one side, rigid wing).
+[[nodiscard]] double maneuver_first_angle(const FeatherStopModel& m, double load_factor, double weight);
+
+/// The maneuver trim's iteration: run_at(angle, achieved n) at the first angle, then once more at the secant
+/// angle when the achieved load factor is more than 1 % of n - 1 off. `angle`, `load_factor`: the last run
+/// that worked (0, 0: none); last_ok: the last run worked.
+struct ManeuverTrim {
+  double angle = 0, load_factor = 0;
+  bool last_ok = false;
+  int runs = 0;
+};
+[[nodiscard]] ManeuverTrim maneuver_trim(double first_angle, double load_factor,
+                                         const std::function<bool(double angle, double& achieved)>& run_at);
+
+/// A feather-stop model's flight trimmed to load factor n (wing and shaft angles together, as the limits'
+/// maneuver): runs at the model's initial rotor speed and collective, held constant (operating_model), without
+/// and with the angle increment; n = 1 + 2 (dL_wing + dN_rotor) / W over whole revolutions after `settle_time`
+/// (the settled part at rest).
+[[nodiscard]] LoadFactorTrim load_factor_trim(const FeatherStopModel& model, const RunOptions& options,
+                                              double load_factor, double weight, double settle_time = 0.5);
+
+}  // namespace ff::featherstop
