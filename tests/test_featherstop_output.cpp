@@ -30,14 +30,16 @@ FeatherStopResult synthetic() {
   Channel speed{"rotor_speed", dim::frequency, false, false, {}};
   Channel flap{"blade1_flap", dim::none, true, false, {}};
   Channel force{"hub_force_X", dim::force, false, true, {}};
-  Channel modal_rate{"q1_rate", dim::frequency, false, false, {}};  // rate of a dimensionless modal coordinate
+  Channel modal_rate{"zeta1_rate", dim::frequency, false, false, {}};  // rate of a dimensionless (blade) modal coordinate
+  Channel wing{"q1", dim::length, false, false, {}};                  // a wing-pylon modal coordinate: a length
   for (double t : r.time) {
     speed.values.push_back(40.0 * (1.0 - t));
     flap.values.push_back(0.1 * std::sin(2.0 * kPi * t));  // peak 0.1 rad at t = 0.25
     force.values.push_back(-500.0 * t);                    // peak |.| 500 N at t = 1
     modal_rate.values.push_back(0.0);
+    wing.values.push_back(0.0254 * (1.0 + t));  // 1 in at t = 0
   }
-  r.channels = {speed, flap, force, modal_rate};
+  r.channels = {speed, flap, force, modal_rate, wing};
   r.coordinate_names = {"psi", "a_prime"};
   r.final_coordinates = {12.0, 0.01};
   r.final_rates = {0.0, 0.0};
@@ -62,7 +64,8 @@ TEST(FeatherStopOutput, HeadersCarryUnitsAndAnglesAreDegrees) {
   EXPECT_NE(header.find("time [s]"), std::string::npos) << header;
   EXPECT_NE(header.find("rotor_speed [rad/s]"), std::string::npos) << header;
   EXPECT_NE(header.find("rotor_speed_rpm [rpm]"), std::string::npos) << header;
-  EXPECT_NE(header.find("q1_rate [1/s]"), std::string::npos) << header;  // not rad/s: q1 is not an angle
+  EXPECT_NE(header.find("zeta1_rate [1/s]"), std::string::npos) << header;  // not rad/s: zeta1 is not an angle
+  EXPECT_NE(header.find("q1 [in]"), std::string::npos) << header;  // in the case's length unit
   EXPECT_NE(header.find("blade1_flap [deg]"), std::string::npos) << header;
   EXPECT_NE(header.find("hub_force_X [lbf]"), std::string::npos) << header;
   // first data row: 40 rad/s = 381.97 rpm, flap 0, force 0
@@ -73,8 +76,9 @@ TEST(FeatherStopOutput, HeadersCarryUnitsAndAnglesAreDegrees) {
   std::string cell;
   std::vector<double> v;
   while (std::getline(cells, cell, ',')) v.push_back(std::stod(cell));
-  ASSERT_EQ(v.size(), 6u);  // time, rotor_speed, rotor_speed_rpm, flap, force, q1_rate
+  ASSERT_EQ(v.size(), 7u);  // time, rotor_speed, rotor_speed_rpm, flap, force, zeta1_rate, q1
   EXPECT_NEAR(v[1], 40.0, kTextRoundTrip * 40.0);
+  EXPECT_NEAR(v[6], 1.0, kTextRoundTrip);  // 0.0254 m
   EXPECT_NEAR(v[2], 40.0 * 60.0 / (2.0 * kPi), kTextRoundTrip * 400.0);
 }
 
@@ -94,7 +98,7 @@ TEST(FeatherStopOutput, SummaryHasPeaksStatusAndFinalState) {
   EXPECT_EQ(j["coordinate_names"][1], "a_prime");
   EXPECT_NEAR(j["final_state"]["coordinates_si"]["psi"].get<double>(), 12.0, 0.0);
   const auto& ch = j["channels"];
-  ASSERT_EQ(ch.size(), 4u);
+  ASSERT_EQ(ch.size(), 5u);
   EXPECT_EQ(ch[1]["unit"], "deg");
   EXPECT_NEAR(ch[1]["peak_abs"].get<double>(), 0.1 / kDegToRad, 1e-12);  // sin peak sampled at t = 0.25
   EXPECT_NEAR(ch[1]["time_of_peak"].get<double>(), 0.25, 1e-12);

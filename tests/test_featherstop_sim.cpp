@@ -692,6 +692,9 @@ TEST(FeatherStopSim, ResponsePointsModalLoadsAndIndividualBladeModes) {
     EXPECT_NEAR(channel(r, "crew_acc_z").values[i], -2.0 * w2 * q[i], 1e-9 * w2);
   }
   (void)qd;
+  // a unit q1 moves the plunge 1 m (phi_z = 1): q1 is a length, its rate a velocity (the CSV in the case's units)
+  EXPECT_EQ(channel(r, "q1").dimension, dim::length);
+  EXPECT_EQ(channel(r, "q1_rate").dimension, dim::velocity);
   FeatherStopModel h;
   h.rotor = point_mass_rotor(3, {0.0, 1.0, 2.0}, {0.0, 1.0, 1.0});
   BladeMode f;

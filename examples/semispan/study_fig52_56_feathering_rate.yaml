@@ -23,9 +23,9 @@ sweeps:
   - {key: featherstop.controls.collective.t2, name: t2, set: [0.47, 0.89, 1.73, 3.41, 6.77], unit: s}
   - {key: featherstop.run.end_time, name: end_time, set: [1.02, 1.44, 2.28, 3.96, 7.32], unit: s}
 collect:
-  - {name: beam_q1, path: "channels[name=q1].peak_change"}
-  - {name: chord_q2, path: "channels[name=q2].peak_change"}
-  - {name: torsion_q3, path: "channels[name=q3].peak_change"}
+  - {name: beam_q1, path: "channels[name=q1].peak_change", unit: in}
+  - {name: chord_q2, path: "channels[name=q2].peak_change", unit: in}
+  - {name: torsion_q3, path: "channels[name=q3].peak_change", unit: in}
   - {name: blade_flap_moment, path: "channels[name=blade1_root_flap_moment].peak_change", unit: lbf*in}
   - {name: tpp_lateral, path: "channels[name=tpp_lateral].peak_change", unit: deg}
   - {name: tpp_longitudinal, path: "channels[name=tpp_longitudinal].peak_change", unit: deg}

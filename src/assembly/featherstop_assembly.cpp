@@ -212,6 +212,7 @@ featherstop::FeatherStopModel featherstop_model(const FeatherStopInputs& P, std:
   } else if (P.pylon_only) {
     try {
       basis = std::make_shared<const AirframeBasis>(airframe_basis(airframe::pylon_only_modes(*P.pylon_only), 0.0));
+      WP.coordinate_dimension = dim::none;  // a unit coordinate is a pylon rotation
     } catch (const std::exception& e) {
       issues.push_back(with(P.pylon_only_at, "wing_pylon.pylon_only", "a pylon the shortcut can model", e.what()));
     }

@@ -211,6 +211,10 @@ struct WingPylon {
   /// (wing, pylon and hub masses; eqs. 94's gravity terms) [N per (m/s^2)]; empty: none.
   std::vector<double> gravity_generalized_force;
   double conversion_angle = 0;                 ///< shaft angle theta_pc + i_p [rad] (the pylon axes of the modes)
+  /// The modal coordinates' dimension: a length for computed modes (each normalised to a largest wing, CA or
+  /// hub translation of 1) and table modes (a generalized mass in mass units); none for the pylon-only
+  /// shortcut (a unit coordinate is a pylon rotation of cg_to_hub / mast_length rad).
+  Dim coordinate_dimension = dim::length;
 };
 
 // ------------------------------------------------------------------------------ flight and options

@@ -357,9 +357,14 @@ class Recorder {
     const auto& L = dyn.layout();
     const auto& m = dyn.model();
     auto is_angle = [&](int i) { return i == L.psi || i == L.a_prime || i == L.b_prime; };
-    for (int i = 0; i < L.n; ++i) add(L.names[static_cast<std::size_t>(i)], dim::none, is_angle(i));
+    // The wing-pylon modal coordinates q1..qn in their dimension (WingPylon::coordinate_dimension: a length
+    // but for the pylon-only shortcut); the blade modal coordinates are dimensionless (their shapes are
+    // lengths); psi and the gimbal are angles.
+    const Dim qd = m.wing_pylon.coordinate_dimension;
+    auto dim_of = [&](int i) { return i < L.wing_modes ? qd : dim::none; };
+    for (int i = 0; i < L.n; ++i) add(L.names[static_cast<std::size_t>(i)], dim_of(i), is_angle(i));
     for (int i = 0; i < L.n; ++i)
-      add(L.names[static_cast<std::size_t>(i)] + "_rate", is_angle(i) ? dim::frequency : dim::frequency, is_angle(i));
+      add(L.names[static_cast<std::size_t>(i)] + "_rate", dim_of(i) / dim::time, is_angle(i));
     if (L.inflow >= 0) add("induced_velocity", dim::velocity, false);
     add("rotor_speed", dim::frequency, false);
     add("azimuth", dim::none, true);
