@@ -34,7 +34,7 @@ def peak(case, kind):
     return max(v[case][f"tip_{kind}_{k}"] for k in (1, 2, 3))
 
 
-# The trim (limits::load_factor_trim): n reached within 1 % of n - 1 (its secant step's tolerance), the lift
+# The trim (featherstop::load_factor_trim): n reached within 1 % of n - 1 (its secant step's tolerance), the lift
 # increment (wing strips + rotor normal force, one side) (n - 1) W / 2 with W the design gross weight.
 for case, n in (("hingeless_n1.5", 1.5), ("d270a_n1.5", 1.5), ("d270a_n2", 2.0)):
     t = v[case]
