@@ -63,14 +63,33 @@ inline std::size_t bracket_in_range(const std::vector<double>& x, double q) {
   return i;
 }
 
+/// bracket_in_range's interval walked from a previous interval `hint` instead of the proportional guess:
+/// the walk ends on the one interval holding q (the last for NaN) wherever it starts, so the same result.
+inline std::size_t bracket_from(const std::vector<double>& x, double q, std::size_t hint) {
+  const std::size_t last = x.size() - 2;
+  std::size_t i = std::min(hint, last);
+  while (i > 0 && q < x[i]) --i;
+  while (i < last && !(q < x[i + 1])) ++i;
+  return i;
+}
+
+/// Where a caller's last lookups on one table's axes landed (AirfoilTable's cl, cd, cm grids): a caller
+/// that looks up the same table again and again (a blade strip per right-hand side) keeps one, so each
+/// search walks from the last interval (a step or none) instead of the guess.
+struct AxisHints {
+  std::size_t cl_alpha = 0, cl_mach = 0, cd_alpha = 0, cd_mach = 0, cm_alpha = 0, cm_mach = 0;
+};
+
+/// hint: null, or the caller's last interval on this axis (used and updated; the result is the same).
 template <class T>
-AxisPoint<T> locate(const std::vector<double>& x, const T& q) {
+AxisPoint<T> locate(const std::vector<double>& x, const T& q, std::size_t* hint = nullptr) {
   AxisPoint<T> p;
   if (x.size() == 1) return p;
   const double qv = value_of(q);
   const bool inside = qv > x.front() && qv < x.back();
   const T c = inside ? q : T(std::clamp(qv, x.front(), x.back()));
-  p.i = bracket_in_range(x, value_of(c));
+  if (hint != nullptr) p.i = *hint = bracket_from(x, value_of(c), *hint);
+  else p.i = bracket_in_range(x, value_of(c));
   p.t = (c - x[p.i]) / (x[p.i + 1] - x[p.i]);
   return p;
 }
@@ -99,15 +118,22 @@ struct Coefficients {
 /// AirfoilTable::coefficients for any scalar: alpha (rad) wrapped into [-180, 180) deg by a shift. Each
 /// axis is searched once and its bracket reused by the coefficients tabulated on the same axis
 /// (AirfoilTable::shared_axes); the numbers are those of three separate interpolations.
+/// hints: null, or the caller's AxisHints for this table (the same numbers, fewer comparisons).
 template <class T>
-Coefficients<T> coefficients(const AirfoilTable& table, const T& alpha_rad, const T& mach) {
+Coefficients<T> coefficients(const AirfoilTable& table, const T& alpha_rad, const T& mach, AxisHints* hints = nullptr) {
   const T a = wrapped_deg(T(alpha_rad / kDegToRad));
   const AirfoilTable::SharedAxes& sh = table.shared_axes();
-  const AxisPoint<T> a_cl = locate(table.cl().alpha_deg, a), m_cl = locate(table.cl().mach, mach);
-  const AxisPoint<T> a_cd = sh.cd_alpha_as_cl ? a_cl : locate(table.cd().alpha_deg, a);
-  const AxisPoint<T> m_cd = sh.cd_mach_as_cl ? m_cl : locate(table.cd().mach, mach);
-  const AxisPoint<T> a_cm = sh.cm_alpha_as_cl ? a_cl : sh.cm_alpha_as_cd ? a_cd : locate(table.cm().alpha_deg, a);
-  const AxisPoint<T> m_cm = sh.cm_mach_as_cl ? m_cl : sh.cm_mach_as_cd ? m_cd : locate(table.cm().mach, mach);
+  const auto h = [hints](std::size_t AxisHints::*m) { return hints != nullptr ? &(hints->*m) : nullptr; };
+  const AxisPoint<T> a_cl = locate(table.cl().alpha_deg, a, h(&AxisHints::cl_alpha));
+  const AxisPoint<T> m_cl = locate(table.cl().mach, mach, h(&AxisHints::cl_mach));
+  const AxisPoint<T> a_cd = sh.cd_alpha_as_cl ? a_cl : locate(table.cd().alpha_deg, a, h(&AxisHints::cd_alpha));
+  const AxisPoint<T> m_cd = sh.cd_mach_as_cl ? m_cl : locate(table.cd().mach, mach, h(&AxisHints::cd_mach));
+  const AxisPoint<T> a_cm = sh.cm_alpha_as_cl   ? a_cl
+                            : sh.cm_alpha_as_cd ? a_cd
+                                                : locate(table.cm().alpha_deg, a, h(&AxisHints::cm_alpha));
+  const AxisPoint<T> m_cm = sh.cm_mach_as_cl   ? m_cl
+                            : sh.cm_mach_as_cd ? m_cd
+                                               : locate(table.cm().mach, mach, h(&AxisHints::cm_mach));
   return {interpolate_at(table.cl(), a_cl, m_cl), interpolate_at(table.cd(), a_cd, m_cd),
           interpolate_at(table.cm(), a_cm, m_cm)};
 }
@@ -129,16 +155,18 @@ struct BladeLoads {
 };
 
 /// Eqs. 66-79 (inputs checked by the double API blade_strip_loads). Without hub_terms, thrust, inplane,
-/// radial and pitching (eqs. 76-79) are left zero (a caller that resolves lift and drag itself).
+/// radial and pitching (eqs. 76-79) are left zero (a caller that resolves lift and drag itself). hints:
+/// as coefficients().
 template <class T>
 BladeLoads<T> blade_strip_loads(const BladeStripSection& s, const AirfoilTable& table, const BladeFlow<T>& flow,
-                                const T& theta_bar, const PitchDampingOptions& damping, bool hub_terms = true) {
+                                const T& theta_bar, const PitchDampingOptions& damping, bool hub_terms = true,
+                                AxisHints* hints = nullptr) {
   BladeLoads<T> r;
   r.speed = magnitude(flow.v_T, flow.v_P);       // eq. 66
   r.inflow_angle = atan2(flow.v_P, flow.v_T);    // eq. 67 over the full circle
   r.mach = r.speed / flow.speed_of_sound;        // eq. 68
   r.alpha = theta_bar + r.inflow_angle;          // eq. 69
-  r.coefficients = coefficients(table, r.alpha, r.mach);
+  r.coefficients = coefficients(table, r.alpha, r.mach, hints);
 
   const T q_area = 0.5 * flow.density * r.speed * r.speed * s.chord * s.width;
   r.lift = r.coefficients.cl * q_area;              // eq. 71

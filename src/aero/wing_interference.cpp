@@ -101,9 +101,10 @@ bool perturbation_at(const WingSection& s, double u_inf, double v_inf, cd zeta, 
 }
 
 // Eq. 133 with the wing angle's cosine and sine given.
-WingChordPoint chord_position(const WingPlacement& w, double ca, double sa, const Eigen::Vector3d& zeta_F) {
+WingChordPoint chord_position(const WingPlacement& w, double ca, double sa, double tan_sweep,
+                              const Eigen::Vector3d& zeta_F) {
   WingChordPoint p;
-  p.xi = w.le_to_conversion_axis - zeta_F.x() * ca + zeta_F.z() * sa + (zeta_F.y() + w.span_offset) * std::tan(w.sweep);
+  p.xi = w.le_to_conversion_axis - zeta_F.x() * ca + zeta_F.z() * sa + (zeta_F.y() + w.span_offset) * tan_sweep;
   p.eta = -(zeta_F.x() * sa + zeta_F.z() * ca);
   return p;
 }
@@ -133,7 +134,7 @@ Eigen::Vector3d wing_chord_axis(double alpha_w) { return {-std::cos(alpha_w), 0.
 Eigen::Vector3d wing_normal_axis(double alpha_w) { return {-std::sin(alpha_w), 0.0, -std::cos(alpha_w)}; }
 
 WingChordPoint wing_chord_position(const WingPlacement& w, const Eigen::Vector3d& zeta_F) {
-  return chord_position(w, std::cos(w.angle_of_attack), std::sin(w.angle_of_attack), zeta_F);  // eq. 133
+  return chord_position(w, std::cos(w.angle_of_attack), std::sin(w.angle_of_attack), std::tan(w.sweep), zeta_F);  // eq. 133
 }
 
 Eigen::Vector3d wing_perturbation_fixed(const WingSection& s, const WingPlacement& w, double speed,
@@ -141,12 +142,23 @@ Eigen::Vector3d wing_perturbation_fixed(const WingSection& s, const WingPlacemen
   return wing_perturbation_and_gradient_fixed(s, w, speed, zeta_F, nullptr, inside_section);
 }
 
+WingFieldTrig wing_field_trig(const WingPlacement& w) {
+  return {std::cos(w.angle_of_attack), std::sin(w.angle_of_attack), std::tan(w.sweep)};
+}
+
 Eigen::Vector3d wing_perturbation_and_gradient_fixed(const WingSection& s, const WingPlacement& w, double speed,
                                                      const Eigen::Vector3d& zeta_F, Eigen::Matrix3d* gradient,
                                                      bool* inside_section) {
+  return wing_perturbation_and_gradient_fixed(s, w, wing_field_trig(w), speed, zeta_F, gradient, inside_section);
+}
+
+Eigen::Vector3d wing_perturbation_and_gradient_fixed(const WingSection& s, const WingPlacement& w,
+                                                     const WingFieldTrig& trig, double speed,
+                                                     const Eigen::Vector3d& zeta_F, Eigen::Matrix3d* gradient,
+                                                     bool* inside_section) {
   check_section(s);
-  const double ca = std::cos(w.angle_of_attack), sa = std::sin(w.angle_of_attack);
-  const WingChordPoint p = chord_position(w, ca, sa, zeta_F);
+  const double ca = trig.cos_alpha, sa = trig.sin_alpha;
+  const WingChordPoint p = chord_position(w, ca, sa, trig.tan_sweep, zeta_F);
   const double u_inf = speed * ca, v_inf = speed * sa;  // eqs. 125-126
   const cd zeta(p.xi - 0.5 * s.chord, p.eta);
   cd d, Z, Zp;
@@ -166,7 +178,7 @@ Eigen::Vector3d wing_perturbation_and_gradient_fixed(const WingSection& s, const
     const cd d_plate = -kI * v_inf * (2.0 * R / ((Zp + R) * (Zp + R))) * (Zp * Zp / (Zp * Zp - R * R));
     const cd D = d_ellipse + d_plate;  // d (u - i v) / d zeta, analytic
     // chordwise = Re d, normal = -Im d; d/dxi = D, d/deta = i D (Cauchy-Riemann).
-    const Eigen::RowVector3d dxi(-ca, std::tan(w.sweep), sa), deta(-sa, 0.0, -ca);  // eq. 133
+    const Eigen::RowVector3d dxi(-ca, trig.tan_sweep, sa), deta(-sa, 0.0, -ca);  // eq. 133
     const Eigen::RowVector3d d_chordwise = D.real() * dxi - D.imag() * deta;
     const Eigen::RowVector3d d_normal = -(D.imag() * dxi + D.real() * deta);
     *gradient = Eigen::Vector3d(-ca, 0.0, sa) * d_chordwise + Eigen::Vector3d(-sa, 0.0, -ca) * d_normal;

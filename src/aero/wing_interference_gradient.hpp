@@ -19,4 +19,16 @@ namespace ff::aero {
                                                                    Eigen::Matrix3d* gradient,
                                                                    bool* inside_section = nullptr);
 
+/// The placement's trigonometry (cos and sin of alpha_w, tan of the sweep), formed once for many field points.
+struct WingFieldTrig {
+  double cos_alpha = 1, sin_alpha = 0, tan_sweep = 0;
+};
+[[nodiscard]] WingFieldTrig wing_field_trig(const WingPlacement& w);
+/// The same as above with the placement's trigonometry given (bit for bit the same numbers).
+[[nodiscard]] Eigen::Vector3d wing_perturbation_and_gradient_fixed(const WingSection& s, const WingPlacement& w,
+                                                                   const WingFieldTrig& trig, double speed,
+                                                                   const Eigen::Vector3d& zeta_F,
+                                                                   Eigen::Matrix3d* gradient,
+                                                                   bool* inside_section = nullptr);
+
 }  // namespace ff::aero

@@ -30,25 +30,37 @@ const aero::AirfoilTable& airfoil_at(const aero::AirfoilSet& set, double r_over_
 
 template <class S>
 Vec3S<S> wing_interference_velocity_of(const FeatherStopModel& model, double airspeed, const Vec3S<S>& offset_from_ca) {
+  return wing_interference_velocity_of(model, airspeed, aero::wing_field_trig(model.interference.placement),
+                                       offset_from_ca);
+}
+template Vec3S<double> wing_interference_velocity_of(const FeatherStopModel&, double, const Vec3S<double>&);
+template Vec3S<JacobianDual> wing_interference_velocity_of(const FeatherStopModel&, double, const Vec3S<JacobianDual>&);
+
+template <class S>
+Vec3S<S> wing_interference_velocity_of(const FeatherStopModel& model, double airspeed, const aero::WingFieldTrig& trig,
+                                       const Vec3S<S>& offset_from_ca) {
   using ff::value_of;
   const Eigen::Vector3d off(value_of(offset_from_ca[0]), value_of(offset_from_ca[1]), value_of(offset_from_ca[2]));
   constexpr bool is_double = std::is_same_v<S, double>;
   Eigen::Matrix3d G;
   const Eigen::Vector3d w = aero::wing_perturbation_and_gradient_fixed(
-      model.interference.section, model.interference.placement, airspeed, off, is_double ? nullptr : &G);
+      model.interference.section, model.interference.placement, trig, airspeed, off, is_double ? nullptr : &G);
   Vec3S<S> out{S(w(0)), S(w(1)), S(w(2))};
   if constexpr (!is_double)
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) out[a] += G(a, b) * (offset_from_ca[b] - off(b));
   return out;
 }
-template Vec3S<double> wing_interference_velocity_of(const FeatherStopModel&, double, const Vec3S<double>&);
-template Vec3S<JacobianDual> wing_interference_velocity_of(const FeatherStopModel&, double, const Vec3S<JacobianDual>&);
+template Vec3S<double> wing_interference_velocity_of(const FeatherStopModel&, double, const aero::WingFieldTrig&,
+                                                     const Vec3S<double>&);
+template Vec3S<JacobianDual> wing_interference_velocity_of(const FeatherStopModel&, double, const aero::WingFieldTrig&,
+                                                           const Vec3S<JacobianDual>&);
 
 template <class S>
 BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, double airspeed, const BladeStation& station,
                                               const BladeStripKinematicsOf<S>& k, const S& inflow,
-                                              bool want_pitching_moment, const Vec3S<S>* interference) {
+                                              bool want_pitching_moment, const Vec3S<S>* interference,
+                                              const aero::AirfoilTable* airfoil, aero::generic::AxisHints* hints) {
   using ff::value_of;
   BladeStripAirloadOf<S> out;
   const auto& flight = model.flight;
@@ -90,9 +102,9 @@ BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, dou
   flow.density = flight.density;
   flow.speed_of_sound = flight.speed_of_sound;
 
-  const double r_over_R = model.rotor.radius > 0.0 ? station.radius / model.rotor.radius : 0.0;
-  const auto d = aero::generic::blade_strip_loads(section, airfoil_at(*model.rotor.airfoils, r_over_R), flow, k.pitch,
-                                                  model.rotor.pitch_damping, want_pitching_moment);
+  const aero::AirfoilTable& table = airfoil != nullptr ? *airfoil : station_airfoil_of(model, station);
+  const auto d = aero::generic::blade_strip_loads(section, table, flow, k.pitch, model.rotor.pitch_damping,
+                                                  want_pitching_moment, hints);
 
   // Lift normal to the in-plane wind with a positive e_normal component at phi = 0, drag along the wind
   // (the wind direction is cos(phi) (-e_lead) + sin(phi) e_normal).
@@ -105,10 +117,17 @@ BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, dou
 }
 template BladeStripAirloadOf<double> blade_strip_airload_of(const FeatherStopModel&, double, const BladeStation&,
                                                             const BladeStripKinematicsOf<double>&, const double&, bool,
-                                                            const Vec3S<double>*);
+                                                            const Vec3S<double>*, const aero::AirfoilTable*,
+                                                            aero::generic::AxisHints*);
 template BladeStripAirloadOf<JacobianDual> blade_strip_airload_of(const FeatherStopModel&, double, const BladeStation&,
                                                                   const BladeStripKinematicsOf<JacobianDual>&,
-                                                                  const JacobianDual&, bool, const Vec3S<JacobianDual>*);
+                                                                  const JacobianDual&, bool, const Vec3S<JacobianDual>*,
+                                                                  const aero::AirfoilTable*, aero::generic::AxisHints*);
+
+const aero::AirfoilTable& station_airfoil_of(const FeatherStopModel& model, const BladeStation& station) {
+  const double r_over_R = model.rotor.radius > 0.0 ? station.radius / model.rotor.radius : 0.0;
+  return airfoil_at(*model.rotor.airfoils, r_over_R);
+}
 
 BladeStripAirload blade_strip_airload(const FeatherStopModel& model, const BladeStation& station,
                                       const BladeStripKinematics& k, double inflow) {

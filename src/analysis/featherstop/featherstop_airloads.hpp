@@ -10,6 +10,7 @@
 #include <array>
 
 #include "aero/airloads_generic.hpp"
+#include "aero/wing_interference_gradient.hpp"
 #include "analysis/featherstop/featherstop_jet.hpp"
 #include "core/dual.hpp"
 #include "data/featherstop_model.hpp"
@@ -92,15 +93,26 @@ struct BladeStripAirloadOf {
 /// interference: the wing's perturbation velocity at the point (wing_interference_velocity_of), added to
 /// eq. 63's air velocity; null: none (the caller decides whether model.interference is enabled).
 /// airspeed: U in place of model.flight.airspeed (the equations' operating point; the double API passes the model's).
+/// airfoil: the station's table (station_airfoil_of, looked up once by a caller with many calls); null: looked up.
+/// hints: null, or the caller's last intervals on that table's axes (aero::generic::coefficients).
 template <class S>
 BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, double airspeed, const BladeStation& station,
                                               const BladeStripKinematicsOf<S>& k, const S& inflow,
                                               bool want_pitching_moment = true,
-                                              const Vec3S<S>* interference = nullptr);
+                                              const Vec3S<S>* interference = nullptr,
+                                              const aero::AirfoilTable* airfoil = nullptr,
+                                              aero::generic::AxisHints* hints = nullptr);
+/// The airfoil table of a blade station: model.rotor.airfoils (not null) at r/R, stations inboard or
+/// outboard of the set's coverage taking its first or last section.
+[[nodiscard]] const aero::AirfoilTable& station_airfoil_of(const FeatherStopModel& model, const BladeStation& station);
 /// The wing's perturbation velocity (eqs. 108-133) at offset_from_ca (X_F Y_F Z_F from the CA) [m/s]; for
 /// duals its derivative along the offset by the field's analytic gradient.
 template <class S>
 Vec3S<S> wing_interference_velocity_of(const FeatherStopModel& model, double airspeed, const Vec3S<S>& offset_from_ca);
+/// The same with the placement's trigonometry formed once (aero::wing_field_trig; the same numbers).
+template <class S>
+Vec3S<S> wing_interference_velocity_of(const FeatherStopModel& model, double airspeed, const aero::WingFieldTrig& trig,
+                                       const Vec3S<S>& offset_from_ca);
 /// wing_strip_airload's force X, Z and pitching moment from the strip motion (q, q_dot of the modes).
 template <class S>
 struct WingStripAirloadOf {

@@ -645,6 +645,9 @@ struct Evaluation {
   double m_sum = 0;        // per blade: sum of the point masses
   int point_row = 0;       // per blade: its points so far (double evaluations)
   Vec3S<S> strip_interference;        // the wing's perturbation at the station's strip point
+  aero::WingFieldTrig interference_trig;  // the wing placement's trigonometry, formed once (size())
+  std::vector<const aero::AirfoilTable*> station_airfoil;  // per blade station (null without airfoils)
+  std::vector<aero::generic::AxisHints> strip_hints;       // per blade and station: the last table intervals
   bool strip_interference_on = false;
   FeatherStopDynamics::BladeKinematics<S> blade;  // the blade and station at hand
   S kinetic{0.0}, potential{0.0}, p_nc{0.0}, aero_power{0.0}, thrust{0.0}, torque{0.0};
@@ -716,6 +719,12 @@ struct Evaluation {
     qdd.assign(sz(n), S(0.0));
     udd.assign(sz(nu), S(0.0));
     x_seed.assign(sz(state), S(0.0));
+    interference_trig = aero::wing_field_trig(d.model().interference.placement);
+    const auto& stations = d.model().rotor.stations;
+    station_airfoil.assign(stations.size(), nullptr);
+    strip_hints.assign(sz(nb) * stations.size(), {});
+    if (d.model().rotor.airfoils != nullptr && !d.model().rotor.airfoils->sections().empty())
+      for (std::size_t i = 0; i < stations.size(); ++i) station_airfoil[i] = &station_airfoil_of(d.model(), stations[i]);
     for (int lock = 0; lock < 2; ++lock) {
       map_nonzeros[lock].assign(sz(nb), {});
       for (int k = 0; k < nb; ++k) {
@@ -1022,7 +1031,7 @@ struct FeatherStopDynamics::WingInterference {
     S off[3];
     b.mul3_a(b.strip.b, off);
     const Vec3S<S> o{off[0], off[1], off[2]};
-    e.strip_interference = wing_interference_velocity_of(c.d.model_, e.airspeed, o);
+    e.strip_interference = wing_interference_velocity_of(c.d.model_, e.airspeed, e.interference_trig, o);
   }
   template <class S>
   void end_blade(const Context<S>&, Evaluation<S>&) const {}
@@ -1061,7 +1070,8 @@ struct FeatherStopDynamics::BladeAero {
     bk.gust = e.gust;
     const BladeStripAirloadOf<S> load = blade_strip_airload_of(
         d.model_, e.airspeed, d.model_.rotor.stations[b.station], bk, e.inflow, false,
-        e.strip_interference_on ? &e.strip_interference : nullptr);
+        e.strip_interference_on ? &e.strip_interference : nullptr, e.station_airfoil[b.station],
+        &e.strip_hints[static_cast<std::size_t>(k) * e.station_airfoil.size() + b.station]);
     // The force acts at the quarter-chord point, so only the couple of eqs. 73-74 goes on the pitch
     // (the force's arm about the feathering axis supplies the rest of eq. 79's dQ).
     S f_rot[3];
