@@ -358,6 +358,7 @@ struct FeatherStopDynamics::BladeKinematics {
   // ---- the blade: u, u_dot (Evaluation::uv, ud), A (row-major) with A' A_dot, A' A_ddot, W_c = A' dA/du_c
   std::array<S, 9> Av, M1, M2;
   std::array<std::array<S, 9>, 3> W;
+  S w_hub[3][3], w_rot[3];  // the axial vectors of W_c (the hub angles' partial angular velocities) and of M1
   S X0v[3], X0d_rot[3], gz[3];  // X0, A' X0_dot, A' e_Z (gravity along +Z_F)
   kin::Vec3<S> e5, e6, e3, hub_centre;
   S bv{0.0}, bd{0.0}, bdd{0.0}, cb{0.0}, sb{0.0};  // flap beta_k: value, rate, acceleration, cos, sin
@@ -386,6 +387,13 @@ struct FeatherStopDynamics::BladeKinematics {
   void mul3(const std::array<S, 9>& Mx, const S* v, S* r) const {
     for (std::size_t i = 0; i < 3; ++i) r[i] = Mx[3 * i] * v[0] + Mx[3 * i + 1] * v[1] + Mx[3 * i + 2] * v[2];
   }
+  // w x v: a skew-symmetric A' dA (W_c, A' A_dot: A' A = I) applied by its axial vector (6 products, not 9).
+  static void cross(const S* w, const S* v, S* r) {
+    r[0] = w[1] * v[2] - w[2] * v[1];
+    r[1] = w[2] * v[0] - w[0] * v[2];
+    r[2] = w[0] * v[1] - w[1] * v[0];
+  }
+  static void axial(const std::array<S, 9>& Wx, S* w) { w[0] = Wx[7], w[1] = Wx[2], w[2] = Wx[3]; }
   void mul3_t(const S* v, S* r) const {  // A' v
     for (std::size_t i = 0; i < 3; ++i) r[i] = Av[i] * v[0] + Av[3 + i] * v[1] + Av[6 + i] * v[2];
   }
@@ -457,6 +465,8 @@ struct FeatherStopDynamics::BladeKinematics {
     M1 = at_times([](const AJ& x) { return x.d1; });
     M2 = at_times([](const AJ& x) { return x.d2; });
     for (int c = 0; c < 3; ++c) W[z(c)] = at_times([c](const AJ& x) { return x.grad(c); });
+    for (int c = 0; c < 3; ++c) axial(W[z(c)], w_hub[c]);
+    axial(M1, w_rot);
     for (int a = 0; a < 3; ++a) X0v[a] = e.uv[z(kX0 + a)];
     const S X0d[3] = {e.ud[kX0], e.ud[kY0], e.ud[kZ0]};
     mul3_t(X0d, X0d_rot);
@@ -584,9 +594,9 @@ struct FeatherStopDynamics::BladeKinematics {
       bd2[a] = b0d2[a] + span_d2[a] * radius;
     }
     S w0[3], w1[3];
-    for (int cc = 0; cc < 3; ++cc) {  // the hub angles: W_c b
-      mul3(W[z(cc)], bb, w0);
-      mul3(W[z(cc)], chord, w1);
+    for (int cc = 0; cc < 3; ++cc) {  // the hub angles: W_c b = w_c x b
+      cross(w_hub[cc], bb, w0);
+      cross(w_hub[cc], chord, w1);
       for (std::size_t a = 0; a < 3; ++a) {
         const std::size_t at = a * static_cast<std::size_t>(nu) + z(kThetaP + cc);
         J0[at] = cc == 2 ? J0[at] + w0[a] : w0[a];
@@ -594,15 +604,15 @@ struct FeatherStopDynamics::BladeKinematics {
       }
     }
     S t1[3], t2[3];
-    mul3(M1, bb, t1);
+    cross(w_rot, bb, t1);
     for (std::size_t a = 0; a < 3; ++a) v0[a] = X0d_rot[a] + t1[a] + bd1[a];
-    mul3(M1, chord, t1);
+    cross(w_rot, chord, t1);
     for (std::size_t a = 0; a < 3; ++a) v1[a] = t1[a] + chord_d1[a];
     mul3(M2, bb, t1);
-    mul3(M1, bd1, t2);
+    cross(w_rot, bd1, t2);
     for (std::size_t a = 0; a < 3; ++a) acc0[a] = t1[a] + 2.0 * t2[a] + bd2[a];
     mul3(M2, chord, t1);
-    mul3(M1, chord_d1, t2);
+    cross(w_rot, chord_d1, t2);
     for (std::size_t a = 0; a < 3; ++a) acc1[a] = t1[a] + 2.0 * t2[a] + chord_d2[a];
   }
 
@@ -613,6 +623,10 @@ struct FeatherStopDynamics::BladeKinematics {
         const std::size_t at = a * static_cast<std::size_t>(nu) + static_cast<std::size_t>(cc);
         J[at] = J0[at] + y * J1[at];
       }
+    return point_state(y);
+  }
+  // The same without J.
+  PointRot point_state(double y) const {
     PointRot p;
     for (std::size_t a = 0; a < 3; ++a) {
       p.b[a] = bb[a] + y * chord[a];
@@ -634,16 +648,11 @@ struct Evaluation {
   std::vector<S> M, Q;     // n x n row-major, n (Q - bias)
   std::vector<S> M_u, f_u; // per blade: nu x nu row-major, nu
   std::vector<S> ud, uv, zv, zd, Sz;  // scratch
-  std::vector<S> T;        // nu x n row-major: M_u L_k
-  // A blade's mass points (double evaluations): column c of the partial velocities J (local kThetaP + c)
-  // and m J over the rows 3 p + a, the point masses and forces per row (M_u, f_u summed after the points).
-  std::vector<double> pJ, pmJ, pf;
-  int point_rows = 0;
+  std::vector<S> T;        // nu x n column-major: M_u L_k
   std::array<S, 3 * kMaxLocalCoordinates> J;  // a point's partial velocities, row a: dR_a/du (rotating)
   std::array<S, 3 * kMaxLocalCoordinates> sJ;  // per blade: sum m J over its points, column-major
   std::array<S, 3> f_sum;  // per blade: sum of the points' forces (rotating components)
   double m_sum = 0;        // per blade: sum of the point masses
-  int point_row = 0;       // per blade: its points so far (double evaluations)
   Vec3S<S> strip_interference;        // the wing's perturbation at the station's strip point
   aero::WingFieldTrig interference_trig;  // the wing placement's trigonometry, formed once (size())
   std::vector<const aero::AirfoilTable*> station_airfoil;  // per blade station (null without airfoils)
@@ -711,10 +720,6 @@ struct Evaluation {
     zd.assign(sz(modes), S(0.0));
     Sz.assign(sz(modes), S(0.0));
     T.assign(sz(nu * n), S(0.0));
-    point_rows = 3 * static_cast<int>(d.points().size());
-    pJ.assign(sz((nu - kThetaP) * point_rows), 0.0);
-    pmJ.assign(pJ.size(), 0.0);
-    pf.assign(sz(point_rows), 0.0);
     cyclic_pitch_rate.assign(sz(nb), S(0.0));
     qdd.assign(sz(n), S(0.0));
     udd.assign(sz(nu), S(0.0));
@@ -746,6 +751,9 @@ struct DynamicsWorkspace::Impl {
   VectorXd bf[2], sol[2];
   // constructed in place at their size: assigning a sized LDLT would copy its uninitialised status (UBSan)
   std::optional<Eigen::LDLT<MatrixXd>> ldlt[2];
+  // The Cholesky factor of Mf (row-major, lower) when Mf is positive definite beyond round-off (a mass
+  // matrix), else Eigen's LDLT above; sized once.
+  std::vector<double> chol[2];
   std::vector<JacobianDual> x_dot_dual;
   std::vector<double> x_dot;
   // The evaluation parameters: collective offset or constant collective and the blade stiffness at that
@@ -781,6 +789,7 @@ DynamicsWorkspace::DynamicsWorkspace(const FeatherStopDynamics& d) : impl(std::m
     w.bf[lock] = VectorXd::Zero(nf);
     w.sol[lock] = VectorXd::Zero(nf);
     w.ldlt[lock].emplace(nf);
+    w.chol[lock].assign(static_cast<std::size_t>(nf * nf), 0.0);
   }
   w.x_dot_dual.assign(static_cast<std::size_t>(L.state_size), JacobianDual(0.0));
   w.x_dot.assign(static_cast<std::size_t>(L.state_size), 0.0);
@@ -852,6 +861,39 @@ S engine_torque_of(const DriveTrain& d, double t, const S& omega) {
   return q;
 }
 
+// L L' = A (n x n, A's lower triangle read; L row-major) unless a pivot falls to 1e-13 of its diagonal or
+// below (false: not positive definite beyond round-off). About n^3 / 6 multiply-adds, no allocation.
+bool mass_cholesky_factor(const MatrixXd& A, double* L, int n) {
+  for (int j = 0; j < n; ++j) {
+    const double* Lj = L + j * n;
+    double dj = A(j, j);
+    for (int k = 0; k < j; ++k) dj -= Lj[k] * Lj[k];
+    if (!(dj > 1e-13 * std::abs(A(j, j)))) return false;
+    const double ljj = std::sqrt(dj), inv = 1.0 / ljj;
+    L[j * n + j] = ljj;
+    for (int i = j + 1; i < n; ++i) {
+      const double* Li = L + i * n;
+      double v = A(i, j);
+      for (int k = 0; k < j; ++k) v -= Li[k] * Lj[k];
+      L[i * n + j] = v * inv;
+    }
+  }
+  return true;
+}
+// x <- (L L')^-1 x in place.
+void mass_cholesky_solve(const double* L, int n, double* x) {
+  for (int i = 0; i < n; ++i) {
+    double v = x[i];
+    for (int k = 0; k < i; ++k) v -= L[i * n + k] * x[k];
+    x[i] = v / L[i * n + i];
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    double v = x[i];
+    for (int k = i + 1; k < n; ++k) v -= L[k * n + i] * x[k];
+    x[i] = v / L[i * n + i];
+  }
+}
+
 template <int K>
 bool is_zero(const Dual<K>& a) {
   if (a.v != 0.0) return false;
@@ -894,6 +936,60 @@ struct FeatherStopDynamics::Excitation {
   }
 };
 
+namespace {
+
+// One station's inertia rows on the local columns kThetaP..nu-1 (double evaluations), NC of them as a
+// compile-time count (0: nu - kThetaP at run time), so the small products unroll: with J = J0 + c J1 the
+// partial velocities at the station's cg c and J1 their chordwise derivative (rows of stride nu, rotating
+// components), M_u += m J'J + I J1'J1 (lower triangle), f_u += J'f + J1'fr and sJ(3 c + a) += m J(a, c).
+template <int NC>
+void station_mass_rows_n(int nu, const double* J0, const double* J1, double c, double m, double I, const double* f,
+                         const double* fr, double* __restrict Mu, double* __restrict fu, double* __restrict sJ) {
+  const int nc = NC > 0 ? NC : nu - kThetaP;
+  constexpr int kCap = NC > 0 ? NC : kMaxLocalCoordinates;
+  double j0[kCap], j1[kCap], j2[kCap];  // J(c) = J0 + c J1, as BladeKinematics::point
+  const double *k0 = J1 + kThetaP, *k1 = J1 + nu + kThetaP, *k2 = J1 + 2 * nu + kThetaP;
+  for (int i = 0; i < nc; ++i) {
+    j0[i] = J0[kThetaP + i] + c * k0[i];
+    j1[i] = J0[nu + kThetaP + i] + c * k1[i];
+    j2[i] = J0[2 * nu + kThetaP + i] + c * k2[i];
+  }
+  for (int i = 0; i < nc; ++i) {
+    double* s = sJ + 3 * (kThetaP + i);
+    s[0] += m * j0[i];
+    s[1] += m * j1[i];
+    s[2] += m * j2[i];
+  }
+  for (int i = 0; i < nc; ++i) {
+    const double a0 = m * j0[i], a1 = m * j1[i], a2 = m * j2[i];
+    double* row = Mu + (kThetaP + i) * nu + kThetaP;
+    if (I > 0.0) {
+      const double b0 = I * k0[i], b1 = I * k1[i], b2 = I * k2[i];
+      for (int j = 0; j <= i; ++j) row[j] += (a0 * j0[j] + a1 * j1[j] + a2 * j2[j]) + (b0 * k0[j] + b1 * k1[j] + b2 * k2[j]);
+      fu[kThetaP + i] += (j0[i] * f[0] + j1[i] * f[1] + j2[i] * f[2]) + (k0[i] * fr[0] + k1[i] * fr[1] + k2[i] * fr[2]);
+    } else {
+      for (int j = 0; j <= i; ++j) row[j] += a0 * j0[j] + a1 * j1[j] + a2 * j2[j];
+      fu[kThetaP + i] += j0[i] * f[0] + j1[i] * f[1] + j2[i] * f[2];
+    }
+  }
+}
+void station_mass_rows(int nu, const double* J0, const double* J1, double c, double m, double I, const double* f,
+                       const double* fr, double* Mu, double* fu, double* sJ) {
+  switch (nu - kThetaP) {  // 1 .. 8 blade modes
+    case 6: return station_mass_rows_n<6>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
+    case 7: return station_mass_rows_n<7>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
+    case 8: return station_mass_rows_n<8>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
+    case 9: return station_mass_rows_n<9>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
+    case 10: return station_mass_rows_n<10>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
+    case 11: return station_mass_rows_n<11>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
+    case 12: return station_mass_rows_n<12>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
+    case 13: return station_mass_rows_n<13>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
+    default: return station_mass_rows_n<0>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
+  }
+}
+
+}  // namespace
+
 // Blade inertia of the station's mass points: Kane's M_u = sum m J'J and f_u = sum J'(F_gravity - m a_bias)
 // on the blade's local coordinates u (eqs. 25-40, gravity eq. 94), with the kinetic and potential energy.
 // J and a_bias are affine in the chordwise offset (BladeKinematics::station_affine), so the station's
@@ -915,34 +1011,19 @@ struct FeatherStopDynamics::BladeInertia {
     S* Mu = e.M_u.data() + static_cast<std::size_t>(k * nu * nu);
     S* fu = e.f_u.data() + static_cast<std::size_t>(k * nu);
     const double m = sm.mass, I = sm.inertia;
-    const auto p = b.point(sm.cg, e.J.data());
+    // Doubles: the kernel forms J(cg) = J0 + cg J1 itself.
+    const auto p = is_double ? b.point_state(sm.cg) : b.point(sm.cg, e.J.data());
     const S* J = e.J.data();
     const S* J1 = b.J1.data();
     const S f[3] = {m * g * b.gz[0] - m * p.acc[0], m * g * b.gz[1] - m * p.acc[1], m * g * b.gz[2] - m * p.acc[2]};
     const S fr[3] = {-I * b.acc1[0], -I * b.acc1[1], -I * b.acc1[2]};  // the chordwise inertia's row
     e.m_sum += m;
-    for (int a = 0; a < 3; ++a) {
-      e.f_sum[z(a)] += f[a];
-      for (int ii = kThetaP; ii < nu; ++ii) e.sJ[z(3 * ii + a)] += m * J[a * nu + ii];
-    }
+    for (int a = 0; a < 3; ++a) e.f_sum[z(a)] += f[a];
     if constexpr (is_double) {
-      // Stored by columns; summed after the blade's stations (end_blade), each sum one vectorised dot product.
-      const int R = e.point_rows;
-      const auto row = [&](const double* Jr, double w, const double* fw) {
-        for (int a = 0; a < 3; ++a) {
-          const int r = 3 * e.point_row + a;
-          e.pf[z(r)] = fw[a];
-          for (int ii = kThetaP; ii < nu; ++ii) {
-            const std::size_t at = z((ii - kThetaP) * R + r);
-            e.pJ[at] = Jr[a * nu + ii];
-            e.pmJ[at] = w * Jr[a * nu + ii];
-          }
-        }
-        ++e.point_row;
-      };
-      row(J, m, f);
-      if (I > 0.0) row(J1, I, fr);
+      station_mass_rows(nu, b.J0.data(), J1, sm.cg, m, I, f, fr, Mu, fu, e.sJ.data());
     } else {
+      for (int a = 0; a < 3; ++a)
+        for (int ii = kThetaP; ii < nu; ++ii) e.sJ[z(3 * ii + a)] += m * J[a * nu + ii];
       const auto row = [&](const S* Jr, double w, const S* fw) {
         for (int a = 0; a < 3; ++a) {
           const S* Ja = Jr + a * nu;
@@ -989,7 +1070,7 @@ struct FeatherStopDynamics::BladeInertia {
         }
     }
   }
-  // After the blade's stations: the double path's column sums and the translations' rows.
+  // After the blade's stations: the translations' rows.
   template <class S>
   void end_blade(const Context<S>& c, Evaluation<S>& e) const {
     const BladeKinematics<S>& b = *c.blade;
@@ -997,16 +1078,6 @@ struct FeatherStopDynamics::BladeInertia {
     const int nu = b.nu, k = b.blade;
     S* Mu = e.M_u.data() + static_cast<std::size_t>(k * nu * nu);
     S* fu = e.f_u.data() + static_cast<std::size_t>(k * nu);
-    if constexpr (std::is_same_v<S, double>) {
-      // M_u(i, j) = sum m J_i J_j, f_u(i) = sum J_i f over the rows (columns i, j >= kThetaP).
-      using Col = Eigen::Map<const Eigen::VectorXd>;
-      const int R = e.point_rows, rows = 3 * e.point_row;
-      for (int ii = kThetaP; ii < nu; ++ii) {
-        const Col mJi(e.pmJ.data() + (ii - kThetaP) * R, rows), Ji(e.pJ.data() + (ii - kThetaP) * R, rows);
-        for (int j = kThetaP; j <= ii; ++j) Mu[ii * nu + j] += mJi.dot(Col(e.pJ.data() + (j - kThetaP) * R, rows));
-        fu[ii] += Ji.dot(Col(e.pf.data(), rows));
-      }
-    }
     // The translations' rows: J_X0 = e_X (fixed), so M_u(X0_a, c) = (A sum m j_c)_a, f_u(X0_a) = (A sum f)_a.
     const auto& Av = b.Av;
     for (int a = 0; a < 3; ++a) {
@@ -1328,7 +1399,6 @@ void FeatherStopDynamics::blade_terms(Evaluation<S>& e) const {
     for (auto& v : e.sJ) v = S(0.0);
     for (auto& v : e.f_sum) v = S(0.0);
     e.m_sum = 0.0;
-    e.point_row = 0;
     std::size_t next_point = 0;
     for (std::size_t i = 0; i < st.size(); ++i) {
       b.points_begin = next_point;
@@ -1346,23 +1416,26 @@ void FeatherStopDynamics::blade_terms(Evaluation<S>& e) const {
       for (int j = i + 1; j < nu; ++j) Mu[i * nu + j] = Mu[j * nu + i];
     // The nonzeros of L_k (a few per row: the mode data, the multiblade weights), so the products skip
     // its structural zeros.
-    // In two passes of row operations: T = M_u L_k (M_u symmetric: column m is row m), then M += L_k' T.
+    // In two passes: T = M_u L_k stored by columns (M_u symmetric: column m is row m, so each nonzero adds
+    // a contiguous row), then the lower triangle of M += L_k' T (mirrored after the blades).
     const auto& nz = e.map_nonzeros[e.gimbal_locked ? 1 : 0][static_cast<std::size_t>(k)];
-    S* T = e.T.data();
+    S* __restrict T = e.T.data();  // T(l, j) at T[j * nu + l]
     for (int i = 0; i < nu * n; ++i) T[i] = S(0.0);
     for (const auto& [m, j, w] : nz) {
-      const S* Mum = Mu + m * nu;
-      for (int l = 0; l < nu; ++l) T[l * n + j] += Mum[l] * w;
+      const S* __restrict Mum = Mu + m * nu;
+      S* __restrict Tj = T + j * nu;
+      for (int l = 0; l < nu; ++l) Tj[l] += Mum[l] * w;
     }
     for (const auto& [l, i, a] : nz) {
-      S* Mi = e.M.data() + static_cast<std::size_t>(i * n);
-      const S* Tl = T + l * n;
-      for (int j = 0; j < n; ++j) Mi[j] += a * Tl[j];
+      S* __restrict Mi = e.M.data() + static_cast<std::size_t>(i * n);
+      for (int j = 0; j <= i; ++j) Mi[j] += a * T[j * nu + l];
       e.Q[static_cast<std::size_t>(i)] += a * fu[l];
     }
     if constexpr (std::is_same_v<S, double>)
       if (e.want_outputs) e.frames.push_back(b.Av);
   }
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) e.Mat(i, j) = e.Mat(j, i);
 }
 
 // ------------------------------------------------------------------------------------- evaluation
@@ -1441,11 +1514,21 @@ bool FeatherStopDynamics::finish(double t, const S* x, bool gimbal_locked, Evalu
   for (auto& v : e.qdd) v = S(0.0);
   if (nf > 0) {
     auto& ldlt = *w.ldlt[lock];
-    ldlt.compute(Mf);
+    double* chol = w.chol[lock].data();
+    const bool use_chol = mass_cholesky_factor(Mf, chol, nf);
+    if (!use_chol) ldlt.compute(Mf);
     VectorXd& b = w.bf[lock];
     VectorXd& sol = w.sol[lock];
+    const auto solve = [&] {  // sol = Mf^-1 b
+      if (use_chol) {
+        sol = b;
+        mass_cholesky_solve(chol, nf, sol.data());
+      } else {
+        sol = ldlt.solve(b);
+      }
+    };
     for (int i = 0; i < nf; ++i) b(i) = value_of(e.Q[static_cast<std::size_t>(free[static_cast<std::size_t>(i)])]);
-    sol = ldlt.solve(b);
+    solve();
     for (int i = 0; i < nf; ++i) e.qdd[static_cast<std::size_t>(free[static_cast<std::size_t>(i)])] = S(sol(i));
     if constexpr (!std::is_same_v<S, double>) {
       for (int d = 0; d < kJacobianDirections; ++d) {
@@ -1458,7 +1541,7 @@ bool FeatherStopDynamics::finish(double t, const S* x, bool gimbal_locked, Evalu
           }
           b(i) = r;
         }
-        sol = ldlt.solve(b);
+        solve();
         for (int i = 0; i < nf; ++i) e.qdd[static_cast<std::size_t>(free[static_cast<std::size_t>(i)])].d[static_cast<std::size_t>(d)] = sol(i);
       }
     }
@@ -1486,15 +1569,10 @@ bool FeatherStopDynamics::finish(double t, const S* x, bool gimbal_locked, Evalu
   S prescribed_power(0.0), holding_torque(0.0), collective_force(0.0);
   const int nu = local_;
   for (int k = 0; k < model_.rotor.blade_count; ++k) {
-    const std::vector<double>& Lk = local_map_rows_[lock][static_cast<std::size_t>(k)];
-    for (int c = 0; c < nu; ++c) {
-      S a(0.0);
-      for (int j = 0; j < n; ++j) {
-        const double lv = Lk[static_cast<std::size_t>(c * n + j)];
-        if (lv != 0.0) a += lv * e.qdd[static_cast<std::size_t>(j)];
-      }
-      e.udd[static_cast<std::size_t>(c)] = a;
-    }
+    // u_ddot = L_k q_ddot over the nonzeros of L_k (row by row, coordinates ascending: the dense sums).
+    for (int c = 0; c < nu; ++c) e.udd[static_cast<std::size_t>(c)] = S(0.0);
+    for (const auto& [c, j, lw] : e.map_nonzeros[lock][static_cast<std::size_t>(k)])
+      e.udd[static_cast<std::size_t>(c)] += lw * e.qdd[static_cast<std::size_t>(j)];
     const S* Mu = e.M_u.data() + static_cast<std::size_t>(k * nu * nu);
     const S* fu = e.f_u.data() + static_cast<std::size_t>(k * nu);
     auto r_of = [&](int c) {
