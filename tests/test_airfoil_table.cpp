@@ -229,6 +229,26 @@ TEST(AirfoilTable, IntervalSearchIsTheBinarySearch) {
   EXPECT_GT(compared, 700);
 }
 
+// The search from a caller's last interval (generic::bracket_from, AxisHints: the feather-stop strips') walks
+// to the same interval as the binary search from every start, inside the axis, at its ends and beyond.
+TEST(AirfoilTable, IntervalSearchFromAHintIsTheBinarySearch) {
+  const auto fig11 = bundled_airfoil("report_fig11");
+  std::vector<std::vector<double>> axes = {fig11->cl().alpha_deg, fig11->cl().mach, {0.0, 1.0},
+                                           {-3, 50, 51, 52, 53, 54, 55, 400}};
+  int compared = 0;
+  for (const auto& x : axes) {
+    std::vector<double> q = {x.front(), x.back(), std::nan("")};
+    for (std::size_t i = 0; i + 1 < x.size(); ++i)
+      for (double f : {0.0, 0.5, 0.999}) q.push_back(x[i] + f * (x[i + 1] - x[i]));
+    for (double v : q)
+      for (std::size_t hint = 0; hint < x.size() + 3; ++hint) {
+        ASSERT_EQ(generic::bracket_from(x, v, hint), bracket(x, v)) << v << " from " << hint;
+        ++compared;
+      }
+  }
+  EXPECT_GT(compared, 1000);
+}
+
 // wrap_alpha_deg skips fmod inside [-180, 180) deg: bit for bit the fmod formula, inside and outside.
 TEST(AirfoilTable, AlphaWrapIsTheFmodFormula) {
   const auto by_fmod = [](double x) {
