@@ -50,7 +50,10 @@ Command limits_command() {
           std::cout << fmt::format("  {:5.1f} % hover rpm: collective {:6.2f} deg", p.rpm_percent, p.collective / kDegToRad);
           if (p.increment_per_unit_gust > 0.0)
             std::cout << fmt::format(", limit gust {:.4g} {}", u.from_si(p.limit_gust, dim::velocity), u.label(dim::velocity));
+          if (p.sharp_gust.done)
+            std::cout << fmt::format(" (sharp-edged {:.4g})", u.from_si(p.sharp_gust.limit_gust, dim::velocity));
           if (p.maneuver_done) std::cout << fmt::format(", limit load factor {:.3g}", p.limit_load_factor);
+          if (p.push_over_done) std::cout << fmt::format(" (push-over {:.3g})", p.limit_load_factor_down);
           std::cout << fmt::format("; status {}{}\n", to_string(p.summary.status),
                                    p.summary.message.empty() ? "" : " (" + p.summary.message + ")");
         }

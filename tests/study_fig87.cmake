@@ -2,7 +2,8 @@
 # (examples/d270a/studies/fig87_limits_airspeed_short.yaml: 40 % hover rpm at 175 and 230 kt, the wing at the same
 # lift; the full version, fig87_limits_airspeed.yaml, is run by scripts/run_section4.sh). The report (IV.A.6.c,
 # l. 3065): "A small increase in fold hinge strength would result in meeting the required 50 foot per second gust at
-# V_LR, 230 knots". Results in docs/VALIDATION.md (Gust and maneuver limits during feathering).
+# V_LR, 230 knots". Also the sharp-edged gust and the push-over of the same runs. Results in docs/VALIDATION.md (Gust
+# and maneuver limits during feathering).
 # -DFEATHERFOLD=<cli> -DANSWERS_TOOL=<answers tool> -DEXAMPLE_DIR=<examples/d270a> -DOUT_DIR=<dir>
 include(${CMAKE_CURRENT_LIST_DIR}/study_params_helpers.cmake)  # pst_run, pst_value; empties OUT_DIR
 pst_run(fig87_limits_airspeed_short 2 0)
@@ -29,3 +30,20 @@ ff_expect_between("limit gust, 230 / 175 kt" ${rg} 0.61 0.91 "the gust load grow
 # limit gust at 230 kt within 10 % of 600 in/s (the reading of "small"; the program's 40-% limit is 2 % above it,
 # the report's below: docs/VALIDATION.md).
 ff_expect_between("limit gust at 230 kt, 40 % hover [in/s]" ${g_v230} 540 660 "50 ft/s nearly met at V_LR, l. 3065")
+# The sharp-edged gust (the same amplitude, a step held over the window): "the loads imposed were about 15 percent
+# higher than those using the 1-cosine shaped gust" (l. 3055). Measured at 40 % hover: the increment per unit gust
+# x 1.129 at 175 kt, so the limit gust is lower (63.4 against 70.1 ft/s). Bounds: the sharp-edged increment above
+# the 1-cosine one (a step holds the full gust while the 1-cosine passes it once; the strips are quasi-steady, so
+# there is no Kussner growth to offset that: docs/THEORY.md) and within x 1.5 (the report's 15 % with a margin for
+# the reconstructed deck; a wrong gust shape or window gives x 0 or x > 2).
+pst_value("${fig87_limits_airspeed_short_doc}" v175 sharp_per_unit_gust_40 s175)
+pst_value("${fig87_limits_airspeed_short_doc}" v175 per_unit_gust_40 c175)
+ff_ratio(${s175} ${c175} rs)
+ff_expect_between("sharp-edged / 1-cosine load per unit gust, 40 % hover, 175 kt" ${rs} 1.0 1.5 "about 15 % higher, l. 3055")
+# The push-over limit load factor (n < 1) of the same trim: below 1 and above -1 at 40 % hover (measured 0.584 at 175
+# kt): the oscillatory fold-hinge load of the 1-g run is within the endurance allowable, so some push-over is allowed;
+# the linear part alone would put it at 1 - (n_up - 1) only with no 1-g oscillation (the triangle inequality bound
+# of the unit test), so no closer bound.
+pst_value("${fig87_limits_airspeed_short_doc}" v175 limit_n_down_40 nd)
+ff_expect_between("push-over limit load factor, 40 % hover, 175 kt" ${nd} -1 1 "a limit below 1 g")
+

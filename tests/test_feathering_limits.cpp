@@ -217,6 +217,32 @@ TEST(FeatheringLimits, StoppedRotorGustIncrementIsQuasiStaticStripTheoryAndTheLi
   std::cout << "iterated limit gust " << it.limit_gust_up << " m/s after " << it.limit_runs << " runs: peak " << it.check_gust_peak << " N m\n";
 }
 
+// The sharp-edged gust on the stopped rotor: the feather-stop blade strips are quasi-steady (eqs. 63-79: no Kussner
+// growth of the gust lift, no Wagner lag), so the step gives the full strip lift at once; the collective blade modes do
+// not answer the antisymmetric load, so there is no dynamic overshoot either. The increment per unit gust is then the
+// 1-cosine one, the quasi-static (rho / 2) U a sum c dr (r - rc). The linear limits up and down are symmetric to the
+// steady load: |u_up - |u_down|| <= 2 |M_steady| / increment (triangle inequality).
+TEST(FeatheringLimits, StoppedRotorSharpEdgedGustIsTheQuasiStaticStripIncrement) {
+  const FeatherStopModel m = stopped_rotor();
+  auto q = stopped_request();
+  q.sharp_edged = true;
+  q.linearity_ratio = 0.0;
+  const auto r = limits::run(m, tight_run(), q);
+  const auto& p = r.points[0];
+  ASSERT_TRUE(p.summary.ok()) << p.summary.message;
+  ASSERT_TRUE(p.sharp_gust.done);
+  const double expected = 0.5 * 1.225 * 50.0 * 2.0 * kPi * strip_moment_arm(m, q.load_station_radius);
+  // 1 %: as the 1-cosine check (drag's turn with the inflow 0.13 %, the gust's dynamic pressure 1e-4)
+  EXPECT_NEAR(p.sharp_gust.increment_per_unit_gust, expected, 0.01 * expected);
+  // the two shapes' quasi-static increments agree closer (the same strips, the 1-cosine slower): 0.5 %
+  EXPECT_NEAR(p.sharp_gust.increment_per_unit_gust, p.increment_per_unit_gust, 0.005 * p.increment_per_unit_gust);
+  const double asym = std::abs(p.sharp_gust.limit_gust_up_linear - p.sharp_gust.limit_gust_down_linear);
+  EXPECT_LE(asym, 2.0 * p.steady_peak / p.sharp_gust.increment_per_unit_gust * (1.0 + 1e-6) + 1e-9);
+  EXPECT_GT(p.sharp_gust.limit_gust_up_linear, 0.0);
+  std::cout << "sharp-edged increment " << p.sharp_gust.increment_per_unit_gust << " N m s/m (1-cosine "
+            << p.increment_per_unit_gust << ", strip theory " << expected << ")\n";
+}
+
 // The maneuver trim on a torsionally rigid wing: the achieved load factor (wing strips plus the rotor's normal
 // force, both sides) is the asked one after the secant step, the wing's share is the strips' closed-form lift
 // slope times the angle, and the rerun at the limit load factor reaches the (static, 0 rpm) allowable.
@@ -256,7 +282,26 @@ TEST(FeatheringLimits, ManeuverTrimGivesTheLoadFactorAndTheLimitRerunReachesTheA
   EXPECT_NEAR(c.check_load_factor, c.limit_load_factor, 0.01 * (c.limit_load_factor - 1.0));
   std::cout << "linear limit load factor " << c.limit_load_factor << ": rerun n " << c.check_load_factor << ", load "
             << c.check_maneuver_load << " N m, allowable " << q.maneuver_allowable.values[0] << " N m\n";
+  // the push-over from the same trim: the linear part is symmetric, |B + u E| = A on both sides gives
+  // |(n_up - 1) + (n_down - 1)| <= 2 |B| / |E| (B: the 1-g load, E: the load per g at the peak; triangle
+  // inequality, 5 % for E's peak taken at one sample); the rerun at the push-over limit reaches the allowable
+  // (0.5 %, as above) at a load factor below 1
+  q.push_over = true;
+  const auto third = limits::run(m, tight_run(), q);
+  const auto& d = third.points[0];
+  ASSERT_TRUE(d.summary.ok()) << d.summary.message;
+  ASSERT_TRUE(d.push_over_done);
+  const double per_g = d.maneuver_load_per_g;
+  ASSERT_GT(per_g, 0.0);
+  EXPECT_LT(d.limit_load_factor_down_linear, 0.0);  // the allowable 1.5 g's increment above the 1-g load: n ~ -0.5
+  EXPECT_LE(std::abs((d.limit_load_factor_linear - 1.0) + (d.limit_load_factor_down_linear - 1.0)),
+            2.0 * d.maneuver_load_1g / per_g * 1.05 + 1e-9);
+  EXPECT_NEAR(d.check_maneuver_load_down, q.maneuver_allowable.values[0], 0.005 * q.maneuver_allowable.values[0]);
+  EXPECT_NEAR(d.check_load_factor_down, d.limit_load_factor_down, 0.01 * std::abs(d.limit_load_factor_down - 1.0));
+  std::cout << "push-over: linear limit load factor " << d.limit_load_factor_down << " (pull-up " << d.limit_load_factor
+            << "), rerun n " << d.check_load_factor_down << ", load " << d.check_maneuver_load_down << " N m\n";
 }
+
 
 // The feather-stop load-factor trim (flight.load_factor) is the limits' maneuver trim: the same angle for the same
 // load factor, the wing's lift increment q a c dS d alpha, n reached within the trim's 1 % of n - 1, above and below 1 g.
@@ -349,6 +394,11 @@ TEST(FeatheringLimits, ReaderAcceptsTheGoodCaseAndNamesEveryBadKey) {
   e = limits_error("  featherstop_case: featherstop_feather_1s.yaml\n  hover_rpm: 314\n  rpm_percent: [0]\n"
                    "  load_station_radius: 0.68\n  amplitude: 15\n  allowable: {values: 2.5e5}\n");
   has(e, "limits.aircraft");  // the maneuver needs the weight
+  e = limits_error("  featherstop_case: featherstop_feather_1s.yaml\n  hover_rpm: 314\n  rpm_percent: [0]\n"
+                   "  load_station_radius: 0.68\n  amplitude: 15\n  maneuver: false\n  push_over: true\n"
+                   "  allowable: {values: 2.5e5}\n");
+  has(e, "case.yaml:9");
+  has(e, "limits.push_over");  // the push-over needs the maneuver trim
 }
 
 }  // namespace FEATHERFOLD_TEST_FILE

@@ -8,6 +8,8 @@
 #     the allowable limit load defines the limit gust; for maneuvers the wing and shaft angles of attack adjusted to
 #     provide the required lift, a fatigue oscillatory load limit defines the maneuver limit (l. 3057);
 #   a 25-wing-chord 1-cosine vertical gust (l. 3055); 50 ft/s required (l. 3065); 175 kt (Figure 86, l. 3360);
+#   "A sharp edged gust was also investigated; the loads imposed were about 15 percent higher" (l. 3055): the
+#     sharp-edged gust of the same amplitude beside the 1-cosine one (sharp_edged);
 #   the fold hinge lug governs; limit bending moment 2.2e6 in-lb, nonrotating (l. 3049); fold hinge at 26.75 in
 #     (Table II-I, aircraft.yaml);
 #   the oscillatory schedule: endurance limit 16,000 psi between 80 and 40 % hover rpm, 30,000 psi (10^4 cycles)
@@ -21,8 +23,11 @@
 #   the collective at each rpm: the windmilling one (zero rotor torque; the collective a slow feathering passes
 #     through at that rpm; at 0 rpm zero aerodynamic torque at rest, the feathered pitch);
 #   the gust's wing chord: the root chord 157 in (aircraft.yaml), as gust.yaml;
-#   no rigid-body plunge of the aircraft (the free-free airframe modes are the elastic ones): no plunge relief;
-#   load factor 2 for the maneuver trim (the increments are scaled linearly to the limit).
+#   no rigid-body plunge of the aircraft (the free-free airframe modes are the elastic ones): no plunge relief,
+#     although the report included the fuselage's vertical motion (l. 3055; docs/THEORY.md, Feathering limits);
+#   load factor 2 for the maneuver trim (the increments are scaled linearly to the limit); the push-over limit
+#     (n < 1, push_over) from the same trim's load per g, the search run at angles below the 1-g one; the report
+#     gives only the pull-up side (l. 3057).
 units: in-lbf-s
 title: D270A gust and maneuver limits during feathering at 175 kt
 limits:
@@ -37,5 +42,7 @@ limits:
   ring_time: 1.0
   aircraft: {weight: 66000}
   load_factor: 2
+  push_over: true                # the limit load factor below 1 as well
+  sharp_edged: true              # a sharp-edged gust of the same amplitude beside the 1-cosine one
   allowable: {values: 2.2e6}     # the limit load (static strength), every rpm
   maneuver_allowable: {rpm_percent: [0, 20, 40, 80], values: [2.2e6, 7.62e5, 4.06e5, 4.06e5]}

@@ -32,6 +32,10 @@ struct FeatheringLimitsRequest {
   double weight = 0;                 ///< [N] the aircraft's (both wing halves and rotors: the model is one side)
   double load_factor = 2.0;          ///< maneuver trim's n
   bool maneuver = true;
+  /// Also the push-over limit (n < 1: the wing and shaft angles lowered) from the same trim's load per g.
+  bool push_over = false;
+  /// Also a sharp-edged vertical gust of the same amplitude (a step at settle_time, held over the same window).
+  bool sharp_edged = false;
   /// Runs of the bracketed search after the linear estimate of each limit (the response is not exactly linear in
   /// the gust and the shaft angle), until the load is within 0.1 % of the allowable; 0: the linear estimate only.
   int limit_iterations = 6;
@@ -51,6 +55,16 @@ struct LimitsRun {
   double oscillatory = 0;  ///< [N m] max |M - mean M| over the window's whole revolutions (rotating rotor)
 };
 
+/// One gust shape's limits at a rotor speed (the 1-cosine gust's are LimitsPoint's own fields).
+struct GustLimits {
+  bool done = false;
+  double peak = 0;                     ///< [N m] largest |M| with the gust run
+  double increment_per_unit_gust = 0;  ///< [N m per m/s] max |M_gust - M_steady| / amplitude
+  double limit_gust_up = 0, limit_gust_down = 0, limit_gust = 0;  ///< [m/s] (limit_gust = the smaller)
+  double limit_gust_up_linear = 0, limit_gust_down_linear = 0;     ///< [m/s] the linear scaling's estimates
+  double check_up_peak = -1, check_down_peak = -1;  ///< [N m] peak of the last run at each limit; < 0: none
+};
+
 struct LimitsPoint {
   double rotor_speed = 0;     ///< [rad/s]
   double rpm_percent = 0;     ///< of the hover rotor speed
@@ -67,6 +81,7 @@ struct LimitsPoint {
   double limit_gust_up = 0, limit_gust_down = 0, limit_gust = 0;  ///< [m/s] (limit_gust = the smaller)
   double limit_gust_up_linear = 0, limit_gust_down_linear = 0;     ///< [m/s] the linear scaling's estimates
   double check_gust_peak = -1, check_gust_down_peak = -1;  ///< [N m] peak of the last run at each limit; < 0: none
+  GustLimits sharp_gust;            ///< the sharp-edged gust's (request.sharp_edged)
   // maneuver
   bool maneuver_done = false;
   std::string maneuver_load_kind;   ///< "oscillatory" (rotating) or "static" (0 rpm)
@@ -84,6 +99,10 @@ struct LimitsPoint {
   double limit_load_factor_linear = 0;  ///< the linear scaling's estimate
   double check_load_factor = -1;    ///< achieved n of the last run at the limit; < 0: none
   double check_maneuver_load = -1;  ///< [N m] its maneuver load
+  // push-over (request.push_over): the limit load factor below 1 from the same load per g
+  bool push_over_done = false;
+  double limit_load_factor_down = 0, limit_load_factor_down_linear = 0;
+  double check_load_factor_down = -1, check_maneuver_load_down = -1;  ///< as check_load_factor, check_maneuver_load
   int limit_runs = 0;               ///< runs of the limit iterations (gust up, down, maneuver)
   std::vector<std::string> notes;
 };

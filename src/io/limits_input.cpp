@@ -80,6 +80,9 @@ void read_limits_section(CaseNode& l, FeatheringLimitsCase& c) {
   q.settle_time = l.number_or("settle_time", dim::time, 0.5, Check::non_negative());
   q.ring_time = l.number_or("ring_time", dim::time, 1.0, Check::non_negative());
   q.maneuver = l.flag_or("maneuver", true);
+  q.push_over = l.flag_or("push_over", false);
+  q.sharp_edged = l.flag_or("sharp_edged", false);
+  if (q.push_over && !q.maneuver) l.problem("push_over", "maneuver: true (the push-over uses the maneuver trim)", "maneuver: false");
   q.load_factor = l.number_or("load_factor", dim::none, 2.0, Check::in_range(1.01, 10));
   if (auto ac = l.optional_child("aircraft")) q.weight = ac->number("weight", dim::force, Check::positive());
   if (q.maneuver && !(q.weight > 0.0)) l.problem("aircraft", "aircraft: {weight: ..} (the maneuver trim needs it)", "nothing");

@@ -38,12 +38,20 @@ nlohmann::json write_limits(const FeatheringLimitsResult& result, const Featheri
                   CsvColumn::quantity("maneuver_load_1g", dim::moment), CsvColumn::quantity("maneuver_load_per_g", dim::moment),
                   CsvColumn::quantity("maneuver_allowable", dim::moment), CsvColumn::plain("limit_load_factor"),
                   CsvColumn::plain("limit_load_factor_linear"),
-                  CsvColumn::plain("check_load_factor"), CsvColumn::quantity("check_maneuver_load", dim::moment)});
+                  CsvColumn::plain("check_load_factor"), CsvColumn::quantity("check_maneuver_load", dim::moment),
+                  CsvColumn::quantity("sharp_gust_peak", dim::moment),
+                  CsvColumn::quantity("sharp_increment_per_unit_gust", kLimitsMomentPerVelocity),
+                  CsvColumn::quantity("sharp_limit_gust_up", dim::velocity), CsvColumn::quantity("sharp_limit_gust_down", dim::velocity),
+                  CsvColumn::quantity("sharp_limit_gust", dim::velocity), CsvColumn::plain("limit_load_factor_down"),
+                  CsvColumn::plain("limit_load_factor_down_linear"), CsvColumn::plain("check_load_factor_down")});
   CsvTable runs({CsvColumn::plain("rpm_percent"), CsvColumn::text("run"), CsvColumn::text("status"),
                  CsvColumn::quantity("peak", dim::moment), CsvColumn::fixed("peak_time", "s", 1.0), CsvColumn::plain("peak_blade")});
   nlohmann::json points = nlohmann::json::array();
   for (const auto& p : result.points) {
-    const bool gust = p.increment_per_unit_gust > 0.0, man = p.maneuver_done;
+    const bool gust = p.increment_per_unit_gust > 0.0, man = p.maneuver_done, po = p.push_over_done;
+    const GustLimits& sg = p.sharp_gust;
+    auto velocity_or_null = [&](bool has, double v) { return has ? limits_json_number(u.from_si(v, dim::velocity)) : nlohmann::json(); };
+    auto moment_or_null = [&](double v) { return v >= 0.0 ? limits_json_number(u.from_si(v, dim::moment)) : nlohmann::json(); };
     table.add_row({p.rpm_percent, p.rotor_speed, std::string(to_string(p.summary.status)), p.collective,
                    limits_or_nan(!p.runs.empty(), p.steady_peak), limits_or_nan(gust, p.gust_peak), limits_or_nan(gust, p.increment_per_unit_gust),
                    limits_or_nan(p.linearity_deviation >= 0.0, p.linearity_deviation), p.gust_allowable,
@@ -54,7 +62,11 @@ nlohmann::json write_limits(const FeatheringLimitsResult& result, const Featheri
                    limits_or_nan(man, p.achieved_load_factor), limits_or_nan(man, p.wing_lift_increment), limits_or_nan(man, p.rotor_lift_increment),
                    limits_or_nan(man, p.alpha_per_g), limits_or_nan(man, p.maneuver_load_1g), limits_or_nan(man, p.maneuver_load_per_g),
                    p.maneuver_allowable, limits_or_nan(man, p.limit_load_factor), limits_or_nan(man, p.limit_load_factor_linear), limits_or_nan(p.check_load_factor >= 0.0, p.check_load_factor),
-                   limits_or_nan(p.check_maneuver_load >= 0.0, p.check_maneuver_load)});
+                   limits_or_nan(p.check_maneuver_load >= 0.0, p.check_maneuver_load), limits_or_nan(sg.done, sg.peak),
+                   limits_or_nan(sg.done, sg.increment_per_unit_gust), limits_or_nan(sg.done, sg.limit_gust_up),
+                   limits_or_nan(sg.done, sg.limit_gust_down), limits_or_nan(sg.done, sg.limit_gust),
+                   limits_or_nan(po, p.limit_load_factor_down), limits_or_nan(po, p.limit_load_factor_down_linear),
+                   limits_or_nan(p.check_load_factor_down >= 0.0, p.check_load_factor_down)});
     nlohmann::json rj = nlohmann::json::array();
     for (const auto& r : p.runs) {
       runs.add_row({p.rpm_percent, r.name, std::string(to_string(r.summary.status)), r.peak, r.peak_time,
@@ -81,6 +93,24 @@ nlohmann::json write_limits(const FeatheringLimitsResult& result, const Featheri
                                 {"limit_gust_down_linear", gust ? limits_json_number(u.from_si(p.limit_gust_down_linear, dim::velocity)) : nlohmann::json()},
                                 {"check_gust_peak", p.check_gust_peak >= 0.0 ? limits_json_number(u.from_si(p.check_gust_peak, dim::moment)) : nlohmann::json()},
                                 {"check_gust_down_peak", p.check_gust_down_peak >= 0.0 ? limits_json_number(u.from_si(p.check_gust_down_peak, dim::moment)) : nlohmann::json()}}},
+                      {"sharp_gust",
+                       {{"computed", sg.done},
+                        {"gust_peak", sg.done ? limits_json_number(u.from_si(sg.peak, dim::moment)) : nlohmann::json()},
+                        {"increment_per_unit_gust",
+                         sg.done ? limits_json_number(u.from_si(sg.increment_per_unit_gust, dim::moment) / u.from_si(1.0, dim::velocity))
+                                 : nlohmann::json()},
+                        {"limit_gust_up", velocity_or_null(sg.done, sg.limit_gust_up)},
+                        {"limit_gust_down", velocity_or_null(sg.done, sg.limit_gust_down)},
+                        {"limit_gust", velocity_or_null(sg.done, sg.limit_gust)},
+                        {"limit_gust_up_linear", velocity_or_null(sg.done, sg.limit_gust_up_linear)},
+                        {"limit_gust_down_linear", velocity_or_null(sg.done, sg.limit_gust_down_linear)},
+                        {"check_gust_peak", moment_or_null(sg.check_up_peak)},
+                        {"check_gust_down_peak", moment_or_null(sg.check_down_peak)}}},
+                      {"push_over", {{"computed", po},
+                                     {"limit_load_factor", po ? limits_json_number(p.limit_load_factor_down) : nlohmann::json()},
+                                     {"limit_load_factor_linear", po ? limits_json_number(p.limit_load_factor_down_linear) : nlohmann::json()},
+                                     {"check_load_factor", p.check_load_factor_down >= 0.0 ? limits_json_number(p.check_load_factor_down) : nlohmann::json()},
+                                     {"check_load", moment_or_null(p.check_maneuver_load_down)}}},
                       {"maneuver", {{"computed", man},
                                     {"load_kind", p.maneuver_load_kind},
                                     {"alpha_deg", p.maneuver_alpha / kDegToRad},
@@ -116,6 +146,8 @@ nlohmann::json write_limits(const FeatheringLimitsResult& result, const Featheri
                          {"gust_amplitude", u.from_si(q.gust_amplitude, dim::velocity)},
                          {"gust_length", u.from_si(q.gust_length, dim::length)},
                          {"load_factor", q.load_factor},
+                         {"push_over", q.push_over},
+                         {"sharp_edged", q.sharp_edged},
                          {"weight", u.from_si(q.weight, dim::force)},
                          {"files", {"limits.csv", "runs.csv"}},
                          {"points", points},

@@ -9,7 +9,8 @@
 # the wing's angle of attack 3.7 (175 / V)^2 deg (lift proportional to the angle), the shaft at zero (flaps,
 # l. 2943); both are the feather-stop case's keys (a limits study's overrides outside `limits.` apply to the
 # case file named by limits.featherstop_case, docs/CASE_FILES.md, Studies). The
-# folding half of Figure 87 is ../gust.yaml's (its airspeeds). Checked by the CTest test example.d270a_fig87
+# folding half of Figure 87 is fig87_folding_limits_airspeed.yaml. Also collected: the sharp-edged gust's limit gust
+# ("about 15 percent higher" loads than the 1-cosine gust's, l. 3055) and the push-over limit load factor (n < 1). Checked by the CTest test example.d270a_fig87
 # (tests/study_fig87.cmake, on the _short version); results in docs/VALIDATION.md (Gust and maneuver limits
 # during feathering). About 12 s of CPU per case.
 # Run: featherfold study examples/d270a/studies/fig87_limits_airspeed.yaml --out out/d270a-fig87
@@ -39,3 +40,14 @@ collect:
   - {name: limit_n_80, path: "points[rpm_percent=80].maneuver.limit_load_factor"}
   - {name: per_unit_gust_40, path: "points[rpm_percent=40].gust.increment_per_unit_gust", unit: lbf*in/(in/s)}
   - {name: wing_lift_1g_40, path: "points[rpm_percent=40].maneuver.wing_lift_1g", unit: lbf}
+  - {name: sharp_limit_gust_0, path: "points[rpm_percent=0].sharp_gust.limit_gust", unit: in/s}
+  - {name: sharp_limit_gust_20, path: "points[rpm_percent=20].sharp_gust.limit_gust", unit: in/s}
+  - {name: sharp_limit_gust_40, path: "points[rpm_percent=40].sharp_gust.limit_gust", unit: in/s}
+  - {name: sharp_limit_gust_60, path: "points[rpm_percent=60].sharp_gust.limit_gust", unit: in/s}
+  - {name: sharp_limit_gust_80, path: "points[rpm_percent=80].sharp_gust.limit_gust", unit: in/s}
+  - {name: limit_n_down_0, path: "points[rpm_percent=0].push_over.limit_load_factor"}
+  - {name: limit_n_down_20, path: "points[rpm_percent=20].push_over.limit_load_factor"}
+  - {name: limit_n_down_40, path: "points[rpm_percent=40].push_over.limit_load_factor"}
+  - {name: limit_n_down_60, path: "points[rpm_percent=60].push_over.limit_load_factor"}
+  - {name: limit_n_down_80, path: "points[rpm_percent=80].push_over.limit_load_factor"}
+  - {name: sharp_per_unit_gust_40, path: "points[rpm_percent=40].sharp_gust.increment_per_unit_gust", unit: lbf*in/(in/s)}

@@ -23,3 +23,6 @@ collect:
   - {name: steady_peak_40, path: "points[rpm_percent=40].gust.steady_peak", unit: lbf*in}
   - {name: limit_n_40, path: "points[rpm_percent=40].maneuver.limit_load_factor"}
   - {name: wing_lift_1g_40, path: "points[rpm_percent=40].maneuver.wing_lift_1g", unit: lbf}
+  - {name: sharp_limit_gust_40, path: "points[rpm_percent=40].sharp_gust.limit_gust", unit: in/s}
+  - {name: limit_n_down_40, path: "points[rpm_percent=40].push_over.limit_load_factor"}
+  - {name: sharp_per_unit_gust_40, path: "points[rpm_percent=40].sharp_gust.increment_per_unit_gust", unit: lbf*in/(in/s)}

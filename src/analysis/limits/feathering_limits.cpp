@@ -241,10 +241,10 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
                                       100.0 * flo / allowable));
         return lo;
       };
-      auto with_gust = [&](double amplitude) {
+      auto with_gust = [&](double amplitude, featherstop::GustProfile shape) {
         FeatherStopModel m = op;
         auto& v = m.excitation.gust.vertical;  // upward (eq. 142)
-        v.shape = featherstop::GustProfile::one_minus_cosine;
+        v.shape = shape;
         v.amplitude = amplitude;
         v.start_time = q.settle_time;
         v.length = q.gust_length;
@@ -266,52 +266,69 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
       mark(0, H0, Z, 0.0, g0, g1);
       p.steady_peak = p.runs[0].peak;
 
-      // ---- gust: the increment per unit gust, its linearity, the limit gust up and down
-      {
-        const FeatherStopResult g = simulate("gust", with_gust(q.gust_amplitude), gust_end);
+      // ---- gust: the increment per unit gust, its linearity (1-cosine), the limit gust up and down; the sharp-edged
+      // gust (a step at settle_time, held) over the same window
+      auto gust_limits = [&](featherstop::GustProfile shape, const std::string& tag, GustLimits& out) {
+        const FeatherStopResult g = simulate("gust" + tag, with_gust(q.gust_amplitude, shape), gust_end);
         const std::size_t run = p.runs.size() - 1;
-        if (g.summary.ok()) {
-          const StationHistory H = station_history(g, nb);
-          const std::size_t n = std::min(H.time.size(), g1);
-          mark(run, H, zero_like(H), 0.0, g0, n);
-          p.gust_peak = p.runs[run].peak;
-          const StationHistory D = difference(H, H0, q.gust_amplitude, n);
-          p.increment_per_unit_gust = peak_of(zero_like(D), D, g0, n, 1.0, false);
-          if (q.linearity_ratio > 0.0) {
-            const double a2 = q.linearity_ratio * q.gust_amplitude;
-            const FeatherStopResult g2 = simulate("gust_small", with_gust(a2), gust_end);
-            if (g2.summary.ok()) {
-              const StationHistory H2 = station_history(g2, nb);
-              mark(p.runs.size() - 1, H2, zero_like(H2), 0.0, g0, std::min(n, H2.time.size()));
-              const StationHistory D2 = difference(H2, H0, a2, std::min(n, H2.time.size()));
-              const StationHistory dd = difference(D, D2, 1.0, D2.time.size());
-              p.linearity_deviation = peak_of(zero_like(dd), dd, g0, dd.time.size(), 1.0, false) /
-                                      std::max(p.increment_per_unit_gust, 1e-300);
-            }
+        if (!g.summary.ok()) return;
+        const StationHistory H = station_history(g, nb);
+        const std::size_t n = std::min(H.time.size(), g1);
+        mark(run, H, zero_like(H), 0.0, g0, n);
+        out.peak = p.runs[run].peak;
+        const StationHistory D = difference(H, H0, q.gust_amplitude, n);
+        out.increment_per_unit_gust = peak_of(zero_like(D), D, g0, n, 1.0, false);
+        if (q.linearity_ratio > 0.0 && shape == featherstop::GustProfile::one_minus_cosine) {
+          const double a2 = q.linearity_ratio * q.gust_amplitude;
+          const FeatherStopResult g2 = simulate("gust_small", with_gust(a2, shape), gust_end);
+          if (g2.summary.ok()) {
+            const StationHistory H2 = station_history(g2, nb);
+            mark(p.runs.size() - 1, H2, zero_like(H2), 0.0, g0, std::min(n, H2.time.size()));
+            const StationHistory D2 = difference(H2, H0, a2, std::min(n, H2.time.size()));
+            const StationHistory dd = difference(D, D2, 1.0, D2.time.size());
+            p.linearity_deviation = peak_of(zero_like(dd), dd, g0, dd.time.size(), 1.0, false) /
+                                    std::max(out.increment_per_unit_gust, 1e-300);
           }
-          const StationHistory B = difference(H0, Z, 1.0, n);
-          p.limit_gust_up = p.limit_gust_up_linear = limit_scale(B, D, g0, n, p.gust_allowable, +1);
-          p.limit_gust_down = p.limit_gust_down_linear = -limit_scale(B, D, g0, n, p.gust_allowable, -1);
-          auto gust_peak = [&](const std::string& name, double u) {
-            const FeatherStopResult c = simulate(name, with_gust(u), gust_end);
-            if (!c.summary.ok()) return -1.0;
-            const StationHistory Hc = station_history(c, nb);
-            mark(p.runs.size() - 1, Hc, zero_like(Hc), 0.0, g0, std::min(n, Hc.time.size()));
-            return p.runs.back().peak;
-          };
-          if (std::isfinite(p.limit_gust_up) && p.limit_gust_up > 0.0)
-            p.limit_gust_up = p.gust_peak < p.gust_allowable
-                                  ? iterate_limit("limit_gust_up", q.gust_amplitude, p.gust_peak, p.limit_gust_up,
-                                                  p.gust_allowable, gust_peak, p.check_gust_peak)
-                                  : iterate_limit("limit_gust_up", 0.0, p.steady_peak, p.limit_gust_up, p.gust_allowable,
-                                                  gust_peak, p.check_gust_peak, q.gust_amplitude, p.gust_peak);
-          if (std::isfinite(p.limit_gust_down) && p.limit_gust_down > 0.0)
-            p.limit_gust_down = -iterate_limit("limit_gust_down", 0.0, p.steady_peak, -p.limit_gust_down,
-                                               p.gust_allowable, gust_peak, p.check_gust_down_peak);
-          p.limit_gust = std::min(p.limit_gust_up, p.limit_gust_down);
-          if (p.limit_gust == 0.0) p.notes.push_back("the no-gust load already reaches the gust allowable");
+        }
+        const StationHistory B = difference(H0, Z, 1.0, n);
+        out.limit_gust_up = out.limit_gust_up_linear = limit_scale(B, D, g0, n, p.gust_allowable, +1);
+        out.limit_gust_down = out.limit_gust_down_linear = -limit_scale(B, D, g0, n, p.gust_allowable, -1);
+        auto gust_peak = [&](const std::string& name, double u) {
+          const FeatherStopResult c = simulate(name, with_gust(u, shape), gust_end);
+          if (!c.summary.ok()) return -1.0;
+          const StationHistory Hc = station_history(c, nb);
+          mark(p.runs.size() - 1, Hc, zero_like(Hc), 0.0, g0, std::min(n, Hc.time.size()));
+          return p.runs.back().peak;
+        };
+        if (std::isfinite(out.limit_gust_up) && out.limit_gust_up > 0.0)
+          out.limit_gust_up = out.peak < p.gust_allowable
+                                  ? iterate_limit("limit_gust_up" + tag, q.gust_amplitude, out.peak, out.limit_gust_up,
+                                                  p.gust_allowable, gust_peak, out.check_up_peak)
+                                  : iterate_limit("limit_gust_up" + tag, 0.0, p.steady_peak, out.limit_gust_up, p.gust_allowable,
+                                                  gust_peak, out.check_up_peak, q.gust_amplitude, out.peak);
+        if (std::isfinite(out.limit_gust_down) && out.limit_gust_down > 0.0)
+          out.limit_gust_down = -iterate_limit("limit_gust_down" + tag, 0.0, p.steady_peak, -out.limit_gust_down,
+                                               p.gust_allowable, gust_peak, out.check_down_peak);
+        out.limit_gust = std::min(out.limit_gust_up, out.limit_gust_down);
+        out.done = true;
+        if (out.limit_gust == 0.0) p.notes.push_back("the no-gust load already reaches the gust allowable");
+      };
+      {
+        GustLimits c;
+        gust_limits(featherstop::GustProfile::one_minus_cosine, "", c);
+        if (c.done) {
+          p.gust_peak = c.peak;
+          p.increment_per_unit_gust = c.increment_per_unit_gust;
+          p.limit_gust_up = c.limit_gust_up;
+          p.limit_gust_down = c.limit_gust_down;
+          p.limit_gust = c.limit_gust;
+          p.limit_gust_up_linear = c.limit_gust_up_linear;
+          p.limit_gust_down_linear = c.limit_gust_down_linear;
+          p.check_gust_peak = c.check_up_peak;
+          p.check_gust_down_peak = c.check_down_peak;
         }
       }
+      if (q.sharp_edged) gust_limits(featherstop::GustProfile::sharp_edged, "_sharp", p.sharp_gust);
 
       // ---- maneuver: the wing and shaft angle for the load factor, the load per g, the limit load factor
       if (q.maneuver) {
@@ -387,6 +404,22 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
               if (q.limit_iterations > 0 && p.runs.back().peak != p.check_maneuver_load) (void)maneuver_at("limit_maneuver_final", da);
               p.check_load_factor = n_at;
               if (q.limit_iterations > 0) p.limit_load_factor = n_at;
+            }
+          }
+          if (q.push_over) {
+            // the push-over: the same load per g downward (angle below the 1-g one), the limit n < 1
+            const double ud = limit_scale(B, E, w0, std::min(w1, n), p.maneuver_allowable, -1, turning);
+            p.limit_load_factor_down = p.limit_load_factor_down_linear = 1.0 + ud;
+            p.push_over_done = true;
+            if (std::isfinite(ud) && ud < 0.0) {
+              const double da = iterate_limit("limit_pushover", 0.0, p.maneuver_load_1g, p.alpha_per_g * ud,
+                                              p.maneuver_allowable, maneuver_at, p.check_maneuver_load_down);
+              if (p.check_maneuver_load_down >= 0.0) {
+                if (q.limit_iterations > 0 && p.runs.back().peak != p.check_maneuver_load_down)
+                  (void)maneuver_at("limit_pushover_final", da);
+                p.check_load_factor_down = n_at;
+                if (q.limit_iterations > 0) p.limit_load_factor_down = n_at;
+              }
             }
           }
         }
