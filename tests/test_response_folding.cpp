@@ -54,7 +54,8 @@ TEST(ResponseFolding, SharpEdgedGustLoadsExceedTheOneMinusCosineLoads) {
   auto c = ff::io::parse_folding_gust_case(
       d270a_case("  methods: [state_space, transfer_function]\n  loads:\n"
                  "    - {name: lug, element: blade 1 element 1, end: i, quantity: bending, allowable: 2.2e6}\n"
-                 "    - {name: wing root, element: wing element 1, end: i, quantity: bending_normal}\n"),
+                 "    - {name: wing root, element: wing element 1, end: i, quantity: bending_normal}\n"
+                 "  maneuver_load_factors: [1.5, -1]\n"),
       "test.yaml", kExamples);
   const auto r = run_folding_gust(c.model, c.request);
   ASSERT_EQ(r.points.size(), 1u);
@@ -71,6 +72,16 @@ TEST(ResponseFolding, SharpEdgedGustLoadsExceedTheOneMinusCosineLoads) {
   ASSERT_TRUE(p.maneuver.computed) << p.maneuver.note;
   EXPECT_GT(p.maneuver.alpha_per_g, 0.0);
   EXPECT_GT(p.maneuver.limit_load_factor[0], 1.0);
+  // the state at load factor n: the model is linear about the unloaded structure and x per g is the 1-g state, so
+  // n x to rounding (1e-12), tips (3 blades, in and out of plane) and loads alike, n = -1 a mirror
+  ASSERT_EQ(p.maneuver.at_load_factors.size(), 2u);
+  for (const auto& a : p.maneuver.at_load_factors) {
+    ASSERT_EQ(a.tips.size(), 6u);
+    for (std::size_t k = 0; k < a.tips.size(); ++k)
+      EXPECT_NEAR(a.tips[k], a.load_factor * p.maneuver.tip_per_g[k], 1e-12 * std::abs(p.maneuver.tip_per_g[k]) + 1e-15);
+    ASSERT_EQ(a.loads.size(), p.maneuver.load_per_g.size());
+    EXPECT_NEAR(a.loads[0], a.load_factor * p.maneuver.load_per_g[0], 1e-12 * std::abs(p.maneuver.load_per_g[0]));
+  }
 }
 
 TEST(ResponseFolding, QuasiSteadyTransferFunctionEqualsQuasiSteadyStateSpaceOnTheFoldedBlades) {

@@ -28,6 +28,7 @@ gust:
   transfer_function: {roots: pk, cutoff_hz: 200, pole_zero_tolerance: 0.01}
   aircraft: {weight: 66000, rigid_body_vertical: true}
   maneuver: true
+  maneuver_load_factors: [1, 1.5, 2]  # tip deflections at Table VI's n = 1 and 2 and Table VIII's 1.5 (n x the 1-g state)
   loads:
     - {name: fold hinge lug blade 1, element: blade 1 element 1, end: i, quantity: bending, allowable: 2.2e6}
     - {name: fold hinge lug blade 2, element: blade 2 element 1, end: i, quantity: bending, allowable: 2.2e6}

@@ -119,6 +119,8 @@ struct FoldingGustRequest {
   StateSpaceOptions ss;
   AircraftData aircraft;
   bool maneuver = true;             ///< quasi-static load factor increment (needs aircraft weight)
+  /// Load factors at which the maneuver's tip deflections and station loads are also given (n x the per-g state).
+  std::vector<double> maneuver_load_factors;
   double time_step = 0.0;           ///< [s] 0: 1/40 of the period of the highest retained mode
   double duration = 0.0;            ///< [s] 0: the gust's length plus 5 periods of the lowest elastic mode
   std::vector<LoadStation> loads;
@@ -152,6 +154,13 @@ struct ManeuverResult {
   std::vector<double> load_per_g;        ///< per station
   std::vector<double> limit_load_factor; ///< 1 + (allowable - |steady|) / |load per g|
   std::vector<double> tip_per_g;         ///< [m] per blade: in-plane, out-of-plane tip deflection per unit load factor
+  /// At each request.maneuver_load_factors n: the quasi-static state n x (the 1-g state), measured from the unloaded
+  /// structure (no lift, no weight; the model is linear about it): tips [m] as tip_per_g, loads as load_per_g.
+  struct AtLoadFactor {
+    double load_factor = 1.0;
+    std::vector<double> tips, loads;
+  };
+  std::vector<AtLoadFactor> at_load_factors;
 };
 
 struct FoldingGustPoint {

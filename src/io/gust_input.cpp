@@ -83,6 +83,8 @@ void read_request(CaseNode& g, FoldingGustRequest& q, const FoldingModel& model)
       ac->problem("weight", "the aircraft weight (needed by rigid_body_vertical)", "nothing");
   }
   q.maneuver = g.flag_or("maneuver", true);
+  if (g.has("maneuver_load_factors"))
+    q.maneuver_load_factors = g.numbers("maneuver_load_factors", dim::none, Check::in_range(-10, 10));
   q.time_step = g.number_or("time_step", dim::time, 0.0, Check::positive());
   q.duration = g.number_or("duration", dim::time, 0.0, Check::positive());
   for (auto& l : g.list("loads")) {

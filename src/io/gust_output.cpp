@@ -111,6 +111,18 @@ nlohmann::json write_folding_gust(const FoldingGustResult& result, const Folding
                         {"in_plane_per_g", units.from_si(p.maneuver.tip_per_g[2 * k], dim::length)},
                         {"out_of_plane_per_g", units.from_si(p.maneuver.tip_per_g[2 * k + 1], dim::length)}});
       mj["tip_deflections"] = tips;
+      nlohmann::json at = nlohmann::json::array();
+      for (const auto& a : p.maneuver.at_load_factors) {
+        nlohmann::json at_tips = nlohmann::json::array(), at_st = nlohmann::json::array();
+        for (std::size_t k = 0; 2 * k + 1 < a.tips.size(); ++k)
+          at_tips.push_back({{"station", folding_blade_name(static_cast<int>(k)) + " tip"},
+                             {"in_plane", units.from_si(a.tips[2 * k], dim::length)},
+                             {"out_of_plane", units.from_si(a.tips[2 * k + 1], dim::length)}});
+        for (std::size_t s = 0; s < q.loads.size() && s < a.loads.size(); ++s)
+          at_st.push_back({{"station", q.loads[s].name}, {"load", units.from_si(a.loads[s], load_dim(q.loads[s]))}});
+        at.push_back({{"load_factor", a.load_factor}, {"tip_deflections", at_tips}, {"stations", at_st}});
+      }
+      mj["at_load_factors"] = at;
     }
     pj["maneuver"] = mj;
     points.push_back(pj);

@@ -362,6 +362,15 @@ ManeuverResult folding_maneuver(const FoldingStructure& structure, const Folding
   }
   const Eigen::VectorXd tips = tip_rows(structure, pmap) * x;
   out.tip_per_g.assign(tips.data(), tips.data() + tips.size());
+  // x is the 1-g state from the unloaded structure (lift W/2 per side against the weight's inertia n g): linear, so
+  // the state at load factor n is n x
+  for (const double n_at : q.maneuver_load_factors) {
+    ManeuverResult::AtLoadFactor a;
+    a.load_factor = n_at;
+    for (const double t : out.tip_per_g) a.tips.push_back(n_at * t);
+    for (const double l : out.load_per_g) a.loads.push_back(n_at * l);
+    out.at_load_factors.push_back(std::move(a));
+  }
   out.computed = true;
   return out;
 }
