@@ -253,8 +253,9 @@ if(Python3_Interpreter_FOUND)
                    ${CMAKE_CURRENT_BINARY_DIR}/example_out/d270a_load_factor)
   set_tests_properties(example.d270a_fig81 example.d270a_load_factor PROPERTIES LABELS example)
 endif()
-# Figure 87, the D270A's feathering limits versus airspeed (the short study: 40 % hover rpm at 175 and 230 kt, ~2 s
-# of CPU): the limit gust falls with airspeed (tests/study_fig87.cmake).
+# Figure 87, the D270A's feathering limits versus airspeed (the short study: 40 % hover rpm at 175 and 230 kt, ~3 s
+# of CPU, with the sharp-edged gust and the push-over) and its folding half (zero fold at 175 and 230 kt, ~2 s): the
+# limit gust falls with airspeed, the folding limits acceptable (tests/study_fig87.cmake).
 add_test(NAME example.d270a_fig87
          COMMAND ${CMAKE_COMMAND} -DFEATHERFOLD=$<TARGET_FILE:featherfold_cli> -DANSWERS_TOOL=$<TARGET_FILE:featherfold_answers>
                  -DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/examples/d270a

@@ -2,8 +2,9 @@
 # (examples/d270a/studies/fig87_limits_airspeed_short.yaml: 40 % hover rpm at 175 and 230 kt, the wing at the same
 # lift; the full version, fig87_limits_airspeed.yaml, is run by scripts/run_section4.sh). The report (IV.A.6.c,
 # l. 3065): "A small increase in fold hinge strength would result in meeting the required 50 foot per second gust at
-# V_LR, 230 knots". Also the sharp-edged gust and the push-over of the same runs. Results in docs/VALIDATION.md (Gust
-# and maneuver limits during feathering).
+# V_LR, 230 knots". Also the sharp-edged gust and the push-over of the same runs, and the folding half
+# (fig87_folding_limits_airspeed_short.yaml: zero fold at 175 and 230 kt). Results in docs/VALIDATION.md (Gust and
+# maneuver limits during feathering).
 # -DFEATHERFOLD=<cli> -DANSWERS_TOOL=<answers tool> -DEXAMPLE_DIR=<examples/d270a> -DOUT_DIR=<dir>
 include(${CMAKE_CURRENT_LIST_DIR}/study_params_helpers.cmake)  # pst_run, pst_value; empties OUT_DIR
 pst_run(fig87_limits_airspeed_short 2 0)
@@ -47,3 +48,28 @@ ff_expect_between("sharp-edged / 1-cosine load per unit gust, 40 % hover, 175 kt
 pst_value("${fig87_limits_airspeed_short_doc}" v175 limit_n_down_40 nd)
 ff_expect_between("push-over limit load factor, 40 % hover, 175 kt" ${nd} -1 1 "a limit below 1 g")
 
+# The folding half (DFAL18, zero fold, fold hinge lug allowable 2.2e6 in-lb): "the gust limit and the maneuver limit
+# during blade folding are acceptable" (l. 3065), read against the requirements the report names (l. 3528: the
+# 50-ft/s gust of MIL-A-8860 and its 2.0 maneuver load factor). Measured: the smallest limit gust over the three
+# blades 153.1 ft/s at 175 kt, 114.2 at 230 kt; the limit load factor 4.41 and 4.34. Bounds: above 600 in/s and 2.0.
+# The limit gust falls with airspeed: the quasi-steady gust load grows as V (x 230 / 175), the plunge relief and the
+# 25-chord gust's shorter time move it a little: the ratio 0.746 within 10 % of the 1 / U law's 0.761.
+pst_run(fig87_folding_limits_airspeed_short 2 0)
+foreach(v v175 v230)
+  set(g_${v} 1e30)
+  set(n_${v} 1e30)
+  foreach(b 1 2 3)
+    pst_value("${fig87_folding_limits_airspeed_short_doc}" ${v} limit_gust_f0_b${b} g)
+    pst_value("${fig87_folding_limits_airspeed_short_doc}" ${v} limit_n_f0_b${b} n)
+    if(g LESS g_${v})
+      set(g_${v} ${g})
+    endif()
+    if(n LESS n_${v})
+      set(n_${v} ${n})
+    endif()
+  endforeach()
+  ff_expect_between("folding limit gust at zero fold, ${v} [in/s]" ${g_${v}} 600 1e9 "acceptable: above 50 ft/s, l. 3065, 3528")
+  ff_expect_between("folding limit load factor at zero fold, ${v}" ${n_${v}} 2.0 1e9 "acceptable: above 2.0, l. 3065, 3528")
+endforeach()
+ff_ratio(${g_v230} ${g_v175} rf)
+ff_expect_between("folding limit gust, 230 / 175 kt" ${rf} 0.685 0.837 "1 / U within 10 %")
