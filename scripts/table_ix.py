@@ -13,6 +13,9 @@ or a case without the quantity, gives the row "not computed" with the reason; no
 status is not ok (a stability point that did not trim, say) but which has the quantity is compared, its status
 named in the row's note.
 
+An item's quantity may be a list of collected names: the smallest of them is compared (a limit over fold angles
+and blades: the governing one).
+
 Each evidence item states its quantity's sense: "higher" when a larger value is favourable (a stability boundary, a
 divergence speed, a limit), "lower" when a smaller one is (a vibration peak). Agreement: the report's guideline
 says whether raising the parameter is favourable ("+"), unfavourable ("-") or of small influence ("small": within
@@ -36,6 +39,16 @@ DL_STABILITY = "higher disc loading has a favorable influence on proprotor stabi
 DL_RESPONSE = "higher disc loading has a favorable influence ... on dynamic response (IV.C (1))"
 WING_STABILITY = "increasing the torsional and chordwise stiffness increases the stability (IV.C (3))"
 WING_RESPONSE = "the influence of wing stiffness on the dynamic response is small for a reasonable variation (IV.C (3))"
+HUB_LIMITS = ("Table IX: blade stiffness and hub type affect the gust and maneuver limits; \"slightly higher gust "
+              "and maneuver limits (during folding) could result with the hingeless prop rotor\" (IV.B.2, l. 3177)")
+DL_LIMITS = ("disc loading: \"no significant influence ... on the gust and maneuver limits\" (IV.B.1, l. 3107, "
+             "3117); Table IX does not list the limits for it")
+WING_LIMITS = ("wing stiffness: \"The influence on gust and maneuver limits is small, since in general the blade "
+               "loads are more critical\" (IV.B.3, l. 3201)")
+SPACING_LIMITS = ("wing-rotor spacing: \"The influence on gust and maneuver limits is small since the blade is "
+                  "critical\" (IV.B.4, l. 3225)")
+LIMIT_GUST = [f"limit_gust_f{f}_b{b}" for f in (0, 30, 60, 90) for b in (1, 2, 3)]
+LIMIT_N = [f"limit_n_f{f}_b{b}" for f in (0, 30, 60, 90) for b in (1, 2, 3)]
 EVIDENCE = [
     dict(parameter="Disc loading", characteristic="stability, gimbal free, mid rpm",
          study="study_fig88_disc_loading_free", low="dl12_free", high="dl20_free", quantity="boundary_2",
@@ -94,6 +107,30 @@ EVIDENCE = [
     dict(parameter="Wing forward sweep", characteristic="stability, gimbal free, 225 rpm",
          study="study_fig104_spacing_free", low="sweep0", high="sweep12", quantity="boundary_225", kind="kind_225",
          sense="higher", report="... and does not significantly influence stability (IV.C (4))", expected="small"),
+    # The limits column (examples/d270a/studies/table9_limits_folding.yaml: DFAL18 at 175 kt, fold 0-90 deg, the fold
+    # hinge lug's allowable 2.2e6 in-lb; the smallest limit over the fold angles and the three blades).
+    dict(parameter="Proprotor blade stiffness and hub type", characteristic="limits, gust while folding",
+         study="study_table9_limits_folding", low="hingeless", high="d270a", quantity=LIMIT_GUST, sense="higher",
+         report=HUB_LIMITS, expected="-"),
+    dict(parameter="Proprotor blade stiffness and hub type", characteristic="limits, maneuver while folding",
+         study="study_table9_limits_folding", low="hingeless", high="d270a", quantity=LIMIT_N, sense="higher",
+         report=HUB_LIMITS, expected="-"),
+    dict(parameter="Disc loading", characteristic="limits, gust while folding", study="study_table9_limits_folding",
+         low="dl12", high="dl20", quantity=LIMIT_GUST, sense="higher", report=DL_LIMITS, expected="small"),
+    dict(parameter="Disc loading", characteristic="limits, maneuver while folding", study="study_table9_limits_folding",
+         low="dl12", high="dl20", quantity=LIMIT_N, sense="higher", report=DL_LIMITS, expected="small"),
+    dict(parameter="Wing stiffness (torsion)", characteristic="limits, gust while folding",
+         study="study_table9_limits_folding", low="gj0.5", high="gj2", quantity=LIMIT_GUST, sense="higher",
+         report=WING_LIMITS, expected="small"),
+    dict(parameter="Wing stiffness (torsion)", characteristic="limits, maneuver while folding",
+         study="study_table9_limits_folding", low="gj0.5", high="gj2", quantity=LIMIT_N, sense="higher",
+         report=WING_LIMITS, expected="small"),
+    dict(parameter="Wing-rotor spacing (mast length)", characteristic="limits, gust while folding",
+         study="study_table9_limits_folding", low="mast100", high="mast144", quantity=LIMIT_GUST, sense="higher",
+         report=SPACING_LIMITS, expected="small"),
+    dict(parameter="Wing-rotor spacing (mast length)", characteristic="limits, maneuver while folding",
+         study="study_table9_limits_folding", low="mast100", high="mast144", quantity=LIMIT_N, sense="higher",
+         report=SPACING_LIMITS, expected="small"),
     dict(parameter="Feathering time", characteristic="response, 1 s -> 3 s",
          study="study_fig82_feathering_time", low="t2=1.2_end_time=2.2", high="t2=3.2_end_time=4.2",
          quantity="ca_acc_z", sense="lower",
@@ -117,15 +154,20 @@ def value(cases, case, item):
         return float("inf"), "above range"
     if kind == "below_range":
         return float("-inf"), "below range"
+    names = item["quantity"] if isinstance(item["quantity"], list) else [item["quantity"]]
     try:
-        x = float(values[item["quantity"]])
+        x = min(float(values[n]) for n in names)
     except (KeyError, TypeError, ValueError):
+        return None, ""
+    if math.isnan(x):
         return None, ""
     return x, f"{x:.6g}"
 
 
 def assess(root, item):
     low, high, study, quantity = item["low"], item["high"], item["study"], item["quantity"]
+    if isinstance(quantity, list):  # the smallest of them: name the set by its first and last
+        quantity = f"min({quantity[0]} .. {quantity[-1]})"
     row = {"parameter": item["parameter"], "characteristic": item["characteristic"], "study": study,
            "cases": f"{low} -> {high}", "quantity": quantity, "low": "", "high": "", "relative_change": "",
            "favourable": "", "report": item["report"], "report_sense": item["expected"], "agrees": "not computed",

@@ -57,6 +57,28 @@ expect("study_fig88_disc_loading_locked", "dl12_locked -> dl20_locked", "not com
 expect("study_fig89_disc_loading_feathering", "dl12_5s -> dl20_5s", "no", "no", 0.5)
 expect("study_fig89_disc_loading_feathering", "dl12_1s -> dl20_1s", "no", "small", -0.05)  # under SMALL = 10 %
 expect("study_wing_torsion", "gj=0.5x -> gj=4x", "not computed", "", note="is 0")
+# The limits rows: the smallest of the listed quantities (a limit over fold angles and blades); hub type hingeless
+# -> D270A lower (the report: higher limits with the hingeless, "-"), disc loading small (l. 3107).
+lim = os.path.join(work, "limits")
+g = {f"limit_gust_f{f}_b{b}": 900.0 for f in (0, 30, 60, 90) for b in (1, 2, 3)}
+n = {f"limit_n_f{f}_b{b}": 3.0 for f in (0, 30, 60, 90) for b in (1, 2, 3)}
+low_g = dict(g, limit_gust_f60_b2=500.0)  # the governing one: 500 -> 400 is -20 %
+high_g = dict(g, limit_gust_f30_b3=400.0)
+study("limits/study_table9_limits_folding", {"hingeless": ("ok", {**low_g, **n}), "d270a": ("ok", {**high_g, **n}),
+                                            "dl12": ("ok", {**g, **n}), "dl20": ("ok", {**high_g, **n})})
+subprocess.run([sys.executable, script, lim], check=True, stdout=subprocess.DEVNULL)
+with open(os.path.join(lim, "table_ix.csv"), newline="") as f:
+    lr = {(r["cases"], r["characteristic"]): r for r in csv.DictReader(f) if r["study"] == "study_table9_limits_folding"}
+r = lr[("hingeless -> d270a", "limits, gust while folding")]
+assert (r["low"], r["high"], r["relative_change"], r["favourable"], r["agrees"]) == ("500", "400", "-0.200", "no", "yes"), r
+r = lr[("hingeless -> d270a", "limits, maneuver while folding")]
+assert (r["relative_change"], r["favourable"], r["agrees"]) == ("+0.000", "small", "no"), r
+r = lr[("dl12 -> dl20", "limits, gust while folding")]
+assert (r["relative_change"], r["favourable"], r["agrees"]) == ("-0.556", "no", "no"), r  # the report: small
+r = lr[("dl12 -> dl20", "limits, maneuver while folding")]
+assert (r["relative_change"], r["favourable"], r["agrees"]) == ("+0.000", "small", "yes"), r
+r = lr[("gj0.5 -> gj2", "limits, gust while folding")]
+assert r["agrees"] == "not computed" and "no case gj0.5" in r["note"], r
 assert os.path.isfile(os.path.join(work, "table_ix.md"))
 # A case that is not ok but has its boundary (a point that did not trim elsewhere): compared, its status noted.
 partial = os.path.join(work, "partial")
