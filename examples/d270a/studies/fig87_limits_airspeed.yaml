@@ -12,7 +12,7 @@
 # folding half of Figure 87 is fig87_folding_limits_airspeed.yaml. Also collected: the sharp-edged gust's limit gust
 # ("about 15 percent higher" loads than the 1-cosine gust's, l. 3055) and the push-over limit load factor (n < 1). Checked by the CTest test example.d270a_fig87
 # (tests/study_fig87.cmake, on the _short version); results in docs/VALIDATION.md (Gust and maneuver limits
-# during feathering). About 12 s of CPU per case.
+# during feathering). About 11 s of CPU per case (with the sharp-edged gust and the push-over).
 # Run: featherfold study examples/d270a/studies/fig87_limits_airspeed.yaml --out out/d270a-fig87
 title: D270A gust and maneuver limits during feathering, airspeed 150-230 kt (Figure 87)
 baseline: ../limits_feathering.yaml
