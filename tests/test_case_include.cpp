@@ -331,11 +331,32 @@ TEST(CaseInclude, DerivedAircraftErrorsNameTheirFileAndLine) {
   f.write("dl.yaml", "units: SI\naircraft: base.yaml\noverrides:\n  airframe.wnig.length: 3\n");
   msg = issues_of(path);
   EXPECT_NE(msg.find((f.dir / "dl.yaml").string() + ":4: overrides.airframe.wnig.length"), std::string::npos) << msg;
-  // a base that names a base of its own
+  // an include loop through two derived files: named at the `aircraft:` that closes it, with the chain
   f.write("dl.yaml", "units: SI\naircraft: dl2.yaml\n");
-  f.write("dl2.yaml", "units: SI\naircraft: base.yaml\n");
+  f.write("dl2.yaml", "units: SI\ntitle: x\naircraft: dl.yaml\n");
   msg = issues_of(path);
-  EXPECT_NE(msg.find((f.dir / "dl2.yaml").string() + ":2: aircraft: expected a base aircraft file that includes no other"),
+  EXPECT_NE(msg.find((f.dir / "dl2.yaml").string() + ":3: aircraft: expected an include chain without a loop, found " +
+                     path + " -> " + (f.dir / "dl.yaml").string() + " -> " + (f.dir / "dl2.yaml").string() + " -> " +
+                     (f.dir / "dl.yaml").string()),
+            std::string::npos) << msg;
+  // a chain longer than 8 derived files
+  for (int k = 0; k < 10; ++k)
+    f.write("c" + std::to_string(k) + ".yaml", "units: SI\naircraft: c" + std::to_string(k + 1) + ".yaml\n");
+  f.write("c10.yaml", kAircraft);
+  f.write("dl.yaml", "units: SI\naircraft: c0.yaml\n");
+  msg = issues_of(path);
+  EXPECT_NE(msg.find(":2: aircraft: expected at most 8 derived aircraft files on one include chain"), std::string::npos)
+      << msg;
+  // a `{from: FILE}` override naming a missing key, and one leading back into the chain
+  f.write("dl.yaml", "units: SI\naircraft: base.yaml\noverrides:\n  airframe.hub: {from: other.yaml}\n");
+  f.write("other.yaml", "units: SI\naircraft: base.yaml\noverrides:\n  airframe.hubb.mast_length: 2\n");
+  msg = issues_of(path);
+  EXPECT_NE(msg.find((f.dir / "other.yaml").string() + ":4: overrides.airframe.hubb.mast_length"), std::string::npos) << msg;
+  f.write("other.yaml", "units: SI\naircraft: dl.yaml\n");  // back to the file that takes the value
+  msg = issues_of(path);
+  EXPECT_NE(msg.find((f.dir / "other.yaml").string() + ":2: aircraft: expected an include chain without a loop, found " +
+                     path + " -> " + (f.dir / "dl.yaml").string() + " -> " + (f.dir / "other.yaml").string() + " -> " +
+                     (f.dir / "dl.yaml").string()),
             std::string::npos) << msg;
   // overrides in an aircraft file that names no base; a missing base
   f.write("dl.yaml", std::string(kAircraft) + "overrides: {airframe.hub.mast_length: 1}\n");
@@ -346,6 +367,31 @@ TEST(CaseInclude, DerivedAircraftErrorsNameTheirFileAndLine) {
   msg = issues_of(path);
   EXPECT_NE(msg.find((f.dir / "dl.yaml").string() + ":2: aircraft: expected a readable aircraft file"), std::string::npos)
       << msg;
+}
+
+// A derived aircraft file may derive from a derived one; `{from: FILE}` takes one value from another deck
+// (the combination of two variants of one base, each typed once: Figure 96's hingeless rotor on the elastic fuselage).
+TEST(CaseInclude, DerivedFromDerivedAndValuesFromAnotherDeck) {
+  Folder f("featherfold_include_chain");
+  f.write("base.yaml", kAircraft);
+  f.write("a.yaml", "units: SI\naircraft: base.yaml\noverrides:\n  airframe.hub.mast_length: 0.5\n"
+                    "  airframe.pylon.mass: 7\n");
+  f.write("b.yaml", "units: SI\naircraft: base.yaml\noverrides:\n  airframe.pylon: {mass: 9, pitch_inertia: 0.2, "
+                    "pitch_spring: rigid, yaw_spring: rigid}\n");
+  f.write("ab.yaml", "units: SI\naircraft: a.yaml\noverrides:\n  airframe.pylon: {from: b.yaml}\n"
+                     "  airframe.wing.sections.gj: {scale: 2}\n");
+  const auto path = f.write("case.yaml", "units: SI\naircraft: ab.yaml\n"
+                                         "airframe_modes: {mode_count: 2, element_count: 4}\n");
+  const auto c = io::load_airframe_case(path);
+  EXPECT_NEAR(c.model.hub.mast_length, 0.5, 0.0);              // a's override, two levels down
+  EXPECT_NEAR(c.model.pylon.mass, 9.0, 0.0);                   // b's pylon, replacing a's
+  EXPECT_NEAR(c.model.pylon.pitch_inertia, 0.2, 0.0);
+  EXPECT_NEAR(c.model.wing.sections[0].gj, 2.0 * 3.0e4, 0.0);  // ab's own
+  // a bad value in the deck the value is taken from is reported at that file's line
+  f.write("b.yaml", "units: SI\naircraft: base.yaml\noverrides:\n  airframe.pylon: {mass: -9, pitch_inertia: 0.2, "
+                    "pitch_spring: rigid, yaw_spring: rigid}\n");
+  const auto msg = issues_of(path);
+  EXPECT_NE(msg.find((f.dir / "b.yaml").string() + ":4: airframe.pylon.mass"), std::string::npos) << msg;
 }
 
 // A study case (or the Python package) names another aircraft file by overriding `aircraft`.

@@ -1,6 +1,7 @@
 // `aircraft:` includes (also of derived aircraft files) and `overrides:` of case files (see case_include.hpp).
 #include "core/case_include.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <system_error>
@@ -85,7 +86,7 @@ struct Includer {
       } else {
         issues.push_back({derived ? from_name : into_name, derived ? line_of(kv.second) : line_of(mine), sub,
                           fmt::format("each property typed once: it is already in {}:{} (change it there or "
-                                      "with `overrides:`)", derived ? into_name : from_name,
+                                      "with `overrides:`)", derived ? typed_in(sub) : from_name,
                                       derived ? line_of(mine) : line_of(kv.second)),
                           "a second value"});
       }
@@ -152,9 +153,65 @@ struct Includer {
     return taken;
   }
 
-  // `inc` (typed in `from` at `line`, key `where`) names the aircraft file. A derived aircraft file names its
-  // own base (`aircraft:`): the base's sections, then the derived file's sections merged key by key (typed
-  // once), then the derived file's `overrides:` on them.
+  // The sections `name` (loaded as `a`) gives its users. A file naming no base: its own. A derived file (it
+  // names its base by `aircraft:`, relative to its own folder; the base may be derived too): the base's
+  // sections, resolved the same way, its own keys merged key by key (typed once), then its `overrides:`.
+  // `chain`: the files being resolved, the case first; a base already on it closes an include loop.
+  static constexpr std::size_t kMaxChain = 8;  // derived levels below the case: far more than any deck needs
+  bool resolve(const YAML::Node& a, const std::string& name, std::vector<std::string>& chain, YAML::Node& out) {
+    YAML::Node taken = sections_of(a);
+    const YAML::Node base_inc = a["aircraft"];
+    if (!base_inc.IsDefined()) {
+      if (a["overrides"].IsDefined()) {
+        issues.push_back({name, line_of(a["overrides"]), "overrides",
+                          "`overrides:` only in an aircraft file that names its base (`aircraft:`)",
+                          "an `overrides:` key"});
+        return false;
+      }
+      for (const auto& kv : taken) taken_from.emplace_back(kv.first.as<std::string>(), name);
+      out = taken;
+      return true;
+    }
+    std::string base_name;
+    YAML::Node b;
+    if (!load(base_inc, std::filesystem::path(name).parent_path(), name, line_of(base_inc), "aircraft", base_name, b))
+      return false;
+    std::string path_text;
+    for (const auto& c : chain) path_text += c + " -> ";
+    for (const auto& c : chain)
+      if (same_file(c, base_name)) {
+        issues.push_back({name, line_of(base_inc), "aircraft", "an include chain without a loop",
+                          path_text + base_name});
+        return false;
+      }
+    if (chain.size() > kMaxChain + 1) {  // the case and kMaxChain derived files already on it
+      issues.push_back({name, line_of(base_inc), "aircraft",
+                        fmt::format("at most {} derived aircraft files on one include chain", kMaxChain),
+                        path_text + base_name});
+      return false;
+    }
+    chain.push_back(base_name);
+    YAML::Node resolved;
+    const bool ok = resolve(b, base_name, chain, resolved);
+    chain.pop_back();
+    if (!ok) return false;
+    merge(resolved, taken, "", base_name, name, true);
+    const YAML::Node o = a["overrides"];
+    if (o.IsDefined()) {
+      if (!o.IsMap()) {
+        issues.push_back({name, line_of(o), "overrides", "a map of KEY.PATH: value", "something else"});
+        return false;
+      }
+      for (const auto& kv : o) {  // (`name` is on the chain: a `{from: FILE}` override must not lead back to it)
+        const auto key = kv.first.as<std::string>();
+        override_at(resolved, key, kv.second, line_of(kv.first), name, "overrides." + key, &chain);
+      }
+    }
+    out = resolved;
+    return issues.empty();
+  }
+
+  // `inc` (typed in `from` at `line`, key `where`) names the aircraft file the case includes.
   void include(const YAML::Node& inc, const std::filesystem::path& dir, const std::string& from, int line,
                const std::string& where) {
     YAML::Node a;
@@ -163,49 +220,61 @@ struct Includer {
       issues.push_back({from, line, where, "an aircraft file other than the case file itself", aircraft_name});
       return;
     }
-    YAML::Node taken = sections_of(a);
-    const YAML::Node base_inc = a["aircraft"];
-    if (base_inc.IsDefined()) {
-      std::string base_name;
-      YAML::Node b;
-      if (!load(base_inc, std::filesystem::path(aircraft_name).parent_path(), aircraft_name, line_of(base_inc),
-                "aircraft", base_name, b))
-        return;
-      if (b["aircraft"].IsDefined()) {
-        issues.push_back({base_name, line_of(b["aircraft"]), "aircraft",
-                          "a base aircraft file that includes no other", "an `aircraft:` key"});
-        return;
-      }
-      if (b["overrides"].IsDefined()) {
-        issues.push_back({base_name, line_of(b["overrides"]), "overrides",
-                          "a base aircraft file without `overrides:` (its values are typed in it)",
-                          "an `overrides:` key"});
-        return;
-      }
-      YAML::Node resolved = sections_of(b);
-      for (const auto& kv : resolved) taken_from.emplace_back(kv.first.as<std::string>(), base_name);
-      merge(resolved, taken, "", base_name, aircraft_name, true);
-      const YAML::Node o = a["overrides"];
-      if (o.IsDefined()) {
-        if (!o.IsMap()) {
-          issues.push_back({aircraft_name, line_of(o), "overrides", "a map of KEY.PATH: value", "something else"});
-          return;
-        }
-        for (const auto& kv : o) {
-          const auto key = kv.first.as<std::string>();
-          override_at(resolved, key, kv.second, line_of(kv.first), aircraft_name, "overrides." + key);
-        }
-      }
-      taken = resolved;
-    } else if (a["overrides"].IsDefined()) {
-      issues.push_back({aircraft_name, line_of(a["overrides"]), "overrides",
-                        "`overrides:` only in an aircraft file that names its base (`aircraft:`)",
-                        "an `overrides:` key"});
-      return;
-    }
-    if (!issues.empty()) return;
+    std::vector<std::string> chain{case_name, aircraft_name};
+    YAML::Node taken;
+    if (!resolve(a, aircraft_name, chain, taken) || !issues.empty()) return;
     for (const auto& kv : taken) sections.push_back(kv.first.as<std::string>());
     merge(file.root, taken, "", case_name, aircraft_name, false);
+  }
+
+  // Every key path at and below `path` of `n` is `name`'s at the lines of the node's own marks: an origin set
+  // before for a longer path (an override the replaced node had) is outranked, being set earlier.
+  void origins_below(const YAML::Node& n, const std::string& path, const std::string& name) {
+    file.context->diagnostics.set_origin(path, name, line_of(n));
+    if (n.IsMap() && !is_table(n))
+      for (const auto& kv : n) origins_below(kv.second, path + "." + kv.first.as<std::string>(), name);
+  }
+
+  // `{from: FILE}` (typed in `from` at `where`): the value `key_path` has in that aircraft file (relative to
+  // the folder of `from`, resolved as an include), so a value typed once serves two decks of different bases.
+  bool value_from(const YAML::Node& spec, const std::string& key_path, int line, const std::string& from,
+                  const std::string& where, std::vector<std::string> chain, YAML::Node& out) {
+    std::string other;
+    YAML::Node a;
+    if (!load(spec, std::filesystem::path(from).parent_path(), from, line_of(spec), where + ".from", other, a))
+      return false;
+    std::string path_text;
+    for (const auto& c : chain) path_text += c + " -> ";
+    for (const auto& c : chain)
+      if (same_file(c, other)) {
+        issues.push_back({from, line_of(spec), where + ".from", "an include chain without a loop", path_text + other});
+        return false;
+      }
+    chain.push_back(other);
+    const auto saved = taken_from;  // (the other file's origins are not this chain's)
+    YAML::Node sections_of_other;
+    const bool ok = resolve(a, other, chain, sections_of_other);
+    taken_from = saved;
+    if (!ok) return false;
+    YAML::Node node = sections_of_other;
+    for (const auto& part : split_path(key_path)) {
+      const YAML::Node& cn = node;
+      if (!cn.IsMap() || !cn[part].IsDefined() || is_table(cn)) {
+        issues.push_back({from, line, where, fmt::format("a key path that {} has", other),
+                          fmt::format("no key '{}'", part)});
+        return false;
+      }
+      node.reset(cn[part]);
+    }
+    out = node;  // (the other file's tree is not used again; its marks stay for the readers' messages)
+    // the node replaces what was there: its origins below are the other file's
+    std::erase_if(taken_from, [&](const auto& t) {
+      return t.first.compare(0, key_path.size(), key_path) == 0 &&
+             (t.first.size() == key_path.size() || t.first[key_path.size()] == '.');
+    });
+    taken_from.emplace_back(key_path, other);
+    origins_below(out, key_path, other);
+    return true;
   }
 
   void override_one(const std::string& key_path, const YAML::Node& value, int line) {
@@ -215,7 +284,7 @@ struct Includer {
   // Applies one override typed in `from` (the case file, a study file, a derived aircraft file) at `where`
   // to `root` (the case, or the sections of a derived aircraft file's base).
   void override_at(const YAML::Node& root, const std::string& key_path, const YAML::Node& value, int line,
-                   const std::string& from, const std::string& where) {
+                   const std::string& from, const std::string& where, std::vector<std::string>* chain = nullptr) {
     const auto parts = split_path(key_path);
     YAML::Node node = root;
     std::string walked;
@@ -249,6 +318,19 @@ struct Includer {
         return;
       }
       node.remove(last);
+      return;
+    }
+    if (value.IsMap() && value.size() == 1 && value["from"].IsDefined()) {
+      YAML::Node taken;
+      std::vector<std::string> c = chain ? *chain : std::vector<std::string>{case_name};
+      if (std::find_if(c.begin(), c.end(), [&](const std::string& x) { return same_file(x, from); }) == c.end())
+        c.push_back(from);
+      if (!value_from(value["from"], key_path, line, from, where, c, taken)) return;
+      if (is_table(node) || !node.IsMap()) {
+        issues.push_back({from, line, where, "a key path through maps", fmt::format("'{}' is not a map", walked)});
+        return;
+      }
+      node[last] = taken;
       return;
     }
     const bool scale = value.IsMap() && value.size() == 1 && value["scale"].IsDefined();

@@ -15,13 +15,16 @@ namespace ff {
 ///    (except `units` and `title`) into the case: a section or key the case lacks is taken from the
 ///    aircraft file; maps present in both are merged key by key; a value typed in both is an error (each
 ///    property is typed once). The aircraft file must declare the case's unit system. A derived aircraft
-///    file names its base the same way (`aircraft: PATH`, relative to its own folder; the base names none
-///    and has no `overrides:`): its sections are the base's, merged key by key with its own (typed once),
-///    then its own `overrides:` (key paths of those sections) applied.
+///    file names its base the same way (`aircraft: PATH`, relative to its own folder; the base may be derived
+///    in turn, up to 8 levels; a file met twice on the chain is an include loop, an error at the `aircraft:`
+///    that closes it): its sections are the base's, merged key by key with its own (typed once), then its
+///    own `overrides:` (key paths of those sections) applied. Only a derived file has `overrides:`.
 ///  * `overrides: {KEY.PATH: VALUE, ...}` then replaces the value at each dotted key path of the resolved
 ///    case (`rotor.precone_deg: 2`), or scales it: `{scale: k}` multiplies a number or, at a table column
 ///    (`airframe.wing.sections.gj: {scale: 12}`), every row of that column. Every key above the last must
-///    exist; the last may be new (the readers then check that it is a known key).
+///    exist; the last may be new (the readers then check that it is a known key). `{from: FILE}` takes the
+///    value the key path has in another aircraft file (relative to the folder of the file typing it, resolved
+///    as an include; a loop back to a file on the chain is an error): a value typed once serving two decks.
 /// Problems found later in taken sections are reported at the aircraft file's lines, problems in an
 /// override's value at the case file's line. Throws InputError listing every include problem.
 void resolve_case_includes(CaseFile& file, const std::string& case_path);
