@@ -161,6 +161,9 @@ def derive():
     d["tail_gust"] = 0.5 * 0.0023769 * v_c * U_DE * a_t * S_HT
     d["n_landing"] = (SINK * 12) ** 2 / (2 * G0 * ETA * A_STROKE) + 1 - 2.0 / 3.0
     d["a_t"] = a_t
+    d["ar_w"] = 64.25 ** 2 / 706.0
+    d["a_w"] = 2 * math.pi * d["ar_w"] / (2 + math.sqrt(d["ar_w"] ** 2 + 4))
+    d["downwash"] = 2 * d["a_w"] / (math.pi * d["ar_w"])
 
     def m_limit(x):
         a = N_LIMIT * moment_1g(x)
@@ -371,6 +374,11 @@ def text(d):
 #   height (a high wing: the root elastic axis near WL 187, about 60 in above a fuselage axis near WL 125; the
 #   empennage cg at WL {d['emp_wl']:.0f}, about 170 in above it:
 #   not modelled), no shear deformation or rotary inertia.
+# HORIZONTAL TAIL (the feather-stop's tail airload on the modes in a case with rigid-body modes; not used by the modes): area
+#   250 ft^2 = {S_HT * 144:.0f} in^2 (l. 3957), lift slope {d['a_t']:.2f} /rad (Helmbold, AR 4.5, as the sizing above), downwash
+#   gradient {d['downwash']:.2f} = 2 a_w / (pi A_w) (the far-field value of an elliptic wing, an upper bound at the tail; wing
+#   AR {d['ar_w']:.2f} from the 64.25-ft span between rotor centrelines and 706 ft^2, Table VII l. 3144-3145, a_w {d['a_w']:.2f} /rad by Helmbold),
+#   at the empennage station (its own 1/4 MAC at FS 1004.5 not modelled: 23 in further aft).
 units: in-lbf-s
 title: D270A with a reconstructed elastic fuselage (DL 16.8)
 aircraft: ../aircraft.yaml
@@ -386,7 +394,8 @@ overrides:
       crew_station: {FS_CREW:g}
       cg_station: {d['fs_cg_airplane']:.1f}
       empennage: {{station: {d['fs_emp']:.1f}, weight: {d['empennage']:.1f}, roll_inertia: {d['emp_roll']:.4g},
-                  pitch_inertia: {d['emp_pitch']:.4g}, yaw_inertia: {d['emp_yaw']:.4g}}}
+                  pitch_inertia: {d['emp_pitch']:.4g}, yaw_inertia: {d['emp_yaw']:.4g},
+                  horizontal_tail: {{area: {S_HT * 144:.0f}, lift_slope: {d['a_t']:.3f}, downwash_gradient: {d['downwash']:.2f}}}}}
 """
     return s
 

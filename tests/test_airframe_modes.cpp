@@ -529,6 +529,62 @@ TEST(AirframeFuselage, RigidWingMassAtItsStationMatchesTheExactPointMassBeam) {
   for (int n = 0; n < 2; ++n) EXPECT_LT(exact[n], free_free_omega(n, kEiVertical));
 }
 
+TEST(AirframeFuselage, RigidBodyPlungeAndPitchAreTheModelsMassAndPitchInertiaAboutItsCg) {
+  // The free-free model's rigid-body modes kept (AirframeOptions::rigid_plunge, rigid_pitch). Plunge: a uniform unit
+  // translation along Z_F, its generalized mass the half model's mass, half the beam (250 kg/m x 12 m / 2) plus the
+  // 600-kg pylon. Pitch: a nose-up rotation about the cg (a largest translation of 1), its generalized mass the pitch
+  // inertia about the cg times the rotation squared, half the beam's m L^2 / 12 plus the parallel-axis terms of the beam (cg at mid-length, 0.1 L behind the wing
+  // station) and the pylon (at the wing station, 0.4 L from the nose). Consistent mass gives a rigid motion's kinetic
+  // energy exactly: round-off (1e-9 relative). The elastic modes are those of the run without them.
+  constexpr double kPylon = 600.0, kTol = 1e-9;
+  AirframeModel m = wing_on_fuselage(kPylon, RootCondition::free_free_symmetric);
+  m.elastic_fuselage.crew_station = kFusFront;
+  m.elastic_fuselage.empennage_station = kFusFront + kFusLength;
+  AirframeOptions opt;
+  opt.mode_count = 2;
+  opt.element_count = 1;
+  opt.fuselage_element_count = 40;
+  opt.mass_model = structure::MassModel::consistent;
+  const auto elastic = airframe_modes_at(m, opt, 0.0);
+  opt.rigid_plunge = opt.rigid_pitch = true;
+  const auto r = airframe_modes_at(m, opt, 0.0);
+  ASSERT_EQ(r.modes.size(), 4u);
+  EXPECT_EQ(r.rigid_body_modes_kept, 2);
+  EXPECT_EQ(r.rigid_body_modes_removed, 1);  // the surge
+  const double mb = 0.5 * kFusMassPerLength * kFusLength, mass = mb + kPylon;
+  const double xb = -0.1 * kFusLength, xcg = mb * xb / mass;  // X_F forward from the wing station
+  const double icg = mb * kFusLength * kFusLength / 12.0 + mb * (xb - xcg) * (xb - xcg) + kPylon * xcg * xcg;
+  EXPECT_NEAR(r.model_mass, mass, kTol * mass);
+  EXPECT_NEAR(r.cg_x, xcg, kTol * kFusLength);
+  const auto& pl = r.modes[0];
+  const auto& pi = r.modes[1];
+  EXPECT_EQ(pl.name, "rigid-body plunge");
+  EXPECT_EQ(pi.name, "rigid-body pitch");
+  EXPECT_TRUE(pl.rigid_body && pi.rigid_body && !r.modes[2].rigid_body);
+  EXPECT_EQ(pl.frequency, 0.0);
+  EXPECT_NEAR(pl.generalized_mass, mass, kTol * mass);
+  // pitch normalised to a largest translation of 1: the tail end, 0.6 L - x_cg behind the cg, moves down 1
+  const double theta = 1.0 / (0.6 * kFusLength + xcg);
+  EXPECT_NEAR(pi.ca.phi_theta, theta, kTol * theta);
+  EXPECT_NEAR(pi.generalized_mass, icg * theta * theta, kTol * icg * theta * theta);
+  // plunge: the same unit translation everywhere
+  for (double v : {pl.ca.phi_z, pl.crew_station[2], pl.cg_station[2], pl.empennage[2]}) EXPECT_NEAR(v, 1.0, kTol);
+  for (double v : pl.strips.phi_z) EXPECT_NEAR(v, 1.0, kTol);
+  EXPECT_NEAR(pl.ca.phi_theta, 0.0, kTol);
+  // pitch about the cg: a point x ahead of the cg moves up (-Z_F) by x theta
+  EXPECT_NEAR(pi.empennage_pitch, theta, kTol * theta);
+  EXPECT_NEAR(pi.crew_station[2], -(0.4 * kFusLength - xcg) * theta, kTol);
+  EXPECT_NEAR(pi.empennage[2], 1.0, kTol);
+  EXPECT_NEAR(pi.ca.phi_z, xcg * theta, kTol);
+  for (int n = 0; n < 2; ++n) {
+    EXPECT_EQ(r.modes[2 + n].frequency, elastic.modes[n].frequency);
+    EXPECT_EQ(r.modes[2 + n].crew_station[2], elastic.modes[n].crew_station[2]);
+  }
+  // only where the model is free-free symmetric
+  m.root = RootCondition::cantilever;
+  EXPECT_THROW((void)airframe_modes_at(m, opt, 0.0), std::invalid_argument);
+}
+
 TEST(AirframeFuselage, ResponsePointsFollowTheBeamAndOutputsNameTheModes) {
   // Crew station at the nose, cg at mid-length: the first free-free bending mode is largest at the ends (the
   // normalisation makes the largest translation 1) and its mid-length deflection is shape(L/2) / shape(0) of the closed-form shape

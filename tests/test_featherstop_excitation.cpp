@@ -333,6 +333,102 @@ TEST(FeatherStopExcitation, VaneFrequencySweepPeaksAtTheWingModeFrequency) {
   EXPECT_LT(tol, 0.5 * zeta * wn);  // the check resolves the mode: well inside its half-power band
 }
 
+// Rigid-body plunge and pitch (AirframeMode::rigid_body: zero frequency, no stiffness) on two wing strips and a
+// horizontal tail, the wing alone (no rotor): the linearised equations at zero angle of attack are the closed form
+// of a rigid aircraft in plunge z (down) and pitch theta (nose up) with quasi-steady lift on each surface,
+//   M z'' = -(L_w + L_t),  I theta'' = x_w L_w - l_t L_t,
+//   L_w = q S_w a_w (theta + (z' - x_w theta') / U),  L_t = q S_t a_t (1 - eps_a) (theta + (z' + l_t theta') / U),
+// the wing's aerodynamic centre x_w ahead of the cg, the tail l_t behind it (Etkin, Dynamics of Flight, the
+// short-period equations with Z_w, Z_theta, M_w, M_q of the surfaces; no downwash lag).
+constexpr double kMass = 40.0, kPitchInertia = 30.0, kXw = 0.15, kLt = 3.0, kTailArea = 0.4, kTailSlope = 4.0,
+                 kDownwash = 0.4;
+FeatherStopModel rigid_aircraft(double U) {
+  FeatherStopModel m;
+  no_rotor(m);
+  m.flight.airspeed = U;
+  m.flight.density = kRho;
+  airframe::AirframeMode plunge, pitch;
+  plunge.rigid_body = pitch.rigid_body = true;
+  plunge.generalized_mass = kMass;
+  pitch.generalized_mass = kPitchInertia;
+  plunge.strips.phi_x = pitch.strips.phi_x = {0.0, 0.0};
+  plunge.strips.phi_z = {1.0, 1.0};
+  plunge.strips.phi_theta = {0.0, 0.0};
+  pitch.strips.phi_z = {-kXw, -kXw};  // nose up lifts the strips ahead of the cg
+  pitch.strips.phi_theta = {1.0, 1.0};
+  plunge.ca.phi_z = 1.0;
+  pitch.ca.phi_theta = 1.0;
+  m.wing_pylon.modes = {plunge, pitch};
+  m.wing_pylon.damping_ratio = {0.02, 0.02};  // no effect: structural damping 2 zeta omega m is 0 at omega 0
+  WingStrip s;
+  s.section.chord = kChordW;
+  s.section.length = kLengthW;
+  s.section.lift_slope = kSlopeW;
+  m.wing_pylon.strips = {s, s};
+  m.wing_pylon.tail = {kTailArea, kTailSlope, kDownwash, {0.0, 0.0}, {1.0, kLt}, {0.0, 1.0}};
+  return m;
+}
+
+TEST(FeatherStopRigidBody, PlungeAndPitchAreTheShortPeriodClosedForm) {
+  const double U = 60.0, q = 0.5 * kRho * U * U;
+  const FeatherStopModel m = rigid_aircraft(U);
+  const FeatherStopDynamics dyn(m);
+  const auto& L = dyn.layout();
+  ASSERT_EQ(L.wing_modes, 2);
+  const Eigen::VectorXd x = dyn.undeflected_state();
+  const Eigen::MatrixXd J = dyn.jacobian(0.0, x, false);
+  const double cw = q * 2.0 * kChordW * kLengthW * kSlopeW, ct = q * kTailArea * kTailSlope * (1.0 - kDownwash);
+  // rows: z'', theta''; columns: z, theta, z', theta' (forces per unit state, divided by the mass or inertia)
+  Eigen::Matrix<double, 2, 4> A;
+  A << 0.0, -(cw + ct) / kMass, -(cw + ct) / (U * kMass), -(-kXw * cw + kLt * ct) / (U * kMass),
+      0.0, (kXw * cw - kLt * ct) / kPitchInertia, (kXw * cw - kLt * ct) / (U * kPitchInertia),
+      -(kXw * kXw * cw + kLt * kLt * ct) / (U * kPitchInertia);
+  const int n = L.n;
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 2; ++c) {
+      // the exact Jacobian of the strip theory at zero incidence is its linear term: round-off only
+      EXPECT_NEAR(J(n + r, c), A(r, c), 1e-10 * A.row(r).cwiseAbs().maxCoeff()) << r << "," << c;
+      EXPECT_NEAR(J(n + r, n + c), A(r, 2 + c), 1e-10 * A.row(r).cwiseAbs().maxCoeff()) << r << "," << c;
+    }
+  // Well-posed: the characteristic polynomial is s^2 (s^2 + b s + k), the double zero the plunge position and the
+  // flight-path angle (no gravity: no phugoid), and the short period s^2 + b s + k has b, k > 0 (stiffness from the
+  // tail behind the wing's aerodynamic centre, damping from both surfaces).
+  const double b = -(A(0, 2) + A(1, 3)), k = A(0, 2) * A(1, 3) - A(0, 3) * A(1, 2) - A(1, 1);
+  EXPECT_GT(b, 0.0);
+  EXPECT_GT(k, 0.0);
+}
+
+TEST(FeatherStopRigidBody, APlungeRateDecaysAtTheWingLiftRateFromABalancedStart) {
+  // Plunge alone at a wing angle of attack of 3 deg: the start's steady lift is balanced (the trim's steady force),
+  // so an initial sink rate w0 decays as w0 exp(-t / tau), 1 / tau = rho U (S_w a_w + S_t a_t (1 - eps)) / (2 M)
+  // to first order in w0 / U (0.5 % here: the decay measured over 1.5 time constants within 1 %).
+  const double U = 60.0, w0 = 0.3;
+  FeatherStopModel m = rigid_aircraft(U);
+  m.wing_pylon.modes.pop_back();
+  m.wing_pylon.damping_ratio.pop_back();
+  m.wing_pylon.tail.phi_x.pop_back();
+  m.wing_pylon.tail.phi_z.pop_back();
+  m.wing_pylon.tail.phi_theta.pop_back();
+  m.flight.wing_angle_of_attack = 3.0 * kDegToRad;
+  const double rate = kRho * U * (2.0 * kChordW * kLengthW * kSlopeW + kTailArea * kTailSlope * (1.0 - kDownwash)) /
+                      (2.0 * kMass);
+  RunOptions o;
+  o.end_time = 1.5 / rate;
+  o.sample_rate = 400.0;
+  o.relative_tolerance = 1e-9;
+  o.absolute_tolerance = 1e-11;
+  o.initial_state = {{"q1_rate", w0}};
+  const auto r = simulate(m, o);
+  ASSERT_EQ(r.summary.status, ff::Status::ok) << r.summary.message;
+  const auto& z = channel(r, "q1").values;
+  // z(t) = w0 tau (1 - exp(-t / tau)): the balanced start adds no drift of its own
+  const double t = r.time.back(), expected = w0 / rate * (1.0 - std::exp(-rate * t));
+  EXPECT_NEAR(z.back(), expected, 0.01 * expected);
+  // without the balance the steady lift would accelerate it: the check can fail
+  EXPECT_GT(std::abs(0.5 * kRho * U * U * 2.0 * kChordW * kLengthW * kSlopeW * 3.0 * kDegToRad / kMass * t * t / 2.0),
+            0.1 * expected);
+}
+
 TEST(FeatherStopExcitation, ZeroAmplitudesChangeNothingBitwise) {
   FeatherStopModel m = wing_only(60.0);
   add_rotor(m, 2.0 * kDegToRad);

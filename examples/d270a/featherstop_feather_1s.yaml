@@ -73,6 +73,7 @@ featherstop:
     conversion_angle_deg: 0   # shaft at zero angle of attack (l. 2943)
     blades_in: rotor          # the 3760.5-lb rotor group: blades out, the rest kept at the hub
     mode_count: 4             # the first four coupled wing-pylon-fuselage modes (l. 3027)
+    rigid_body_modes: []      # none, as the report's model (l. 3027); elastic_fuselage/study_fig83_rigid_body.yaml keeps them
     element_count: 20
     damping_ratio: 0.02       # assumed
     response_points:

@@ -86,6 +86,10 @@ struct ElasticFuselage {
   double empennage_roll_inertia = 0, empennage_pitch_inertia = 0, empennage_yaw_inertia = 0;  ///< about its cg
   double crew_station = 0;       ///< response point [m]
   double cg_station = 0;         ///< response point [m]
+  /// Horizontal tail at the empennage station (whole aircraft; the semispan model carries half its area): planform
+  /// area [m^2], lift slope [1/rad] and downwash gradient d eps / d alpha. Not used by the modes: the feather-stop's
+  /// tail airload on the modes' empennage data. Area 0: no tail.
+  double tail_area = 0, tail_lift_slope = 0, tail_downwash_gradient = 0;
   [[nodiscard]] bool present() const { return !stations.empty(); }
 };
 

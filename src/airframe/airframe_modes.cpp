@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "core/decompositions.hpp"
 #include "core/derived_store.hpp"
 #include "core/diagnostics.hpp"
 #include "core/interpolation.hpp"
@@ -84,7 +85,7 @@ struct Built {
   std::vector<std::pair<int, int>> root_free_dofs;  // root DOFs left free (free-free models)
   std::vector<int> fuselage_nodes;                  // elastic fuselage, nose to tail (the root among them)
   int fuselage_first_beam = -1;                     // beams from here on are fuselage elements
-  int crew_node = -1, cg_node = -1;
+  int crew_node = -1, cg_node = -1, empennage_node = -1;
 };
 
 FuselageSection fuselage_section_at(const ElasticFuselage& f, double x) {
@@ -167,6 +168,7 @@ void add_elastic_fuselage(const AirframeModel& m, const AirframeOptions& opt, Bu
                            Vector3d::Zero(), j);
   }
   b.crew_node = b.fuselage_nodes[nearest(st, f.crew_station)];
+  b.empennage_node = b.fuselage_nodes[nearest(st, f.empennage_station)];
   b.cg_node = b.fuselage_nodes[nearest(st, f.cg_station)];
   for (int n : b.fuselage_nodes)
     for (int d : fixed)
@@ -381,6 +383,9 @@ void validate(const AirframeModel& m) {
     require(ef.empennage_mass >= 0 && ef.empennage_roll_inertia >= 0 && ef.empennage_pitch_inertia >= 0 &&
                 ef.empennage_yaw_inertia >= 0,
             "empennage mass and inertias must be >= 0");
+    require(ef.tail_area >= 0 && ef.tail_lift_slope >= 0 && ef.tail_downwash_gradient >= 0 &&
+                ef.tail_downwash_gradient < 1,
+            "horizontal tail area and lift slope must be >= 0, its downwash gradient in [0, 1)");
   }
   for (std::size_t k = 0; k < m.strip_span.size(); ++k)
     require(m.strip_span[k] >= 0 && m.strip_span[k] <= m.wing_length * (1 + 1e-12) &&
@@ -439,6 +444,7 @@ std::string modes_key(const AirframeModel& m, const AirframeOptions& o, double t
     k.add(o.fuselage_element_count);
   }
   k.add(o.mode_count);
+  k.add(static_cast<int>(o.rigid_plunge) + 2 * static_cast<int>(o.rigid_pitch));
   k.add(o.element_count);
   k.add(static_cast<int>(o.mass_model));
   return k.text();
@@ -464,6 +470,8 @@ AirframeModes compute_modes_at(const AirframeModel& m, const AirframeOptions& op
   if (m.elastic_fuselage.present() && (opt.fuselage_element_count < 1 || opt.fuselage_element_count > 200))
     throw std::invalid_argument(fmt::format("airframe options: fuselage element count must be in [1, 200], found {}",
                                             opt.fuselage_element_count));
+  if ((opt.rigid_plunge || opt.rigid_pitch) && m.root != RootCondition::free_free_symmetric)
+    throw std::invalid_argument("airframe options: rigid-body plunge and pitch need a free_free_symmetric wing root");
   const double theta = m.pylon.axes_angle(theta_pc);
   Built b = build(m, opt, theta, true);
   const std::string where = fmt::format("airframe '{}' at conversion angle {:.4g} deg", m.name, theta_pc / kDegToRad);
@@ -505,30 +513,12 @@ AirframeModes compute_modes_at(const AirframeModel& m, const AirframeOptions& op
   std::array<int, 9> counts{};
   static const std::array<std::string, 9> kKinds{"beam",  "chord",    "torsion", "axial",  "pitch",
                                                  "yaw",   "vertical", "lateral", "torsion"};
-  for (Eigen::Index k = rigid; k < fm.omega_squared.size(); ++k) {
-    Eigen::VectorXd q = fm.shapes.col(k);
-    Eigen::VectorXd u = sys.transformation * q;
-    // Normalise: the largest translation of a wing node, CA or the hub is 1 and positive.
-    double big = 0.0, signed_big = 0.0;
-    auto consider = [&](const Vector3d& v) {
-      for (int i = 0; i < 3; ++i)
-        if (std::abs(v(i)) > big) {
-          big = std::abs(v(i));
-          signed_big = v(i);
-        }
-    };
-    for (int n : b.wing_nodes) consider(u.segment<3>(6 * n));
-    for (int n : b.fuselage_nodes) consider(u.segment<3>(6 * n));
-    const Vector3d u_ca = u.segment<3>(6 * b.pylon_node);
-    const Vector3d th_ca = u.segment<3>(6 * b.pylon_node + 3);
-    consider(u_ca);
-    consider(u_ca + th_ca.cross(hub_arm));
-    FF_ASSERT(big > 0.0, "mode with no translation");
-    const double scale = 1.0 / signed_big;
+  // A mode's data from its shape q (independent DOFs) and u = T q (physical), normalised by `scale`.
+  auto make_mode = [&](Eigen::VectorXd q, Eigen::VectorXd u, double scale, double omega_squared) {
     q *= scale;
     u *= scale;
     AirframeMode mode;
-    mode.frequency = std::sqrt(std::max(0.0, fm.omega_squared(k)));
+    mode.frequency = std::sqrt(std::max(0.0, omega_squared));
     mode.generalized_mass = u.dot(phys_m * u);
     mode.ca.phi_x = u(6 * b.pylon_node);
     mode.ca.phi_y = u(6 * b.pylon_node + 1);
@@ -548,6 +538,94 @@ AirframeModes compute_modes_at(const AirframeModel& m, const AirframeOptions& op
       mode.strips.phi_theta.push_back(interp_linear(b.node_span, nt, s));
     }
     mode.generalized_mass_eq95 = generalized_mass_eq95(mode.ca, mode.strips, e);
+    if (b.crew_node >= 0)
+      for (int i = 0; i < 3; ++i) {
+        mode.crew_station[i] = u(6 * b.crew_node + i);
+        mode.cg_station[i] = u(6 * b.cg_node + i);
+        mode.empennage[i] = u(6 * b.empennage_node + i);
+      }
+    if (b.empennage_node >= 0) mode.empennage_pitch = u(6 * b.empennage_node + 4);
+    return std::pair<AirframeMode, Eigen::VectorXd>{std::move(mode), q};
+  };
+
+  // The largest translation (signed) of a wing or fuselage node, CA or the hub: each mode is normalised to make it 1.
+  auto largest_translation = [&](const Eigen::VectorXd& u) {
+    double big = 0.0, signed_big = 0.0;
+    auto consider = [&](const Vector3d& v) {
+      for (int i = 0; i < 3; ++i)
+        if (std::abs(v(i)) > big) {
+          big = std::abs(v(i));
+          signed_big = v(i);
+        }
+    };
+    for (int n : b.wing_nodes) consider(u.segment<3>(6 * n));
+    for (int n : b.fuselage_nodes) consider(u.segment<3>(6 * n));
+    const Vector3d u_ca = u.segment<3>(6 * b.pylon_node);
+    const Vector3d th_ca = u.segment<3>(6 * b.pylon_node + 3);
+    consider(u_ca);
+    consider(u_ca + th_ca.cross(hub_arm));
+    FF_ASSERT(big > 0.0, "mode with no translation");
+    return signed_big;
+  };
+
+  // Mass and cg of the model from its mass matrix: rigid translations along X_F and Z_F and a rotation about
+  // Y_F through the centreline node, as physical DOFs (a point r moves theta e_Y x r = theta (r_z, 0, -r_x)).
+  const int nodes = b.frame.node_count();
+  Eigen::VectorXd surge = Eigen::VectorXd::Zero(6 * nodes), plunge = surge, pitch = surge;
+  for (int n = 0; n < nodes; ++n) {
+    const Vector3d r = b.frame.nodes()[n].position;
+    surge(6 * n) = 1.0;
+    plunge(6 * n + 2) = 1.0;
+    pitch(6 * n) = r.z();
+    pitch(6 * n + 2) = -r.x();
+    pitch(6 * n + 4) = 1.0;
+  }
+  out.model_mass = plunge.dot(phys_m * plunge);
+  if (m.root == RootCondition::free_free_symmetric && out.model_mass > 0.0) {
+    // <pitch about the node, translation> = mass x the translation of the cg per unit rotation
+    out.cg_x = -plunge.dot(phys_m * pitch) / out.model_mass;
+    out.cg_z = surge.dot(phys_m * pitch) / out.model_mass;
+  }
+  if (opt.rigid_plunge || opt.rigid_pitch) {
+    // Pitch about the cg: the rotation less its surge and plunge parts (Gram-Schmidt in the mass metric), so
+    // plunge and pitch are orthogonal to each other and to the surge left out.
+    pitch -= (surge.dot(phys_m * pitch) / surge.dot(phys_m * surge)) * surge +
+             (plunge.dot(phys_m * pitch) / out.model_mass) * plunge;
+    // On the independent DOFs: T q = u (exact for a rigid motion, which every joint and link allows).
+    const ThinSvd svd = thin_svd(sys.transformation);
+    auto independent = [&](const Eigen::VectorXd& u, const char* what) {
+      Eigen::VectorXd w = svd.u.transpose() * u;
+      for (Eigen::Index i = 0; i < w.size(); ++i)
+        w(i) = svd.singular_values(i) > 1e-12 * svd.singular_values(0) ? w(i) / svd.singular_values(i) : 0.0;
+      Eigen::VectorXd q = svd.v * w;
+      const double miss = (sys.transformation * q - u).norm();
+      if (!(miss <= 1e-8 * u.norm()))
+        throw SolverError(fmt::format("{}: the rigid-body {} is not a motion of the model (residual {:.3g})", where,
+                                      what, miss / u.norm()));
+      return q;
+    };
+    if (opt.rigid_plunge) {
+      auto [mode, q] = make_mode(independent(plunge, "plunge"), plunge, 1.0, 0.0);
+      mode.name = "rigid-body plunge";
+      mode.rigid_body = true;
+      out.modes.push_back(std::move(mode));
+      ++out.rigid_body_modes_kept;
+    }
+    if (opt.rigid_pitch) {
+      // normalised as every mode (a largest translation of 1, so q is a length): generalized mass I_yy theta^2
+      auto [mode, q] = make_mode(independent(pitch, "pitch"), pitch, 1.0 / largest_translation(pitch), 0.0);
+      mode.name = "rigid-body pitch";
+      mode.rigid_body = true;
+      out.modes.push_back(std::move(mode));
+      ++out.rigid_body_modes_kept;
+    }
+    out.rigid_body_modes_removed = rigid - out.rigid_body_modes_kept;
+  }
+  for (Eigen::Index k = rigid; k < fm.omega_squared.size(); ++k) {
+    const Eigen::VectorXd q0 = fm.shapes.col(k);
+    const Eigen::VectorXd u0 = sys.transformation * q0;
+    auto [mode, q] = make_mode(q0, u0, 1.0 / largest_translation(u0), fm.omega_squared(k));
+    const Eigen::VectorXd u = sys.transformation * q;
     // strain-energy shares
     std::array<double, 9> en{};  // the six wing and pylon shares, then fuselage vertical, lateral, torsion
     const auto beam_energy = b.frame.beam_strain_energy(u);
@@ -587,11 +665,6 @@ AirframeModes compute_modes_at(const AirframeModel& m, const AirframeOptions& op
       mode.name = "wing " + ordinal(nth) + " " + kKinds[dom];
     else
       mode.name = (dom < 6 ? "pylon " : "fuselage ") + (nth == 1 ? std::string() : ordinal(nth) + " ") + kKinds[dom];
-    if (b.crew_node >= 0)
-      for (int i = 0; i < 3; ++i) {
-        mode.crew_station[i] = u(6 * b.crew_node + i);
-        mode.cg_station[i] = u(6 * b.cg_node + i);
-      }
     out.modes.push_back(std::move(mode));
   }
   return out;

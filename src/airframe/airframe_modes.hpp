@@ -17,6 +17,11 @@ struct AirframeOptions {
   int fuselage_element_count = 20;  ///< elastic fuselage beam elements (nodes added at its special stations)
   structure::MassModel mass_model = structure::MassModel::lumped;  ///< lumped: the report's strip model
   std::vector<double> conversion_angles{0.0};  ///< theta_pc values [rad] (0 = airplane mode)
+  /// Free-free symmetric models: the zero-frequency rigid-body plunge (uniform translation along Z_F, unit
+  /// amplitude: generalized mass = the model's mass) and pitch (rotation about Y_F through the model's cg,
+  /// normalised as the elastic modes to a largest translation of 1: generalized mass = its pitch inertia about the
+  /// cg times the rotation squared) kept, ahead of the elastic modes, instead of removed; both M-orthogonal to the elastic modes and to each other (and to the surge, which is not kept).
+  bool rigid_plunge = false, rigid_pitch = false;
 };
 
 /// Eq. 92 mode data at the conversion axis-shaft intersection CA (fixed axes X_F Y_F Z_F).
@@ -67,6 +72,10 @@ struct AirframeMode {
   /// (the seven or nine shares sum to 1), and the mode's translations (X_F Y_F Z_F) at the crew station and cg.
   std::array<double, 3> fuselage_strain_energy_share{};
   std::array<double, 3> crew_station{}, cg_station{};
+  /// Elastic fuselage only: translation (X_F Y_F Z_F) and rotation about Y_F (nose up) at the empennage station.
+  std::array<double, 3> empennage{};
+  double empennage_pitch = 0;
+  bool rigid_body = false;            ///< a kept rigid-body mode (frequency 0, no strain energy)
 };
 
 /// Modes at one conversion angle.
@@ -74,7 +83,10 @@ struct AirframeModes {
   double conversion_angle = 0;        ///< theta_pc [rad]
   std::vector<double> strip_span;     ///< strip stations [m along the elastic axis]
   Eq95Masses eq95;
-  int rigid_body_modes_removed = 0;   ///< 3 for free-free, 0 for cantilever
+  int rigid_body_modes_removed = 0;   ///< 3 for free-free (less the kept ones), 0 for cantilever
+  int rigid_body_modes_kept = 0;      ///< plunge and pitch when asked for (AirframeOptions), first in `modes`
+  double model_mass = 0;              ///< the model's mass (semispan share) [kg], from its mass matrix
+  double cg_x = 0, cg_z = 0;          ///< free-free symmetric models: its cg from the centreline node, X_F, Z_F [m]
   int dof_count = 0;                  ///< independent DOFs of the FE model
   bool elastic_fuselage = false;      ///< the model had an elastic fuselage (fuselage shares and points filled)
   std::vector<AirframeMode> modes;

@@ -129,6 +129,9 @@ airframe::AirframeModel airframe_model(const model::Aircraft& a) {
     ef.empennage_roll_inertia = e.empennage_roll_inertia;
     ef.empennage_pitch_inertia = e.empennage_pitch_inertia;
     ef.empennage_yaw_inertia = e.empennage_yaw_inertia;
+    ef.tail_area = e.tail_area;
+    ef.tail_lift_slope = e.tail_lift_slope;
+    ef.tail_downwash_gradient = e.tail_downwash_gradient;
     ef.crew_station = e.crew_station;
     ef.cg_station = e.cg_station;
   }
@@ -328,6 +331,9 @@ void fill_from(model::Aircraft& a, const airframe::AirframeModel& m) {
     e.empennage_roll_inertia = ef.empennage_roll_inertia;
     e.empennage_pitch_inertia = ef.empennage_pitch_inertia;
     e.empennage_yaw_inertia = ef.empennage_yaw_inertia;
+    e.tail_area = ef.tail_area;
+    e.tail_lift_slope = ef.tail_lift_slope;
+    e.tail_downwash_gradient = ef.tail_downwash_gradient;
     e.crew_station = ef.crew_station;
     e.cg_station = ef.cg_station;
   }

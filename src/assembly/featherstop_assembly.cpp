@@ -222,6 +222,20 @@ featherstop::FeatherStopModel featherstop_model(const FeatherStopInputs& P, std:
   if (P.computed_wing_modes) WP.conversion_angle = P.computed_wing_modes->airframe.pylon.axes_angle(WP.conversion_angle);
   if (basis) {
     set_wing_pylon_modes(WP, *basis);
+    // the horizontal tail of an elastic fuselage on the modes' empennage data (the semispan model: half its area),
+    // with the rigid-body modes only: without them the model is the report's (elastic modes and wing strips, l. 3027)
+    const auto* cw = P.computed_wing_modes ? &*P.computed_wing_modes : nullptr;
+    if (cw && cw->airframe.elastic_fuselage.present() && (cw->options.rigid_plunge || cw->options.rigid_pitch)) {
+      const auto& ef = P.computed_wing_modes->airframe.elastic_fuselage;
+      if (ef.tail_area > 0.0 && ef.tail_lift_slope > 0.0) {
+        WP.tail = {0.5 * ef.tail_area, ef.tail_lift_slope, ef.tail_downwash_gradient, {}, {}, {}};
+        for (const auto& mode : WP.modes) {
+          WP.tail.phi_x.push_back(mode.empennage[0]);
+          WP.tail.phi_z.push_back(mode.empennage[2]);
+          WP.tail.phi_theta.push_back(mode.empennage_pitch);
+        }
+      }
+    }
     span = basis->strip_span;
     mass = basis->strip_mass;
     cg = basis->strip_cg_offset;

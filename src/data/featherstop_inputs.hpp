@@ -115,7 +115,7 @@ struct FeatherStopInputs {
     airframe::AirframeModel airframe;
     BladeMassPolicy blades_in = BladeMassPolicy::rotor;
     airframe::AirframeOptions options;  ///< mode and element counts (conversion angle: the given one)
-    InputIssue blades_in_at, source_at;
+    InputIssue blades_in_at, source_at, rigid_body_at;
   };
   std::optional<ComputedWingModes> computed_wing_modes;
   /// The pylon-only shortcut (airframe::pylon_only_modes); its mast length and conversion angle as given.

@@ -199,6 +199,19 @@ struct WingStrip {
   double cg_offset = 0;  ///< y_wi for gravity [m]
 };
 
+/// A horizontal tail: one quasi-steady lifting surface on the modes' empennage data (not in the report's ARAP06,
+/// whose airframe had wing strips only). Its angle of attack is (1 - d eps/d alpha) (theta_t + phi_t): theta_t the
+/// tail's nose-up rotation, phi_t the inflow angle of the air relative to the moving tail (gust included); the
+/// downwash factor on the whole angle (the neglected downwash lag about restores the pitch-rate part). No steady
+/// lift: the start's steady loads are balanced (WingPylon::steady_force).
+struct HorizontalTail {
+  double area = 0;               ///< [m^2] (the semispan model's share); 0: no tail
+  double lift_slope = 0;         ///< [1/rad]
+  double downwash_gradient = 0;  ///< d eps / d alpha
+  std::vector<double> phi_x, phi_z, phi_theta;  ///< translation X_F, Z_F and rotation about Y_F per mode
+  [[nodiscard]] bool active() const { return area > 0.0 && lift_slope > 0.0; }
+};
+
 /// The wing-pylon-hub normal modes (eqs. 92-93), computed WITHOUT the blades: the blade mass points are
 /// the simulation's own, so a modes analysis must leave the rotor mass out (hub mass m_H only).
 struct WingPylon {
@@ -215,6 +228,11 @@ struct WingPylon {
   /// hub translation of 1) and table modes (a generalized mass in mass units); none for the pylon-only
   /// shortcut (a unit coordinate is a pylon rotation of cg_to_hub / mast_length rad).
   Dim coordinate_dimension = dim::length;
+  HorizontalTail tail;
+  /// A constant generalized force per mode [N per unit q]; empty: none. The simulation sets it on the rigid-body
+  /// modes (AirframeMode::rigid_body) to the opposite of their generalized force at the start: the weight and
+  /// trim (elevator) that hold the aircraft in its steady flight, so only the changes from it move the aircraft.
+  std::vector<double> steady_force;
 };
 
 // ------------------------------------------------------------------------------ flight and options

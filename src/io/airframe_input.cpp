@@ -102,6 +102,11 @@ ElasticFuselage read_elastic_fuselage(CaseNode& e) {
     ef.empennage_roll_inertia = p.number_or("roll_inertia", dim::mass_moment_of_inertia, 0.0, Check::non_negative());
     ef.empennage_pitch_inertia = p.number_or("pitch_inertia", dim::mass_moment_of_inertia, 0.0, Check::non_negative());
     ef.empennage_yaw_inertia = p.number_or("yaw_inertia", dim::mass_moment_of_inertia, 0.0, Check::non_negative());
+    if (auto ht = p.optional_child("horizontal_tail")) {  // the feather-stop's tail airload (whole aircraft)
+      ef.tail_area = ht->number("area", dim::area, Check::positive());
+      ef.tail_lift_slope = ht->number("lift_slope", dim::none, Check::positive());
+      ef.tail_downwash_gradient = ht->number_or("downwash_gradient", dim::none, 0.0, Check::in_range(0.0, 0.99));
+    }
   } else {
     e.mark_used("empennage");
     if (have) ef.empennage_station = ef.stations.back();

@@ -546,6 +546,15 @@ struct Reader {
       cm.options.mode_count = w->integer_or("mode_count", 4, 1, 30);
       cm.options.element_count = w->integer_or("element_count", 20, 2, 400);
       cm.options.conversion_angles = {WP.conversion_angle};
+      if (w->has("rigid_body_modes")) {  // kept ahead of the mode_count elastic modes (free-free symmetric airframes)
+        for (const auto& r : w->choice_list("rigid_body_modes", {"plunge", "pitch"}))
+          (r == "plunge" ? cm.options.rigid_plunge : cm.options.rigid_pitch) = true;
+        cm.rigid_body_at = at(*w, "rigid_body_modes");
+        if ((cm.options.rigid_plunge || cm.options.rigid_pitch) &&
+            cm.airframe.root != airframe::RootCondition::free_free_symmetric)
+          w->problem("rigid_body_modes", "a free_free_symmetric airframe (airframe.wing.root) for rigid-body modes",
+                     "another wing root");
+      }
       cm.blades_in_at = at(*w, "blades_in");
       cm.source_at = at(*w, "source");
       P.computed_wing_modes = std::move(cm);

@@ -124,8 +124,18 @@ FeatheringLimitsCase read_limits_document(const OpenCase& oc, const std::filesys
       i.found = fmt::format("{:g}", c.featherstop.load_factor);
       (ref ? ref->diagnostics() : oc.diagnostics()).add(i);
     }
+    auto no_rigid_body = [&] {  // the limits' maneuver trim and statics are of the elastic airframe
+      if (const auto& w = c.featherstop.inputs.computed_wing_modes; w && (w->options.rigid_plunge || w->options.rigid_pitch)) {
+        InputIssue i = w->rigid_body_at;
+        i.expected = "no rigid-body modes (the featherstop command's)";
+        i.found = "rigid-body modes";
+        (ref ? ref->diagnostics() : oc.diagnostics()).add(i);
+      }
+    };
+    if (ref) no_rigid_body();
     if (ref) ref->diagnostics().throw_if_any();  // the referenced file's own problems, with its name
     else if (!l.has("featherstop_case")) c.featherstop = read_featherstop(root, dir);
+    if (!ref) no_rigid_body();
     read_limits_section(l, c);
     accept_other_sections(root);
   }

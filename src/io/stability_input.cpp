@@ -115,6 +115,12 @@ StabilityCase read_stability_file(CaseFile file, const std::filesystem::path& di
       i.found = fmt::format("{:g}", out.featherstop.load_factor);
       file.context->diagnostics.add(i);
     }
+    if (const auto& w = out.featherstop.inputs.computed_wing_modes; w && (w->options.rigid_plunge || w->options.rigid_pitch)) {
+      InputIssue i = w->rigid_body_at;  // the trim holds every coordinate but the free rigid-body ones have no statics
+      i.expected = "no rigid-body modes (the featherstop command's)";
+      i.found = "rigid-body modes";
+      file.context->diagnostics.add(i);
+    }
   }
   file.context->diagnostics.throw_if_any();
   return out;

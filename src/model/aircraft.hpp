@@ -165,6 +165,9 @@ struct ElasticFuselage {
   double empennage_mass = 0;
   double empennage_roll_inertia = 0, empennage_pitch_inertia = 0, empennage_yaw_inertia = 0;  ///< about its cg
   double crew_station = 0, cg_station = 0;  ///< response points [m]
+  /// Horizontal tail at the empennage station: area [m^2], lift slope [1/rad], downwash gradient d eps / d alpha
+  /// (the feather-stop's tail airload; area 0: none).
+  double tail_area = 0, tail_lift_slope = 0, tail_downwash_gradient = 0;
   [[nodiscard]] bool present() const { return sections.size() > 0; }
 };
 

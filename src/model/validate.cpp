@@ -196,6 +196,8 @@ ValidationReport validate(const Aircraft& a) {
     c.non_negative("fuselage.elastic.empennage.roll_inertia", E.empennage_roll_inertia);
     c.non_negative("fuselage.elastic.empennage.pitch_inertia", E.empennage_pitch_inertia);
     c.non_negative("fuselage.elastic.empennage.yaw_inertia", E.empennage_yaw_inertia);
+    c.non_negative("fuselage.elastic.empennage.horizontal_tail.area", E.tail_area);
+    c.non_negative("fuselage.elastic.empennage.horizontal_tail.lift_slope", E.tail_lift_slope);
     const auto& F = a.fuselage;
     for (const auto& [k, v] : {std::pair<const char*, double>{"mass", F.mass}, {"roll_inertia", F.roll_inertia},
                                {"pitch_inertia", F.pitch_inertia}, {"yaw_inertia", F.yaw_inertia},

@@ -57,6 +57,11 @@
 #   height (a high wing: the root elastic axis near WL 187, about 60 in above a fuselage axis near WL 125; the
 #   empennage cg at WL 296, about 170 in above it:
 #   not modelled), no shear deformation or rotary inertia.
+# HORIZONTAL TAIL (the feather-stop's tail airload on the modes in a case with rigid-body modes; not used by the modes): area
+#   250 ft^2 = 36000 in^2 (l. 3957), lift slope 4.08 /rad (Helmbold, AR 4.5, as the sizing above), downwash
+#   gradient 0.49 = 2 a_w / (pi A_w) (the far-field value of an elliptic wing, an upper bound at the tail; wing
+#   AR 5.85 from the 64.25-ft span between rotor centrelines and 706 ft^2, Table VII l. 3144-3145, a_w 4.49 /rad by Helmbold),
+#   at the empennage station (its own 1/4 MAC at FS 1004.5 not modelled: 23 in further aft).
 units: in-lbf-s
 title: D270A with a reconstructed elastic fuselage (DL 16.8)
 aircraft: ../aircraft.yaml
@@ -86,4 +91,5 @@ overrides:
       crew_station: 230
       cg_station: 510.3
       empennage: {station: 981.7, weight: 2502.5, roll_inertia: 5.956e+04,
-                  pitch_inertia: 2.28e+04, yaw_inertia: 5.94e+04}
+                  pitch_inertia: 2.28e+04, yaw_inertia: 5.94e+04,
+                  horizontal_tail: {area: 36000, lift_slope: 4.083, downwash_gradient: 0.49}}

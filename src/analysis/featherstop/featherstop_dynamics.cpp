@@ -1194,6 +1194,10 @@ struct FeatherStopDynamics::WingModes {
         e.kinetic += 0.5 * me * qd[i] * qd[i];
         e.potential += 0.5 * me * w * w * q[i] * q[i];
       }
+      if (!wp.steady_force.empty()) {  // the start's balance of the rigid-body modes (constant: no work counted)
+        e.Q[static_cast<std::size_t>(i)] += wp.steady_force[static_cast<std::size_t>(i)];
+        if constexpr (std::is_same_v<S, double>) e.potential -= wp.steady_force[static_cast<std::size_t>(i)] * q[i];
+      }
       if (!wp.gravity_generalized_force.empty()) {
         const double gf = wp.gravity_generalized_force[static_cast<std::size_t>(i)] * g;
         e.Q[static_cast<std::size_t>(i)] += gf;
@@ -1210,7 +1214,16 @@ struct FeatherStopDynamics::WingAero {
   void add(const Context<S>& c, Evaluation<S>& e) const {
     const FeatherStopDynamics& d = c.d;
     const auto& wp = d.model_.wing_pylon;
-    if (!(d.model_.flight.density > 0.0) || wp.strips.empty() || d.layout_.wing_modes == 0) return;
+    if (!(d.model_.flight.density > 0.0) || d.layout_.wing_modes == 0) return;
+    if (wp.tail.active()) {  // the horizontal tail on the modes' empennage data
+      const TailLoadOf<S> tl = tail_load_of(d.model_, e.airspeed, e.time, e.q(), e.qd());
+      for (int i = 0; i < d.layout_.wing_modes; ++i) {
+        const auto ii = static_cast<std::size_t>(i);
+        const S gi = wp.tail.phi_x[ii] * tl.force_x + wp.tail.phi_z[ii] * tl.force_z;
+        e.Q[ii] += gi;
+        e.aero_power += gi * e.qd()[i];
+      }
+    }
     for (std::size_t s = 0; s < wp.strips.size(); ++s) {
       const WingStripAirloadOf<S> w = wing_strip_airload_of(d.model_, e.airspeed, s, e.q(), e.qd(), e.gust);
       for (int i = 0; i < d.layout_.wing_modes; ++i) {

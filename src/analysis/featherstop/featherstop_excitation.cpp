@@ -169,6 +169,36 @@ template VaneLoadOf<double> vane_load_of(const FeatherStopModel&, double, double
 template VaneLoadOf<JacobianDual> vane_load_of(const FeatherStopModel&, double, double, const JacobianDual*,
                                                const JacobianDual*);
 
+template <class S>
+TailLoadOf<S> tail_load_of(const FeatherStopModel& model, double airspeed, double t, const S* q, const S* q_dot) {
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using ff::atan2;
+  using ff::cos;
+  using ff::sin;
+  const HorizontalTail& tail = model.wing_pylon.tail;
+  TailLoadOf<S> r;
+  S vx(0.0), vz(0.0), theta(0.0);
+  for (std::size_t j = 0; j < model.wing_pylon.modes.size(); ++j) {
+    vx += tail.phi_x[j] * q_dot[j];
+    vz += tail.phi_z[j] * q_dot[j];
+    theta += tail.phi_theta[j] * q[j];
+  }
+  const Eigen::Vector3d g = gust_velocity(model, t, airspeed);
+  const S v_T = -((-airspeed + g.x()) - vx);  // along the flight path, as the vane's
+  const S v_P = -((0.0 + g.z()) - vz);                     // upward into the lower surface (Z_F down)
+  const S phi = atan2(v_P, v_T);
+  r.incidence = (1.0 - tail.downwash_gradient) * (theta + phi);
+  r.lift = 0.5 * model.flight.density * (v_T * v_T + v_P * v_P) * tail.area * tail.lift_slope * r.incidence;
+  r.force_x = r.lift * sin(phi);
+  r.force_z = r.lift * (-cos(phi));
+  return r;
+}
+template TailLoadOf<double> tail_load_of(const FeatherStopModel&, double, double, const double*, const double*);
+template TailLoadOf<JacobianDual> tail_load_of(const FeatherStopModel&, double, double, const JacobianDual*,
+                                               const JacobianDual*);
+
 VaneLoad vane_load(const FeatherStopModel& model, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot) {
   const PylonVane& vane = model.excitation.vane;
   const auto& wp = model.wing_pylon;

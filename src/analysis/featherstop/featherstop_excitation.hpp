@@ -54,6 +54,15 @@ struct VaneLoadOf {
 };
 template <class S>
 VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, double airspeed, double t, const S* q, const S* q_dot);
+/// The horizontal tail's (WingPylon::tail) force in fixed axes X_F, Z_F from the modal coordinates: quasi-steady
+/// lift normal to the air relative to the tail, as the vane's; the gust meets it with the wing.
+template <class S>
+struct TailLoadOf {
+  S incidence{0.0}, lift{0.0};
+  S force_x{0.0}, force_z{0.0};
+};
+template <class S>
+TailLoadOf<S> tail_load_of(const FeatherStopModel& model, double airspeed, double t, const S* q, const S* q_dot);
 /// True when the vane has area and lift slope > 0 (its airload acts even at zero incidence: damping).
 [[nodiscard]] bool vane_active(const FeatherStopModel& model);
 

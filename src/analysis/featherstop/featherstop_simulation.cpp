@@ -83,6 +83,8 @@ TrimResult trim(const FeatherStopModel& model, const RunOptions& opt) {
   for (int i = 0; i < L.n; ++i) {
     if (i == L.psi) continue;
     if (locked0 && (i == L.a_prime || i == L.b_prime)) continue;
+    // a rigid-body mode has no static equilibrium of its own: it stays at 0, its force balanced (rigid_body_balance)
+    if (i < L.wing_modes && model.wing_pylon.modes[static_cast<std::size_t>(i)].rigid_body) continue;
     unknown.push_back(i);
   }
   // The induced velocity settles with the thrust: its rate times the apparent mass (8/3) rho R^3 (a force).
@@ -553,6 +555,29 @@ class Recorder {
   std::vector<double> tip_flap_, tip_lag_;  // each blade mode's phi_eta, phi_xi at r = R
 };
 
+// The rigid-body modes' steady force (WingPylon::steady_force): the opposite of their generalized force at the
+// start x of the steady condition (as the trim's: no interference, gust or excitation), so that the start is an
+// equilibrium of them too (the small-perturbation flight-dynamics assumption: weight and trim hold the aircraft).
+void rigid_body_balance(FeatherStopModel& model, const VectorXd& x) {
+  auto& wp = model.wing_pylon;
+  if (std::none_of(wp.modes.begin(), wp.modes.end(), [](const auto& m) { return m.rigid_body; })) return;
+  wp.steady_force.assign(wp.modes.size(), 0.0);
+  FeatherStopModel base = model;
+  base.interference.enabled = false;
+  base.excitation.gust = Gust{};
+  base.excitation.cyclic = CyclicExcitation{};
+  base.excitation.vane.oscillation.amplitude = 0.0;
+  const FeatherStopDynamics dyn(base);
+  const bool locked0 = model.rotor.flapping == FlappingModel::gimbal && model.rotor.gimbal.lockout.locked_from_start;
+  DynamicsWorkspace ws(dyn);
+  VectorXd xd(dyn.layout().state_size);
+  DynamicsOutputs o;
+  (void)dyn.rhs(0.0, x.data(), locked0, xd.data(), ws, &o);
+  const VectorXd f = dyn.mass_matrix(0.0, x, ws) * o.q_ddot;
+  for (std::size_t i = 0; i < wp.modes.size(); ++i)
+    if (wp.modes[i].rigid_body) wp.steady_force[i] = -f(static_cast<Eigen::Index>(i));
+}
+
 struct Start {
   FeatherStopModel model;  // with the trim collective offset
   VectorXd x;
@@ -569,6 +594,7 @@ Start start_state(const FeatherStopModel& model, const RunOptions& options) {
     s.model = model;
     s.x = FeatherStopDynamics(model).undeflected_state();
   }
+  rigid_body_balance(s.model, s.x);  // before any initial_state below: the balance is the steady condition's
   if (!options.initial_state.empty()) {
     const FeatherStopDynamics dyn(s.model);
     const auto& names = dyn.layout().names;

@@ -142,6 +142,14 @@ void validate(const FeatherStopModel& model) {
       length(m.strips.phi_theta.size(), w.strips.size(), b + ".strips.phi_theta", "one per wing strip");
     }
   }
+  if (!w.steady_force.empty()) length(w.steady_force.size(), nw, "wing_pylon.steady_force", "one per mode");
+  if (w.tail.active()) {
+    length(w.tail.phi_x.size(), nw, "wing_pylon.tail.phi_x", "one per wing-pylon mode");
+    length(w.tail.phi_z.size(), nw, "wing_pylon.tail.phi_z", "one per wing-pylon mode");
+    length(w.tail.phi_theta.size(), nw, "wing_pylon.tail.phi_theta", "one per wing-pylon mode");
+    if (!(w.tail.downwash_gradient >= 0.0 && w.tail.downwash_gradient < 1.0))
+      bad("wing_pylon.tail.downwash_gradient", "in [0, 1)", num(w.tail.downwash_gradient));
+  }
   for (std::size_t p = 0; p < w.response_points.size(); ++p) {
     const auto& rp = w.response_points[p];
     const std::string b = "wing_pylon.response_points[" + rp.name + "]";
