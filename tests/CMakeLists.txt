@@ -192,7 +192,8 @@ add_test(NAME example.d270a_disc_loading
                  -DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/examples/d270a
                  -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/example_out/d270a_disc_loading -P ${CMAKE_CURRENT_SOURCE_DIR}/study_disc_loading.cmake)
 # The D270A with the reconstructed elastic fuselage in the feather-stop (Figure 83): the crew station rings at the wing
-# beam mode after the stop (tests/study_elastic_fuselage.cmake; one modes run and 7 feather-stop cases, ~3 s).
+# beam mode after the stop, also with rigid-body plunge and pitch, and Figure 96 (tests/study_elastic_fuselage.cmake;
+# one modes run and 16 feather-stop cases, ~7 s).
 add_test(NAME example.d270a_elastic_fuselage
          COMMAND ${CMAKE_COMMAND} -DFEATHERFOLD=$<TARGET_FILE:featherfold_cli> -DANSWERS_TOOL=$<TARGET_FILE:featherfold_answers>
                  -DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/examples/d270a

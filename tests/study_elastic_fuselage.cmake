@@ -1,6 +1,6 @@
 # The D270A with the reconstructed elastic fuselage (examples/d270a/elastic_fuselage/, Figure II-4 lost) in the
 # feather-stop: the crew-station response of Figure 83 (examples/d270a/elastic_fuselage/study_fig83_crew_station.yaml, two runs
-# of 5.2 and 9.2 s, ~1.5 s wall; Figure 84: five more, ~2 s). What the report says and the program gives: docs/VALIDATION.md (Elastic fuselage).
+# of 5.2 and 9.2 s, ~1.5 s wall; Figure 84: five more, ~2 s; rigid-body modes: three more, ~1 s; Figure 96: six more, ~2.5 s). What the report says and the program gives: docs/VALIDATION.md (Elastic fuselage).
 # -DFEATHERFOLD=<cli> -DANSWERS_TOOL=<answers tool> -DEXAMPLE_DIR=<examples/d270a> -DOUT_DIR=<dir>
 set(QUICK OFF)
 include(${CMAKE_CURRENT_LIST_DIR}/../cmake/example_checks.cmake)  # empties OUT_DIR; ff_run, ff_run_study, ff_expect_between
@@ -63,3 +63,50 @@ foreach(i RANGE ${last})
   string(JSON status GET "${doc}" cases ${i} status)
   ff_expect_match("fig84 ${name}: status" "${status}" "^ok$" "the run completes")
 endforeach()
+
+# Rigid-body plunge and pitch kept (elastic_fuselage/study_fig83_rigid_body.yaml: three runs of 5.2 and 9.2 s, ~1 s
+# wall): the runs complete with the balanced start, and the 1-s case still rings at the wing beam mode after the
+# stop (as above, 1.6-2.4 Hz: computed 1.88 Hz). The crew-station peaks are printed (docs/VALIDATION.md: 0.30 / 0.44 g
+# against the report's +-0.65 g); the plunge and pitch displacements drift with the flight path (no gravity, no
+# pilot) and are not asserted.
+ff_run_study(${EXAMPLE_DIR}/elastic_fuselage/study_fig83_rigid_body.yaml fig83_rigid)
+foreach(i 0 1 2)
+  string(JSON name GET "${doc}" cases ${i} case)
+  string(JSON status GET "${doc}" cases ${i} status)
+  ff_expect_match("rigid-body ${name}: status" "${status}" "^ok$" "the run completes")
+  string(JSON acc GET "${doc}" cases ${i} values crew_acc_z)
+  ff_ratio(${acc} 386.08858 g)
+  message(STATUS "rigid-body ${name}: peak crew-station vertical acceleration ${g} g (report +-0.65 g, l. 3500)")
+endforeach()
+ff_run(identify ${OUT_DIR}/fig83_rigid/feather_1s/time_history.csv --channels crew_acc_z --start 2.5 --end 5.2
+       --out ${OUT_DIR}/identify_rigid)
+file(READ ${OUT_DIR}/identify_rigid/summary.json id)
+string(JSON nm LENGTH "${id}" modes)
+math(EXPR last "${nm} - 1")
+set(best_e -1)
+foreach(m RANGE ${last})
+  string(JSON e GET "${id}" modes ${m} energy_share)
+  if(e GREATER best_e)
+    set(best_e ${e})
+    string(JSON best_f GET "${id}" modes ${m} frequency_hz)
+  endif()
+endforeach()
+ff_expect_between("rigid-body feather_1s: dominant crew-station frequency after the stop [Hz]" ${best_f} 1.6 2.4
+                  "approximately two cycles per second (l. 3500)")
+
+# Figure 96 (studies/fig96_crew_station_hingeless.yaml: six 4-s feathering runs of 5.2 s on the elastic fuselage, ~2.5 s
+# wall): "more sensitive to load factor" (l. 3171). Asserted: the hingeless crew-station peak grows more from n = 1 to
+# 1.5 than the gimballed D270A's (computed x 13.9 against x 2.5; the threshold, the D270A's growth, is the report's
+# comparison itself).
+ff_run_study(${EXAMPLE_DIR}/studies/fig96_crew_station_hingeless.yaml fig96)
+foreach(i RANGE 5)
+  string(JSON name GET "${doc}" cases ${i} case)
+  string(JSON status GET "${doc}" cases ${i} status)
+  ff_expect_match("fig96 ${name}: status" "${status}" "^ok$" "the run completes")
+  string(JSON acc_${i} GET "${doc}" cases ${i} values crew_acc_z)
+endforeach()
+ff_ratio(${acc_1} ${acc_0} growth_hingeless)
+ff_ratio(${acc_4} ${acc_3} growth_d270a)
+message(STATUS "fig96: crew-station peak growth n 1 -> 1.5: hingeless x ${growth_hingeless}, D270A x ${growth_d270a}")
+ff_expect_between("fig96: hingeless growth / D270A growth, n 1 -> 1.5" "${growth_hingeless}" ${growth_d270a} 1000000
+                  "the hingeless more sensitive to load factor (l. 3171)")
