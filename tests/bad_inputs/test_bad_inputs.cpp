@@ -276,6 +276,15 @@ std::vector<BadInput> table() {
         "limits.featherstop_case");
   add({"missing_limits_amplitude", "d270a", "limits", lim, lim, Edit::remove_line, "amplitude: 600", "", "limits.amplitude", 2, {}, "", false});
 
+  // Rigid-body modes: an unknown one, on a cantilever wing, in a stability case (its trim holds every coordinate).
+  value("rigid_body_mode_unknown", "d270a", "featherstop", "featherstop_feather_1s.yaml", "featherstop_feather_1s.yaml",
+        "rigid_body_modes: []", "rigid_body_modes: [surge]", "featherstop.wing_pylon.rigid_body_modes");
+  value("rigid_body_modes_cantilever", "semispan", "featherstop", "featherstop_feather.yaml", "featherstop_feather.yaml",
+        "blades_in: pylon ", "rigid_body_modes: [plunge]\n    blades_in: pylon ", "featherstop.wing_pylon.rigid_body_modes");
+  value("rigid_body_modes_in_stability", "d270a", "stability", "stability_locked.yaml", "stability_locked.yaml",
+        "mode_count: 4             # the first", "rigid_body_modes: [plunge, pitch]\n    mode_count: 4             # the first",
+        "featherstop.wing_pylon.rigid_body_modes");
+
   // Includes and overrides.
   value("aircraft_file_missing", "semispan", "modes blade", "blade.yaml", "blade.yaml", "aircraft: aircraft.yaml", "aircraft: nowhere.yaml", "aircraft");
   value("aircraft_include_self", "semispan", "modes blade", "blade.yaml", "blade.yaml", "aircraft: aircraft.yaml", "aircraft: blade.yaml", "aircraft");
