@@ -35,5 +35,5 @@ collect:
   - {name: cg_acc_z, path: "channels[name=cg_acc_z].peak_abs", unit: in/s^2}
   - {name: ca_acc_z, path: "channels[name=conversion_axis_acc_z].peak_abs", unit: in/s^2}
   - {name: tip_z, path: "channels[name=wing_tip_z].peak_abs", unit: in}
-  - {name: plunge, path: "channels[name=q1].peak_abs"}   # the plunge coordinate: its unit translation in SI, so metres
+  - {name: plunge, path: "channels[name=q1].peak_abs", unit: in}   # the plunge coordinate (a unit translation)
   - {name: final_rotor_speed, path: "channels[name=rotor_speed].final", unit: rad/s}
