@@ -11,7 +11,6 @@
 #include "io/featherstop_input.hpp"
 #include "io/featherstop_output.hpp"
 #include "io/rotor_summary_output.hpp"
-#include "rotor/rotor_summary.hpp"
 
 namespace ff::app {
 
@@ -73,10 +72,7 @@ Command featherstop_command() {
         extra["blade_mode_source"] = in.blade_mode_source;
         extra["wing_mode_source"] = in.wing_mode_source;
         extra["notes"] = run.notes;
-        if (in.inputs.rotor)  // at the flight density and the initial rotor speed
-          extra["rotor_summary"] = io::rotor_summary_json(
-              rotor::summarize(*in.inputs.rotor, model.flight.density, {model.rotor.speed.schedule.value(0.0)}),
-              *in.units);
+        if (run.rotor_summary) extra["rotor_summary"] = io::rotor_summary_json(*run.rotor_summary, *in.units);
         io::write_featherstop(model, in.options, result, inv.out, *in.units, extra, &run.harmonics);
         const double t_end = result.time.empty() ? 0.0 : result.time.back();
         std::cout << fmt::format("feather-stop: {} samples to t = {:.4f} s, {} integrator steps; status {}\n",

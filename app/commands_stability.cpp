@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -16,10 +17,10 @@
 #include "core/output.hpp"
 #include "core/units.hpp"
 #include "io/history_csv.hpp"
+#include "io/identify_output.hpp"
 #include "io/rotor_summary_output.hpp"
 #include "io/stability_input.hpp"
 #include "io/stability_output.hpp"
-#include "rotor/rotor_summary.hpp"
 
 namespace ff::app {
 
@@ -30,7 +31,7 @@ int run_stability(const std::string& case_path, const std::filesystem::path& out
   stability::assemble(c);  // the feather-stop model and the derivative aerodynamics (io only reads)
   auto options = c.options;
   options.progress = [](const std::string& m) { std::cerr << "\r" << m << "\x1b[K" << std::flush; };
-  const auto result = stability::run(c.featherstop.model, options);
+  const auto result = stability::run_case(c, options);
   std::cerr << "\n";
   nlohmann::json extra;
   extra["case_file"] = case_path;
@@ -43,10 +44,8 @@ int run_stability(const std::string& case_path, const std::filesystem::path& out
   extra["notes"] = notes;
   extra["velocity_scale"] = c.velocity_scale;
   extra["rotor_speed_scale"] = c.rotor_speed_scale;
-  if (c.featherstop.inputs.rotor)  // at the flight density and the rotor speeds of the sweep (scaled)
-    extra["rotor_summary"] = io::rotor_summary_json(
-        rotor::summarize(*c.featherstop.inputs.rotor, c.featherstop.model.flight.density, c.options.rotor_speeds),
-        *c.featherstop.units);
+  if (result.rotor_summary)  // at the flight density and the rotor speeds of the sweep (scaled)
+    extra["rotor_summary"] = io::rotor_summary_json(*result.rotor_summary, *c.featherstop.units);
   io::write_stability(result, c.options, out, *c.featherstop.units, extra);
   std::cout << fmt::format("stability: {} rotor speeds x {} airspeeds in {:.2f} s\n", c.options.rotor_speeds.size(),
                            c.options.airspeeds.size(), result.wall_time);
@@ -73,77 +72,6 @@ int run_stability(const std::string& case_path, const std::filesystem::path& out
   if (!result.ok()) {
     std::cerr << "featherfold: some stability points failed (first: " << to_string(result.summary.status) << ", "
               << result.summary.message << "); the rest is in " << out.string() << "\n";
-    return kIncompleteRun;
-  }
-  return 0;
-}
-
-struct IdentifyArgs {
-  std::string history;
-  std::vector<std::string> channels;
-  double start = 0.0, end = -1.0;
-  int order = 0;
-  double tolerance = 1e-3;
-};
-
-int run_identify(const IdentifyArgs& a, const std::filesystem::path& out) {
-  const auto t = io::read_history_csv(a.history);
-  const int it = t.find("time");
-  if (it < 0) throw InputError({{a.history, 1, "time", "a time column", "none"}});
-  const auto& time = t.columns[static_cast<std::size_t>(it)];
-  std::vector<std::size_t> rows;
-  for (std::size_t i = 0; i < time.size(); ++i)
-    if (time[i] >= a.start && (a.end < 0.0 || time[i] <= a.end)) rows.push_back(i);
-  if (rows.size() < 8) throw InputError({{a.history, 0, "--start/--end", "at least 8 samples in the window", fmt::format("{}", rows.size())}});
-  const double dt = (time[rows.back()] - time[rows.front()]) / static_cast<double>(rows.size() - 1);
-  for (std::size_t k = 1; k < rows.size(); ++k)
-    if (std::abs(time[rows[k]] - time[rows[k - 1]] - dt) > 1e-6 * dt)
-      throw InputError({{a.history, static_cast<int>(rows[k]) + 2, "time", "uniform sampling", fmt::format("a step of {} s", time[rows[k]] - time[rows[k - 1]])}});
-  std::vector<std::vector<double>> ch;
-  for (const auto& name : a.channels) {
-    const int i = t.find(name);
-    if (i < 0) {
-      std::string known;
-      for (const auto& n : t.names) known += (known.empty() ? "" : ", ") + n;
-      throw InputError({{a.history, 1, "--channels", "a column name (" + known + ")", "'" + name + "'"}});
-    }
-    std::vector<double> v;
-    double mean = 0;
-    for (std::size_t r : rows) mean += t.columns[static_cast<std::size_t>(i)][r] / static_cast<double>(rows.size());
-    for (std::size_t r : rows) v.push_back(t.columns[static_cast<std::size_t>(i)][r] - mean);  // the static part out
-    ch.push_back(std::move(v));
-  }
-  identification::IdentificationOptions o;
-  o.order = a.order;
-  o.singular_tolerance = a.tolerance;
-  const auto r = identification::run({std::move(ch), dt}, o);
-  const std::size_t channel_count = a.channels.size();
-  begin_output(out);
-  CsvTable tab({CsvColumn::hertz("frequency"), CsvColumn::plain("damping_ratio"), CsvColumn::fixed("real_part", "1/s", 1.0),
-                CsvColumn::plain("amplitude"), CsvColumn::plain("energy_share"), CsvColumn::text("stable"),
-                CsvColumn::plain("stable_orders")});
-  nlohmann::json modes = nlohmann::json::array();
-  std::cout << fmt::format("identify ({}): {} channel(s), {} samples at {:.3g} s, order {}, fit residual {:.2e}\n", r.method,
-                           channel_count, rows.size(), dt, r.order, r.fit_residual);
-  for (const auto& m : r.modes) {
-    tab.add_row({m.frequency, m.damping_ratio, m.pole.real(), m.amplitude, m.energy_share,
-                 std::string(m.stable ? "yes" : "no"), static_cast<double>(m.stable_orders)});
-    modes.push_back({{"frequency_hz", m.frequency / (2.0 * kPi)}, {"damping_ratio", m.damping_ratio},
-                     {"energy_share", m.energy_share}, {"amplitude", m.amplitude}, {"stable", m.stable},
-                     {"stable_orders", m.stable_orders}});
-    if (m.energy_share >= 0.01)
-      std::cout << fmt::format("  {:9.4f} Hz  damping ratio {:+.5f}  energy {:5.1f} %  {}\n", m.frequency / (2.0 * kPi),
-                               m.damping_ratio, 100.0 * m.energy_share, m.stable ? "stable over orders" : "not stable over orders");
-  }
-  tab.write(out / "modes.csv", unit_system_si());
-  write_json(out / "summary.json", {{"history", a.history}, {"channels", a.channels}, {"method", r.method}, {"order", r.order},
-                                    {"window_s", {time[rows.front()], time[rows.back()]}}, {"sample_interval_s", r.sample_interval},
-                                    {"singular_values", r.singular_values}, {"fit_residual", r.fit_residual}, {"modes", modes},
-                                    {"status", to_string(r.summary.status)}, {"message", r.summary.message},
-                                    {"iterations", r.summary.counters.iterations}});
-  std::cout << "results written to " << out.string() << "\n";
-  if (!r.summary.ok()) {
-    std::cerr << "featherfold: identify: " << to_string(r.summary.status) << ": " << r.summary.message << "\n";
     return kIncompleteRun;
   }
   return 0;
@@ -180,21 +108,44 @@ Command identify_command() {
   c.input_help = "time-history CSV (a header row of \"name [unit]\", a time column)";
   c.default_out = case_out("identify");
   c.default_out_help = "out/<history>/identify";
-  auto args = std::make_shared<IdentifyArgs>();
+  auto args = std::make_shared<identification::HistoryRequest>();
   c.options = [args](CLI::App& cmd) {
     cmd.add_option("--channels", args->channels, "column names, comma separated")->required()->delimiter(',');
     cmd.add_option("--start", args->start, "window start [s]")->check(finite_number());
     cmd.add_option("--end", args->end, "window end [s] (default: the end)")->check(finite_number());
-    cmd.add_option("--order", args->order, "model order (poles); default from the singular values")->check(CLI::Range(0, 1000));
-    cmd.add_option("--tolerance", args->tolerance, "singular-value fraction for the automatic order")
+    cmd.add_option("--order", args->options.order, "model order (poles); default from the singular values")
+        ->check(CLI::Range(0, 1000));
+    cmd.add_option("--tolerance", args->options.singular_tolerance, "singular-value fraction for the automatic order")
         ->check(finite_number())
         ->check(CLI::PositiveNumber);
   };
-  c.execute = [args](const Invocation& inv) {
-    IdentifyArgs a = *args;
-    a.history = inv.input;
-    return run_identify(a, inv.out);
-  };
+  c.execute = stages(
+      [args](const Invocation& inv) {
+        auto request = *args;
+        request.history = inv.input;
+        return std::pair(io::read_history_csv(request.history), request);
+      },
+      [](const std::pair<io::HistoryTable, identification::HistoryRequest>& in, const Invocation&) {
+        return identification::identify_history(in.first, in.second);
+      },
+      [](const std::pair<io::HistoryTable, identification::HistoryRequest>& in,
+         const identification::HistoryIdentification& id, const Invocation& inv) {
+        const auto& r = id.result;
+        io::write_identify(id, in.second, inv.out);
+        std::cout << fmt::format("identify ({}): {} channel(s), {} samples at {:.3g} s, order {}, fit residual {:.2e}\n",
+                                 r.method, in.second.channels.size(), id.samples, id.sample_interval, r.order, r.fit_residual);
+        for (const auto& m : r.modes)
+          if (m.energy_share >= 0.01)
+            std::cout << fmt::format("  {:9.4f} Hz  damping ratio {:+.5f}  energy {:5.1f} %  {}\n", m.frequency / (2.0 * kPi),
+                                     m.damping_ratio, 100.0 * m.energy_share,
+                                     m.stable ? "stable over orders" : "not stable over orders");
+        std::cout << "results written to " << inv.out.string() << "\n";
+        if (!r.summary.ok()) {
+          std::cerr << "featherfold: identify: " << to_string(r.summary.status) << ": " << r.summary.message << "\n";
+          return kIncompleteRun;
+        }
+        return 0;
+      });
   return c;
 }
 

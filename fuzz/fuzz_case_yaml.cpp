@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "assembly/rotor_summary.hpp"
 #include "core/diagnostics.hpp"
 #include "fuzz_support.hpp"
 #include "io/airframe_input.hpp"
@@ -47,7 +48,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // `show` (the resolved aircraft and the rotor summary) on every case that opens, from that open; then the
   // loader of every command whose section the resolved case has (a loader without its section stops at the
   // missing section, after the readers of the sections it shares with the loaders that do run).
-  load([&] { return ff::io::resolved_aircraft_yaml(*oc, path); });
+  load([&] {
+    const auto r = ff::io::resolved_aircraft(*oc, path);
+    return ff::io::shown_text(r, r.rotor ? std::optional(ff::assembly::rotor_summary(*r.rotor, 0.0, r.rotor_speeds))
+                                         : std::nullopt);
+  });
   const YAML::Node& root = oc->file.root;
   const auto has = [&](const char* section) { return root.IsMap() && root[section].IsDefined(); };
   if (has("blade_modes")) load([&] { return ff::io::load_blade_modes_case(path); });

@@ -16,6 +16,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "command_runner.hpp"  // app/: the command table run without a command line
+#include "featherfold/assembly.hpp"  // assembly::rotor_summary (show)
 #include "featherfold/cases.hpp"
 
 namespace py = pybind11;
@@ -234,7 +235,9 @@ py::object resolve(const std::string& input, const py::list& overrides) {
 
 std::string show(const std::string& input, const py::list& overrides) {
   const ff::ScopedCaseOverrides scope(input, overrides_from(overrides));
-  return ff::io::resolved_aircraft_yaml(input);
+  const auto r = ff::io::resolved_aircraft(input);
+  return ff::io::shown_text(r, r.rotor ? std::optional(ff::assembly::rotor_summary(*r.rotor, 0.0, r.rotor_speeds))
+                                       : std::nullopt);
 }
 
 // Any YAML file (an aircraft file) as Python data; a syntax error is an InputError at its line.

@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "analysis/featherstop/featherstop_case.hpp"
+#include "assembly/rotor_summary.hpp"
 #include "core/case_include.hpp"
 #include "core/diagnostics.hpp"
 #include "core/input.hpp"
@@ -22,6 +24,16 @@
 // File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
 namespace {
 namespace FEATHERFOLD_TEST_FILE {
+
+// What `featherfold show` prints: the resolved aircraft and its rotor summary (app/commands_show.cpp's stages).
+std::string shown_text_of(const ff::io::ResolvedAircraft& r) {
+  return ff::io::shown_text(r, r.rotor ? std::optional(ff::assembly::rotor_summary(*r.rotor, 0.0, r.rotor_speeds))
+                                       : std::nullopt);
+}
+std::string shown_yaml(const std::string& path) { return shown_text_of(ff::io::resolved_aircraft(path)); }
+std::string shown_yaml(const ff::io::OpenCase& oc, const std::string& path) {
+  return shown_text_of(ff::io::resolved_aircraft(oc, path));
+}
 
 using namespace ff;
 namespace fs = std::filesystem;
@@ -82,7 +94,7 @@ TEST(CaseInclude, OverridesSetAndScaleByKeyPath) {
   EXPECT_NEAR(c.model.hub.mast_length, 0.5, 0.0);
   EXPECT_NEAR(c.model.pylon.mass, 10.0, 0.0);
   // show prints the resolved aircraft: the override is in it
-  const auto shown = io::resolved_aircraft_yaml(path);
+  const auto shown = shown_yaml(path);
   EXPECT_NE(shown.find("mast_length: 0.5"), std::string::npos) << shown;
   EXPECT_NE(shown.find("360000"), std::string::npos) << shown;
 }
@@ -112,9 +124,9 @@ TEST(CaseInclude, ShowOfAnOpenedCaseIsShowOfItsPath) {
   // the example feather-stop case: an aircraft include with a rotor, so the rotor summary is read from the
   // one open too (the fuzz target's use of the overload)
   const auto path = (fs::path(FEATHERFOLD_EXAMPLES_DIR) / "semispan" / "featherstop_feather.yaml").string();
-  const auto shown = io::resolved_aircraft_yaml(path);
+  const auto shown = shown_yaml(path);
   EXPECT_NE(shown.find("# rotor summary"), std::string::npos) << shown;
-  EXPECT_EQ(io::resolved_aircraft_yaml(io::open_case(path), path), shown);
+  EXPECT_EQ(shown_yaml(io::open_case(path), path), shown);
 }
 
 // `featherfold show` on the case file of every command that reads one (the semispan examples; a study file
@@ -134,27 +146,27 @@ TEST(CaseInclude, ShowPrintsTheResolvedAircraftOfEveryCommandsCase) {
     ASSERT_TRUE(case_of.count(command)) << "no show test of a `" << command << "` case";
     const auto path = (dir / case_of.at(command)).string();
     std::string shown;
-    ASSERT_NO_THROW(shown = io::resolved_aircraft_yaml(path)) << command << ": " << path;
+    ASSERT_NO_THROW(shown = shown_yaml(path)) << command << ": " << path;
     EXPECT_NE(shown.find("\nunits: in-lbf-s\n"), std::string::npos) << command << "\n" << shown;
     for (const char* section : {"\nrotor:", "\nairframe:", "\nfolding:", "mast_length: 12.5", "# rotor summary"})
       EXPECT_NE(shown.find(section), std::string::npos) << command << ": " << section << "\n" << shown;
   }
-  EXPECT_NE(io::resolved_aircraft_yaml((dir / "stability_gimbal_free.yaml").string()).find("delta3_deg: -22.5"),
+  EXPECT_NE(shown_yaml((dir / "stability_gimbal_free.yaml").string()).find("delta3_deg: -22.5"),
             std::string::npos);
   // cases without an aircraft file (their own sections; fuzz replay: a lookup of an absent gust section threw)
   for (const char* own : {"uniform_wing/folding.yaml", "whirl_flutter/aircraft.yaml"})
-    EXPECT_NO_THROW((void)io::resolved_aircraft_yaml((fs::path(FEATHERFOLD_EXAMPLES_DIR) / own).string())) << own;
+    EXPECT_NO_THROW((void)shown_yaml((fs::path(FEATHERFOLD_EXAMPLES_DIR) / own).string())) << own;
   // a limits case's text is its feather-stop case's, after one line naming it (the D270A: the only limits example)
   {
     const fs::path d270a = fs::path(FEATHERFOLD_EXAMPLES_DIR) / "d270a";
-    const auto shown = io::resolved_aircraft_yaml((d270a / "limits_feathering.yaml").string());
-    EXPECT_EQ(shown.substr(shown.find('\n') + 1), io::resolved_aircraft_yaml((d270a / "featherstop_feather_1s.yaml").string()));
+    const auto shown = shown_yaml((d270a / "limits_feathering.yaml").string());
+    EXPECT_EQ(shown.substr(shown.find('\n') + 1), shown_yaml((d270a / "featherstop_feather_1s.yaml").string()));
     EXPECT_NE(shown.find("# limits case "), std::string::npos) << shown;
   }
   // the study's text is its baseline's, and the gust case's its folding case's, after one line naming them
-  const auto folding = io::resolved_aircraft_yaml((dir / "folding.yaml").string());
+  const auto folding = shown_yaml((dir / "folding.yaml").string());
   for (const char* via : {"study_wing_torsion.yaml", "gust.yaml"}) {
-    const auto shown = io::resolved_aircraft_yaml((dir / via).string());
+    const auto shown = shown_yaml((dir / via).string());
     EXPECT_EQ(shown.substr(shown.find('\n') + 1), folding) << via;
   }
 }
@@ -417,7 +429,7 @@ TEST(CaseInclude, DiscLoadingDeckOverridesReachTheAliasesOfItsBase) {
   Folder f("featherfold_include_dl12");
   const auto deck = (fs::path(FEATHERFOLD_EXAMPLES_DIR) / "d270a" / "disc_loading_12" / "aircraft.yaml").string();
   const auto path = f.write("case.yaml", "units: in-lbf-s\naircraft: " + deck + "\n");
-  const auto shown = io::resolved_aircraft_yaml(path);
+  const auto shown = shown_yaml(path);
   const auto folding = shown.find("\nfolding:");
   ASSERT_NE(folding, std::string::npos) << shown;
   const std::string fold = shown.substr(folding);

@@ -5,13 +5,17 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <string>
 #include <random>
 #include <vector>
 
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "analysis/identification/modal_identification.hpp"
 #include "analysis/stability/stability_analysis.hpp"
+#include "io/identify_output.hpp"
 #include "stability_test_models.hpp"
+#include "test_support.hpp"
 
 // File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
 namespace {
@@ -115,6 +119,55 @@ TEST(Identification, ZeroOrNonFiniteSignalsAreTheSummarysStatusNotModes) {
   EXPECT_EQ(n.summary.status, Status::not_finite) << n.summary.message;
   EXPECT_TRUE(n.modes.empty());
   EXPECT_STREQ(to_string(n.summary.status), "not_finite");
+}
+
+// A mode's amplitude is its largest residue over the channels, in that channel's unit: channel a [in] carries
+// the 2-Hz mode with amplitude 1 (and the 7-Hz one with 0.6), channel b [deg] the 7-Hz mode with 1 (the 2-Hz one
+// with 0.4), so the 2-Hz amplitude is 1 in and the 7-Hz one 1 deg (A cos(w t + phi) e^(-s t) has |2 R| = A).
+// Noise-free exponentials: the pencil's fit is exact up to the window mean taken out (a constant, the real pole
+// at 0 Hz) and round-off, 1e-6 of the amplitudes checked here. modes.csv names the unit per row (the channels'
+// units differ); with channel a alone, in its header.
+TEST(Identification, AmplitudesAreInTheirChannelsUnit) {
+  const double dt = 0.005;
+  const auto ch = synthetic({{2.0, 0.02}, {7.0, 0.03}}, dt, 600, 0.0, 1u);
+  HistoryTable t;
+  t.names = {"time", "a", "b"};
+  t.units = {"s", "in", "deg"};
+  t.columns.resize(3);
+  for (std::size_t k = 0; k < ch[0].size(); ++k) t.columns[0].push_back(static_cast<double>(k) * dt);
+  t.columns[1] = ch[0];
+  t.columns[2] = ch[1];
+  HistoryRequest request;
+  request.history = "synthetic.csv";
+  request.channels = {"a", "b"};
+  const auto id = identify_history(t, request);
+  ASSERT_EQ(id.result.summary.status, Status::ok) << id.result.summary.message;
+  EXPECT_EQ(id.channel_units, (std::vector<std::string>{"in", "deg"}));
+  ASSERT_EQ(id.amplitude_units.size(), id.result.modes.size());
+  const auto unit_of = [&](const IdentifiedMode* m) { return id.amplitude_units[static_cast<std::size_t>(m - id.result.modes.data())]; };
+  const auto* m2 = near_frequency(id.result, 2.0);
+  const auto* m7 = near_frequency(id.result, 7.0);
+  ASSERT_TRUE(m2 && m7);
+  EXPECT_EQ(m2->amplitude_channel, 0);
+  EXPECT_EQ(unit_of(m2), "in");
+  EXPECT_NEAR(m2->amplitude, 1.0, 1e-6);
+  EXPECT_EQ(m7->amplitude_channel, 1);
+  EXPECT_EQ(unit_of(m7), "deg");
+  EXPECT_NEAR(m7->amplitude, 1.0, 1e-6);
+  const testing_support::ScratchFolder f("identify_units");
+  const auto header = [&](const std::filesystem::path& dir) {
+    std::ifstream in(dir / "modes.csv");
+    std::string line;
+    std::getline(in, line);
+    return line;
+  };
+  io::write_identify(id, request, f.dir / "mixed");
+  EXPECT_EQ(header(f.dir / "mixed"), "frequency [Hz],damping_ratio [-],real_part [1/s],amplitude [amplitude_unit],"
+                                     "amplitude_unit,energy_share [-],stable,stable_orders [-]");
+  request.channels = {"a"};
+  io::write_identify(identify_history(t, request), request, f.dir / "one");
+  EXPECT_EQ(header(f.dir / "one"),
+            "frequency [Hz],damping_ratio [-],real_part [1/s],amplitude [in],energy_share [-],stable,stable_orders [-]");
 }
 
 TEST(Identification, LinearEigenvaluesAgreeWithTheNonlinearTimeHistory) {

@@ -37,7 +37,7 @@ const std::vector<std::string> kComputations{
     "pylon_only_modes(",  "blade_strips(",     "blade_modal_basis(", "airframe_basis(",   "airframe_modal_basis(",
     "remove_rotor_mass(", "windmilling_collective(", "pylon_point_shape(", "featherstop_model(", "folding_model(",
     "rotor_model(",       "airframe_model(",   "standard_atmosphere(", "rotor_airfoils(", "load_factor_trim(",
-    "harmonic_analysis(", "run_case("};
+    "harmonic_analysis(", "run_case(",       "rotor_summary("};
 
 // Calls io still makes (none: the readers only read; an entry that no longer holds fails the test, so the
 // list only shrinks).

@@ -6,7 +6,7 @@
 
 #include "core/units.hpp"
 #include "io/blade_input.hpp"
-#include "rotor/rotor_summary.hpp"
+#include "assembly/rotor_summary.hpp"
 
 // File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
 namespace {
@@ -42,7 +42,7 @@ rotor::RotorModel uniform_blade(rotor::RotorType type, double root) {
 TEST(RotorSummary, UniformGimballedBladeMatchesTheDefinitionsByHand) {
   auto m = uniform_blade(rotor::RotorType::gimballed, 0.0);
   m.design_gross_weight = 1.0e5;
-  const auto s = rotor::summarize(m, 1.0, {30.0, 0.0});
+  const auto s = assembly::rotor_summary(m, 1.0, {30.0, 0.0});
   EXPECT_NEAR(s.flap_inertia, 10.0 * 125.0 / 3.0, kRoundoff * 417.0);
   EXPECT_NEAR(s.lock_chord, 0.5, kRoundoff);
   EXPECT_NEAR(s.lock_number_sea_level, 3.0 * 1.225 * 5.7 * 0.5 * 5.0 / 10.0, kRoundoff * 5.0);  // 5.236875
@@ -54,14 +54,14 @@ TEST(RotorSummary, UniformGimballedBladeMatchesTheDefinitionsByHand) {
   EXPECT_NEAR(s.tip_speeds[0], 150.0, kRoundoff * 150.0);
   EXPECT_EQ(s.tip_speeds[1], 0.0);
   // no weight given: no disc loading
-  EXPECT_EQ(rotor::summarize(uniform_blade(rotor::RotorType::gimballed, 0.0), 0.0, {}).disc_loading, 0.0);
+  EXPECT_EQ(assembly::rotor_summary(uniform_blade(rotor::RotorType::gimballed, 0.0), 0.0, {}).disc_loading, 0.0);
 }
 
 // Articulated blade, hinge at e = 1 m, elastic and aerodynamic blade from the hinge: I_b = m (R - e)^3 / 3
 // about the hinge, c_L = c (1 - (e/R)^4) (the chord moment from e), sigma = N c (1 - (e/R)^3) / (pi R).
 TEST(RotorSummary, HingedBladeFlapsAboutItsHinge) {
   const auto m = uniform_blade(rotor::RotorType::articulated, 1.0);
-  const auto s = rotor::summarize(m, 0.0, {});
+  const auto s = assembly::rotor_summary(m, 0.0, {});
   const double e = 1.0, R = 5.0;
   EXPECT_EQ(s.flap_axis_radius, e);
   EXPECT_NEAR(s.flap_inertia, 10.0 * std::pow(R - e, 3) / 3.0, kRoundoff * 214.0);
@@ -75,7 +75,7 @@ TEST(RotorSummary, HingedBladeFlapsAboutItsHinge) {
 // disc loading 66,000 lb / (2 x 1963.5 sq ft) = 16.81 psf (the report's 16.8, Table VII).
 TEST(RotorSummary, D270AExampleLockNumberAndDiscLoading) {
   const auto c = io::load_blade_modes_case(std::string(FEATHERFOLD_EXAMPLES_DIR) + "/d270a/blade.yaml");
-  const auto s = rotor::summarize(c.rotor, 0.0, {225.0 * kRpmToRadPerSec});
+  const auto s = assembly::rotor_summary(c.rotor, 0.0, {225.0 * kRpmToRadPerSec});
   EXPECT_NEAR(s.lock_number, 4.86, 0.005);
   EXPECT_NEAR(s.disc_loading * 0.3048 * 0.3048 / 4.4482216152605, 16.81, 0.005);
   EXPECT_NEAR(s.solidity, 3.0 * 40.0 / (kPi * 300.0) * (1.0 - std::pow(34.25 / 300.0, 3)), 1e-6);

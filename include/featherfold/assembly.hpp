@@ -4,4 +4,5 @@
 
 #include "assembly/aircraft_models.hpp"       // rotor_model, airframe_model, folding_model
 #include "assembly/featherstop_assembly.hpp"  // FeatherStopAssembly, featherstop_inputs, featherstop_model
+#include "assembly/rotor_summary.hpp"        // rotor_summary (Lock number, solidity, disc loading, tip speeds)
 #include "featherfold/aircraft.hpp"

@@ -6,4 +6,4 @@
 #include "core/diagnostics.hpp"   // InputError, InputIssue, SolverError, InternalError
 #include "core/input.hpp"         // open_case_file, CaseFile
 #include "core/output.hpp"        // ScopedOutputCapture, CapturedOutput, CapturedTable, OutputError
-#include "io/case_show.hpp"       // io::resolved_aircraft_yaml
+#include "io/case_show.hpp"       // io::resolved_aircraft, io::shown_text

@@ -8,4 +8,5 @@
 #include "data/featherstop_run.hpp"           // featherstop::FeatherStopResult, Channel, HarmonicAnalysis
 #include "data/flutter.hpp"                   // FoldingFlutterResult, FlutterResult, DivergenceResult
 #include "data/gust.hpp"                      // FoldingGustResult
+#include "data/rotor_summary.hpp"             // rotor::RotorSummary (of featherstop, stability, modes, fan)
 #include "data/stability.hpp"                 // stability::StabilityResult

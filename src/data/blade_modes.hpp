@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/summary.hpp"
+#include "data/rotor_summary.hpp"
 #include "rotor/rotor_model.hpp"
 #include "structure/blade_structure.hpp"
 
@@ -46,6 +47,8 @@ struct BladeModesResult {
   Summary summary;  ///< counters.points: mode cases solved (a solver failure throws SolverError)
   std::vector<BladeModeCase> cases;
   std::vector<std::string> notes;  ///< rotor data the modes do not use, and why (delta-3)
+  /// At sea level (in vacuo modes: no flight condition) and the distinct rotor speeds of the cases.
+  rotor::RotorSummary rotor_summary;
 };
 
 }  // namespace ff::analysis

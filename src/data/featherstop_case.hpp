@@ -9,6 +9,7 @@
 #include "data/featherstop_inputs.hpp"
 #include "data/featherstop_model.hpp"
 #include "data/featherstop_run.hpp"
+#include "data/rotor_summary.hpp"
 
 namespace ff::featherstop {
 
@@ -49,6 +50,8 @@ struct FeatherStopCaseRun {
   FeatherStopResult result;
   HarmonicAnalysis harmonics;
   std::vector<std::string> notes;      ///< the case's notes, then the trim's
+  /// Of the case's rotor (when it has one) at the flight density and the initial rotor speed.
+  std::optional<rotor::RotorSummary> rotor_summary;
   /// The model that was run: the trim's, else the case's.
   [[nodiscard]] const FeatherStopModel& model(const FeatherStopCase& c) const { return trim ? trim->model : c.model; }
 };

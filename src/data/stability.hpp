@@ -5,12 +5,14 @@
 #include <complex>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 
 #include "core/summary.hpp"
+#include "data/rotor_summary.hpp"
 
 namespace ff::stability {
 
@@ -161,6 +163,8 @@ struct StabilityResult {
   Summary summary;
   [[nodiscard]] bool ok() const { return summary.ok(); }
   double wall_time = 0;  ///< [s]
+  /// Of the case's rotor at the flight density and the sweep's rotor speeds (run_case; run leaves it empty).
+  std::optional<rotor::RotorSummary> rotor_summary;
 };
 
 }  // namespace ff::stability

@@ -11,7 +11,6 @@
 #include "io/case_root.hpp"
 #include "io/rotor_summary_output.hpp"
 #include "io/study_input.hpp"
-#include "rotor/rotor_summary.hpp"
 
 namespace ff::io {
 
@@ -33,8 +32,8 @@ std::vector<double> listed_rotor_speeds(const YAML::Node& root) {
   return v;
 }
 
-// The rotor summary of the case's `rotor:` (read and checked like every command reads it), sea level.
-std::string rotor_summary_text(const OpenCase& oc) {
+// The case's `rotor:` (read and checked like every command reads it), for the rotor summary.
+rotor::RotorModel read_case_rotor(const OpenCase& oc) {
   rotor::RotorModel rotor;
   {
     CaseNode root = oc.root();
@@ -43,11 +42,16 @@ std::string rotor_summary_text(const OpenCase& oc) {
     accept_other_sections(root);
   }
   oc.diagnostics().throw_if_any();
-  return rotor_summary_comment(rotor::summarize(rotor, 0.0, listed_rotor_speeds(oc.file.root)), oc.units());
+  return rotor;
+}
+
+ResolvedAircraft prefixed(std::string prefix, ResolvedAircraft r) {
+  r.text = std::move(prefix) + r.text;
+  return r;
 }
 }  // namespace
 
-std::string resolved_aircraft_yaml(const std::string& case_path) {
+ResolvedAircraft resolved_aircraft(const std::string& case_path) {
   // A study file (top-level `baseline:`, no units): its baseline's aircraft, read and checked as the study
   // command reads it; each case's overrides apply on top of it when the study runs.
   YAML::Node top;
@@ -58,13 +62,14 @@ std::string resolved_aircraft_yaml(const std::string& case_path) {
   }
   if (top.IsMap() && top["baseline"].IsDefined() && !top["units"].IsDefined()) {
     const auto spec = load_study(case_path);
-    return "# study " + case_path + ": the aircraft of its baseline; the study's overrides and each of its cases' " +
-           "are applied per case when it runs\n" + resolved_aircraft_yaml(spec.baseline);
+    return prefixed("# study " + case_path + ": the aircraft of its baseline; the study's overrides and each of its cases' " +
+                        "are applied per case when it runs\n",
+                    resolved_aircraft(spec.baseline));
   }
-  return resolved_aircraft_yaml(open_case(case_path), case_path);
+  return resolved_aircraft(open_case(case_path), case_path);
 }
 
-std::string resolved_aircraft_yaml(const OpenCase& oc, const std::string& case_path) {
+ResolvedAircraft resolved_aircraft(const OpenCase& oc, const std::string& case_path) {
   const CaseFile& f = oc.file;  // parsed once: the emitted sections, then the rotor summary
   // A gust case that takes its structure from a folding case (`gust.folding_case`, no folding of its own): the
   // aircraft of that case, as the gust reader takes it.
@@ -80,7 +85,7 @@ std::string resolved_aircraft_yaml(const OpenCase& oc, const std::string& case_p
     const auto folding_case = (oc.directory / fc).lexically_normal().string();
     std::error_code no_file;
     if (std::filesystem::is_regular_file(folding_case, no_file))
-      return "# gust case " + case_path + ": the aircraft of its folding_case\n" + resolved_aircraft_yaml(folding_case);
+      return prefixed("# gust case " + case_path + ": the aircraft of its folding_case\n", resolved_aircraft(folding_case));
   }
   // A limits case that runs another file's feather-stop model (`limits.featherstop_case`, no featherstop of its
   // own): the aircraft of that case, as the limits reader takes it.
@@ -95,7 +100,8 @@ std::string resolved_aircraft_yaml(const OpenCase& oc, const std::string& case_p
     const auto featherstop_case = (oc.directory / lc).lexically_normal().string();
     std::error_code no_file;
     if (std::filesystem::is_regular_file(featherstop_case, no_file))
-      return "# limits case " + case_path + ": the aircraft of its featherstop_case\n" + resolved_aircraft_yaml(featherstop_case);
+      return prefixed("# limits case " + case_path + ": the aircraft of its featherstop_case\n",
+                      resolved_aircraft(featherstop_case));
   }
   std::vector<std::string> sections = f.aircraft_sections;
   if (sections.empty())
@@ -114,8 +120,18 @@ std::string resolved_aircraft_yaml(const OpenCase& oc, const std::string& case_p
   text += "\n";
   text += out.c_str();
   text += "\n";
-  if (f.root["rotor"].IsDefined()) text += rotor_summary_text(oc);
-  return text;
+  ResolvedAircraft r;
+  r.text = std::move(text);
+  r.units = oc.units();
+  if (f.root["rotor"].IsDefined()) {
+    r.rotor = read_case_rotor(oc);
+    r.rotor_speeds = listed_rotor_speeds(f.root);
+  }
+  return r;
+}
+
+std::string shown_text(const ResolvedAircraft& r, const std::optional<rotor::RotorSummary>& summary) {
+  return summary ? r.text + rotor_summary_comment(*summary, r.units) : r.text;
 }
 
 }  // namespace ff::io

@@ -28,14 +28,6 @@ std::vector<std::string> split_history_row(const std::string& line) {
 
 }  // namespace
 
-int HistoryTable::find(const std::string& name) const {
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const std::string full = units[i].empty() ? names[i] : names[i] + " [" + units[i] + "]";
-    if (names[i] == name || full == name) return static_cast<int>(i);
-  }
-  return -1;
-}
-
 HistoryTable read_history_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError({{path, 0, "", "a readable CSV file", "cannot open it"}});

@@ -1,14 +1,12 @@
 // Result files of the blade normal modes and the fan diagram: frequencies, shapes, per-rev lines, summary.json.
 #include "io/modes_output.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "core/output.hpp"
 #include "io/rotor_summary_output.hpp"
-#include "rotor/rotor_summary.hpp"
 
 namespace ff::io {
 
@@ -64,20 +62,6 @@ nlohmann::json rotor_json(const rotor::RotorModel& rotor) {
           {"blade_mass_kg", rotor.blade.table.mass_between(rotor.blade.root.radius, rotor.blade.table.tip_radius)}};
 }
 
-// The rotor summary at sea level (in vacuo modes: no flight condition) at the rotor speeds of the cases.
-nlohmann::json rotor_summary_at(const rotor::RotorModel& rotor, std::vector<double> speeds, const UnitSystem& u) {
-  std::vector<double> distinct;
-  for (double w : speeds)
-    if (std::find(distinct.begin(), distinct.end(), w) == distinct.end()) distinct.push_back(w);
-  return rotor_summary_json(rotor::summarize(rotor, 0.0, distinct), u);
-}
-
-std::vector<double> case_speeds(const BladeModesResult& r) {
-  std::vector<double> v;
-  for (const auto& c : r.cases) v.push_back(c.point.rotor_speed);
-  return v;
-}
-
 }  // namespace
 
 nlohmann::json write_blade_modes(const BladeModesResult& result, const rotor::RotorModel& rotor,
@@ -106,7 +90,7 @@ nlohmann::json write_blade_modes(const BladeModesResult& result, const rotor::Ro
   nlohmann::json summary{{"analysis", "blade normal modes"},
                          {"units", units.name},
                          {"rotor", rotor_json(rotor)},
-                         {"rotor_summary", rotor_summary_at(rotor, case_speeds(result), units)},
+                         {"rotor_summary", rotor_summary_json(result.rotor_summary, units)},
                          {"files", {"frequencies.csv", "shapes.csv"}},
                          {"cases", cases},
                          {"notes", result.notes}};
@@ -134,7 +118,7 @@ nlohmann::json write_fan(const BladeModesResult& result, const FanRequest& reque
   nlohmann::json summary{{"analysis", "fan diagram"},
                          {"units", units.name},
                          {"rotor", rotor_json(rotor)},
-                         {"rotor_summary", rotor_summary_at(rotor, request.rotor_speeds, units)},
+                         {"rotor_summary", rotor_summary_json(result.rotor_summary, units)},
                          {"files", {"fan.csv", "per_rev_lines.csv"}},
                          {"cases", cases},
                          {"notes", result.notes}};

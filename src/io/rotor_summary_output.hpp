@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/units.hpp"
-#include "rotor/rotor_summary.hpp"
+#include "data/rotor_summary.hpp"
 
 namespace ff::io {
 

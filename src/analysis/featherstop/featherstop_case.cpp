@@ -11,6 +11,7 @@
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "analysis/featherstop/featherstop_validate.hpp"
 #include "assembly/featherstop_assembly.hpp"
+#include "assembly/rotor_summary.hpp"
 #include "core/diagnostics.hpp"
 #include "core/units.hpp"
 
@@ -43,6 +44,8 @@ FeatherStopCaseRun run_case(const FeatherStopCase& c, const RunOptions& options)
   out.result = run(model, options);
   // 1, N and 2N per rev over the steady window (run.harmonics, else the default: docs/THEORY.md)
   out.harmonics = harmonic_analysis(out.result, model.rotor.blade_count, c.harmonics);
+  if (c.inputs.rotor)
+    out.rotor_summary = assembly::rotor_summary(*c.inputs.rotor, model.flight.density, {model.rotor.speed.schedule.value(0.0)});
   return out;
 }
 

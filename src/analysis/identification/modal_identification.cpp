@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/decompositions.hpp"
+#include "core/diagnostics.hpp"
 #include "core/eigen_solvers.hpp"
 
 namespace ff::identification {
@@ -138,7 +139,11 @@ IdentificationResult run(const IdentificationInputs& inputs, const Identificatio
     m.frequency = real ? 0.0 : sp.imag();
     m.damping_ratio = std::abs(sp) > 0 ? -sp.real() / std::abs(sp) : 0.0;
     double amp = 0;
-    for (int c = 0; c < p; ++c) amp = std::max(amp, (real ? 1.0 : 2.0) * std::abs(R(i, c)));
+    for (int c = 0; c < p; ++c)
+      if (const double a = (real ? 1.0 : 2.0) * std::abs(R(i, c)); a > amp) {
+        amp = a;
+        m.amplitude_channel = c;
+      }
     m.amplitude = amp;
     m.energy_share = etot > 0 ? (real ? 1.0 : 2.0) * energy[static_cast<std::size_t>(i)] / etot : 0.0;
     for (const auto& hz : higher) {
@@ -158,6 +163,47 @@ IdentificationResult run(const IdentificationInputs& inputs, const Identificatio
   std::sort(res.modes.begin(), res.modes.end(),
             [](const IdentifiedMode& a, const IdentifiedMode& b) { return a.frequency < b.frequency; });
   return res;
+}
+
+HistoryIdentification identify_history(const HistoryTable& t, const HistoryRequest& a) {
+  const int it = t.find("time");
+  if (it < 0) throw InputError({{a.history, 1, "time", "a time column", "none"}});
+  const auto& time = t.columns[static_cast<std::size_t>(it)];
+  std::vector<std::size_t> rows;
+  for (std::size_t i = 0; i < time.size(); ++i)
+    if (time[i] >= a.start && (a.end < 0.0 || time[i] <= a.end)) rows.push_back(i);
+  if (rows.size() < 8) throw InputError({{a.history, 0, "--start/--end", "at least 8 samples in the window", fmt::format("{}", rows.size())}});
+  const double dt = (time[rows.back()] - time[rows.front()]) / static_cast<double>(rows.size() - 1);
+  for (std::size_t k = 1; k < rows.size(); ++k)
+    if (std::abs(time[rows[k]] - time[rows[k - 1]] - dt) > 1e-6 * dt)
+      throw InputError({{a.history, static_cast<int>(rows[k]) + 2, "time", "uniform sampling", fmt::format("a step of {} s", time[rows[k]] - time[rows[k - 1]])}});
+  HistoryIdentification out;
+  std::vector<std::vector<double>> ch;
+  for (const auto& name : a.channels) {
+    const int i = t.find(name);
+    if (i < 0) {
+      std::string known;
+      for (const auto& n : t.names) known += (known.empty() ? "" : ", ") + n;
+      throw InputError({{a.history, 1, "--channels", "a column name (" + known + ")", "'" + name + "'"}});
+    }
+    const auto& column = t.columns[static_cast<std::size_t>(i)];
+    std::vector<double> v;
+    double mean = 0;
+    for (std::size_t r : rows) mean += column[r] / static_cast<double>(rows.size());
+    for (std::size_t r : rows) v.push_back(column[r] - mean);  // the static part out
+    ch.push_back(std::move(v));
+    out.channel_units.push_back(t.units[static_cast<std::size_t>(i)]);
+  }
+  out.result = run({std::move(ch), dt}, a.options);
+  out.window_start = time[rows.front()];
+  out.window_end = time[rows.back()];
+  out.samples = rows.size();
+  out.sample_interval = dt;
+  for (const auto& m : out.result.modes) {
+    const auto& u = out.channel_units.at(static_cast<std::size_t>(m.amplitude_channel));
+    out.amplitude_units.push_back(u.empty() ? "-" : u);
+  }
+  return out;
 }
 
 }  // namespace ff::identification

@@ -2,11 +2,13 @@
 #include "core/thread_pool.hpp"
 #include "analysis/modes/blade_modes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
 #include <fmt/format.h>
 
+#include "assembly/rotor_summary.hpp"
 #include "core/units.hpp"
 #include "rotor/blade_kinematics.hpp"  // effective_mass_term (eq. 53)
 #include "structure/myklestad.hpp"
@@ -58,6 +60,14 @@ std::vector<BladeSolverChoice> solvers_of(BladeSolverChoice s) {
   return {s};
 }
 
+// The rotor summary at sea level at the distinct rotor speeds among `speeds`, in their order.
+rotor::RotorSummary sea_level_summary(const rotor::RotorModel& rotor, const std::vector<double>& speeds) {
+  std::vector<double> distinct;
+  for (double w : speeds)
+    if (std::find(distinct.begin(), distinct.end(), w) == distinct.end()) distinct.push_back(w);
+  return assembly::rotor_summary(rotor, 0.0, distinct);
+}
+
 }  // namespace
 
 std::string delta3_not_used_note(double delta3) {
@@ -89,6 +99,9 @@ BladeModesResult run_blade_modes(const rotor::RotorModel& rotor, const BladeMode
   });
   r.summary.counters.points = static_cast<long>(r.cases.size());
   r.notes.push_back(delta3_not_used_note(rotor.delta3));
+  std::vector<double> speeds;
+  for (const auto& c : r.cases) speeds.push_back(c.point.rotor_speed);
+  r.rotor_summary = sea_level_summary(rotor, speeds);
   return r;
 }
 
@@ -122,6 +135,7 @@ BladeModesResult run_fan(const rotor::RotorModel& rotor, const FanRequest& reque
   }, progress);
   r.summary.counters.points = static_cast<long>(r.cases.size());
   r.notes.push_back(delta3_not_used_note(rotor.delta3));
+  r.rotor_summary = sea_level_summary(rotor, request.rotor_speeds);
   return r;
 }
 

@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include "analysis/featherstop/featherstop_case.hpp"
+#include "analysis/stability/stability_analysis.hpp"
+#include "assembly/rotor_summary.hpp"
 #include "core/diagnostics.hpp"
 
 namespace ff::stability {
@@ -46,6 +48,14 @@ std::function<DerivativeAerodynamics(double, double)> quasi_steady_derivative_la
     a.damping = 0.5 * rho * U * cm;
     return a;
   };
+}
+
+StabilityResult run_case(const StabilityCase& c, const StabilityOptions& options) {
+  auto result = run(c.featherstop.model, options);
+  if (c.featherstop.inputs.rotor)
+    result.rotor_summary =
+        assembly::rotor_summary(*c.featherstop.inputs.rotor, c.featherstop.model.flight.density, options.rotor_speeds);
+  return result;
 }
 
 }  // namespace ff::stability

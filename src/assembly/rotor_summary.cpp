@@ -1,5 +1,5 @@
 // Lock number, solidity, disc loading and tip speeds of a rotor (docs/THEORY.md, Rotor summary quantities).
-#include "rotor/rotor_summary.hpp"
+#include "assembly/rotor_summary.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -7,9 +7,13 @@
 #include "core/units.hpp"
 #include "model/spanwise_table.hpp"
 
-namespace ff::rotor {
+namespace ff::assembly {
 
-RotorSummary summarize(const RotorModel& rotor, double density, const std::vector<double>& rotor_speeds) {
+using rotor::kSeaLevelDensity;
+using rotor::RotorSummary;
+using rotor::RotorType;
+
+RotorSummary rotor_summary(const rotor::RotorModel& rotor, double density, const std::vector<double>& rotor_speeds) {
   const auto& t = rotor.blade.table;
   RotorSummary s;
   s.blade_count = rotor.blade_count;
@@ -42,4 +46,4 @@ RotorSummary summarize(const RotorModel& rotor, double density, const std::vecto
   return s;
 }
 
-}  // namespace ff::rotor
+}  // namespace ff::assembly

@@ -1,9 +1,7 @@
-// Rotor design quantities of every rotor summary: Lock number, solidity, disc loading, tip speeds.
+// The rotor summary as plain data (Lock number, solidity, disc loading, tip speeds) that results carry.
 #pragma once
 
 #include <vector>
-
-#include "rotor/rotor_model.hpp"
 
 namespace ff::rotor {
 
@@ -38,9 +36,5 @@ struct RotorSummary {
   std::vector<double> rotor_speeds;  ///< [rad/s]
   std::vector<double> tip_speeds;    ///< Omega R [m/s]
 };
-
-/// The summary of a rotor at the density `density` (0: sea level) and the analysis's rotor speeds [rad/s].
-/// Throws std::invalid_argument when the blade has no mass or no radius.
-[[nodiscard]] RotorSummary summarize(const RotorModel& rotor, double density, const std::vector<double>& rotor_speeds);
 
 }  // namespace ff::rotor
