@@ -95,12 +95,8 @@ Command gust_command() {
         // the largest blade tip deflections of each run (every blade's are in peaks.csv)
         for (const auto& p : result.points)
           for (const auto& r : p.runs) {
-            double in_plane = 0.0, out_of_plane = 0.0;
-            for (std::size_t k = 0; k < r.tip_peaks.size(); ++k) {
-              double& v = k % 2 == 0 ? in_plane : out_of_plane;
-              v = std::max(v, r.tip_peaks[k].peak);
-            }
             if (r.tip_peaks.empty()) continue;
+            const double in_plane = r.largest_tip_in_plane, out_of_plane = r.largest_tip_out_of_plane;
             std::cout << fmt::format("  fold {:5.1f} deg, {:.1f} {}, {} {}: blade tip deflection in-plane {:.4g} {}, "
                                      "out-of-plane {:.4g} {}\n", p.fold_angle / kDegToRad, u.from_si(p.airspeed, dim::velocity),
                                      u.label(dim::velocity), r.gust, r.method, u.from_si(in_plane, dim::length), u.label(dim::length),

@@ -144,6 +144,8 @@ struct GustRun {
   std::vector<LoadPeak> peaks;
   /// Blade tip deflections [m]: per blade, in-plane then out-of-plane (station "blade k tip"; no limit gust).
   std::vector<LoadPeak> tip_peaks;
+  double largest_tip_in_plane = 0;      ///< [m] largest in-plane tip_peaks peak over the blades
+  double largest_tip_out_of_plane = 0;  ///< [m] largest out-of-plane tip_peaks peak over the blades
   std::vector<std::string> notes;
 };
 

@@ -52,14 +52,14 @@ void add_frequency_rows(CsvTable& t, const BladeModeCase& c) {
   }
 }
 
-nlohmann::json rotor_json(const rotor::RotorModel& rotor) {
+nlohmann::json rotor_json(const rotor::RotorModel& rotor, const rotor::RotorSummary& summary) {
   return {{"title", rotor.title},
           {"type", rotor::to_string(rotor.type)},
           {"blade_count", rotor.blade_count},
           {"radius_m", rotor.blade.table.tip_radius},
           {"root_radius_m", rotor.blade.root.radius},
           {"precone_deg", rotor.precone / kDegToRad},
-          {"blade_mass_kg", rotor.blade.table.mass_between(rotor.blade.root.radius, rotor.blade.table.tip_radius)}};
+          {"blade_mass_kg", summary.blade_mass}};
 }
 
 }  // namespace
@@ -89,7 +89,7 @@ nlohmann::json write_blade_modes(const BladeModesResult& result, const rotor::Ro
   shapes.write(out_dir / "shapes.csv", units);
   nlohmann::json summary{{"analysis", "blade normal modes"},
                          {"units", units.name},
-                         {"rotor", rotor_json(rotor)},
+                         {"rotor", rotor_json(rotor, result.rotor_summary)},
                          {"rotor_summary", rotor_summary_json(result.rotor_summary, units)},
                          {"files", {"frequencies.csv", "shapes.csv"}},
                          {"cases", cases},
@@ -117,7 +117,7 @@ nlohmann::json write_fan(const BladeModesResult& result, const FanRequest& reque
   for (const auto& c : result.cases) cases.push_back(case_json(c));
   nlohmann::json summary{{"analysis", "fan diagram"},
                          {"units", units.name},
-                         {"rotor", rotor_json(rotor)},
+                         {"rotor", rotor_json(rotor, result.rotor_summary)},
                          {"rotor_summary", rotor_summary_json(result.rotor_summary, units)},
                          {"files", {"fan.csv", "per_rev_lines.csv"}},
                          {"cases", cases},

@@ -498,6 +498,8 @@ FoldingGustResult run_folding_gust(const FoldingModel& model, const FoldingGustR
             }
             pk.per_unit_gust = amp > 0.0 ? pk.peak / amp : 0.0;
             run.tip_peaks.push_back(pk);
+            double& largest = (c - t0) % 2 == 0 ? run.largest_tip_in_plane : run.largest_tip_out_of_plane;
+            largest = std::max(largest, pk.peak);
           }
           run.history = std::move(h);
           p.runs.push_back(std::move(run));
