@@ -275,6 +275,13 @@ std::vector<BadInput> table() {
   value("limits_featherstop_case_missing", "d270a", "limits", lim, lim, "featherstop_case: featherstop_feather_1s.yaml", "featherstop_case: none.yaml",
         "limits.featherstop_case");
   add({"missing_limits_amplitude", "d270a", "limits", lim, lim, Edit::remove_line, "amplitude: 600", "", "limits.amplitude", 2, {}, "", false});
+  value("limits_sharp_edged_number", "d270a", "limits", lim, lim, "sharp_edged: true ", "sharp_edged: 3 ", "limits.sharp_edged");
+  value("limits_push_over_word", "d270a", "limits", lim, lim, "push_over: true ", "push_over: maybe ", "limits.push_over");
+  // The folding gust's maneuver rows (d270a/gust.yaml): Table VI / VIII's load factors.
+  value("gust_maneuver_load_factor_word", "d270a", "gust", "gust.yaml", "gust.yaml", "maneuver_load_factors: [1, 1.5, 2]",
+        "maneuver_load_factors: [1, fast, 2]", "gust.maneuver_load_factors[1]");
+  value("gust_maneuver_load_factor_nan", "d270a", "gust", "gust.yaml", "gust.yaml", "maneuver_load_factors: [1, 1.5, 2]",
+        "maneuver_load_factors: [1, .nan, 2]", "gust.maneuver_load_factors[1]");
 
   // Rigid-body modes: an unknown one, on a cantilever wing, in a stability case (its trim holds every coordinate).
   value("rigid_body_mode_unknown", "d270a", "featherstop", "featherstop_feather_1s.yaml", "featherstop_feather_1s.yaml",
@@ -298,6 +305,12 @@ std::vector<BadInput> table() {
   value("override_scale_nan", "semispan", "modes blade", "blade.yaml", "blade.yaml", "aircraft: aircraft.yaml", "aircraft: aircraft.yaml\noverrides:\n  rotor.blade.sections.gj: {scale: .nan}", "rotor.blade.sections.gj.scale");
   value("retyped_in_case", "semispan", "modes blade", "blade.yaml", "blade.yaml", "aircraft: aircraft.yaml", "aircraft: aircraft.yaml\nrotor:\n  radius: 31", "rotor.radius");
   value("folding_case_missing", "semispan", "gust", "gust.yaml", "gust.yaml", "folding_case: folding.yaml", "folding_case: none.yaml", "gust.folding_case");
+  // A value taken {from: FILE} (another aircraft file's section): the file missing, or the map not a plain {from:};
+  // both named at the override's line (7), not the replaced line (5).
+  add({"override_from_missing_file", "semispan", "modes blade", "blade.yaml", "blade.yaml", Edit::replace, "aircraft: aircraft.yaml",
+       "aircraft: aircraft.yaml\noverrides:\n  rotor.blade: {from: nowhere.yaml}", "overrides.rotor.blade.from", 2, {"blade.yaml:7:"}, "", false});
+  add({"override_from_extra_key", "semispan", "modes blade", "blade.yaml", "blade.yaml", Edit::replace, "aircraft: aircraft.yaml",
+       "aircraft: aircraft.yaml\noverrides:\n  rotor.blade: {from: aircraft.yaml, extra: 1}", "rotor.blade.extra", 2, {"blade.yaml:7:"}, "", false});
 
   // Whole files: empty, binary, truncated, not a map, broken YAML; for every case file of the semispan example.
   const std::vector<std::pair<std::string, std::string>> cases{
