@@ -682,14 +682,22 @@ struct Evaluation {
   };
   std::vector<std::vector<MapEntry>> map_nonzeros[2];  // of L_k per blade, [unlocked, locked gimbal]
   double prescribed_power = 0, holding_torque = 0;  // of the last double evaluation (for the outputs)
-  // Outputs (double evaluations with outputs wanted).
+  // Outputs (double evaluations with outputs wanted). A point's acceleration is affine in its chordwise
+  // offset y, as its partial velocities: a = u_ddot(X0) + A (J0 u_ddot + acc0 + y (J1 u_ddot + acc1)) with
+  // the station's J0, J1 (rotating components, columns kThetaP..nu-1) kept once per station, not per point.
+  struct StationState {
+    std::array<double, 3 * kMaxLocalCoordinates> J0, J1;
+    double acc0[3], acc1[3];
+  };
   struct PointState {
     int blade = 0;
-    double mass = 0;
-    Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxLocalCoordinates> J;
-    Vector3d R, v, bias, force;
+    std::size_t station = 0;  // its StationState (blade-major, as the points)
+    double mass = 0, y = 0;
+    Vector3d R, force;
   };
+  std::vector<StationState> stations_out;  // per blade and station
   std::vector<PointState> points;
+  mutable std::vector<Vector3d> point_acc;  // per point: the acceleration fill_outputs forms (station_loads reuses it)
   std::vector<std::pair<Vector3d, Vector3d>> aero_loads;  // (R, F) per strip
   std::vector<int> aero_blade;
   std::vector<std::size_t> aero_station;
@@ -793,9 +801,11 @@ DynamicsWorkspace::DynamicsWorkspace(const FeatherStopDynamics& d) : impl(std::m
   }
   w.x_dot_dual.assign(static_cast<std::size_t>(L.state_size), JacobianDual(0.0));
   w.x_dot.assign(static_cast<std::size_t>(L.state_size), 0.0);
-  // The outputs' point list, sized for every blade point.
-  w.value.points.resize(d.points().size() * static_cast<std::size_t>(d.model().rotor.blade_count));
-  for (auto& p : w.value.points) p.J.resize(3, d.local_coordinates());
+  // The outputs' point and station lists, sized for every blade point and station.
+  const auto nb = static_cast<std::size_t>(d.model().rotor.blade_count);
+  w.value.points.resize(d.points().size() * nb);
+  w.value.point_acc.resize(d.points().size() * nb);
+  w.value.stations_out.resize(d.model().rotor.stations.size() * nb);
 }
 DynamicsWorkspace::~DynamicsWorkspace() = default;
 void DynamicsWorkspace::update_stiffness() {
@@ -1046,28 +1056,32 @@ struct FeatherStopDynamics::BladeInertia {
       e.kinetic += 0.5 * (m * (p.v[0] * p.v[0] + p.v[1] * p.v[1] + p.v[2] * p.v[2]) +
                           I * (b.v1[0] * b.v1[0] + b.v1[1] * b.v1[1] + b.v1[2] * b.v1[2]));
       e.potential -= m * g * Rz;
-      if (e.want_outputs)
-        for (std::size_t pi = b.points_begin; pi < b.points_end; ++pi) {  // each point for the loads
+      if (e.want_outputs) {  // the station's affine data and each point's position for the loads
+        const std::size_t slot = static_cast<std::size_t>(k) * d.model_.rotor.stations.size() + b.station;
+        auto& so = e.stations_out[slot];
+        for (int a = 0; a < 3; ++a) {
+          for (int cc = kThetaP; cc < nu; ++cc) {
+            so.J0[z(a * nu + cc)] = b.J0[z(a * nu + cc)];
+            so.J1[z(a * nu + cc)] = J1[a * nu + cc];
+          }
+          so.acc0[a] = b.acc0[a];
+          so.acc1[a] = b.acc1[a];
+        }
+        for (std::size_t pi = b.points_begin; pi < b.points_end; ++pi) {
           const Point& pt = d.points_[pi];
-          const auto pp = b.point(pt.chordwise, e.J.data());
-          Vector3d v, pos, bias;
-          b.mul3_a(pp.v, v.data());
+          const auto pp = b.point_state(pt.chordwise);
+          Vector3d pos;
           b.mul3_a(pp.b, pos.data());
-          b.mul3_a(pp.acc, bias.data());
           pos += Vector3d(b.X0v[0], b.X0v[1], b.X0v[2]);
           auto& ps = e.points[static_cast<std::size_t>(k) * d.points_.size() + pi];
           ps.blade = k;
+          ps.station = slot;
           ps.mass = pt.mass;
-          for (int a = 0; a < 3; ++a) {
-            for (int cc = 0; cc < 3; ++cc) ps.J(a, cc) = a == cc ? 1.0 : 0.0;
-            for (int cc = kThetaP; cc < nu; ++cc)
-              ps.J(a, cc) = Av[z(3 * a)] * J[cc] + Av[z(3 * a + 1)] * J[nu + cc] + Av[z(3 * a + 2)] * J[2 * nu + cc];
-          }
+          ps.y = pt.chordwise;
           ps.R = pos;
-          ps.v = v;
-          ps.bias = bias;
           ps.force = Vector3d(0.0, 0.0, pt.mass * g);
         }
+      }
     }
   }
   // After the blade's stations: the translations' rows.
@@ -1779,19 +1793,42 @@ void FeatherStopDynamics::fill_outputs(const double* xp, const Evaluation<double
     blade1_axes.col(2) = e8;
     root = hub_centre + st.front().radius * e7;
   }
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLocalCoordinates> udd(nu);
+  std::array<double, kMaxLocalCoordinates> udd{};
   int udd_blade = -1;  // the points come blade by blade: u_ddot = L_k q_ddot once per blade
-  for (const auto& p : e.points) {
+  std::size_t station = e.points.size() == 0 ? 0 : e.points.front().station + 1;
+  double a0[3] = {0, 0, 0}, a1[3] = {0, 0, 0};  // the station's J0 u_ddot + acc0, J1 u_ddot + acc1 (rotating)
+  const kin::Mat3<double>* A = nullptr;
+  for (std::size_t pi = 0; pi < e.points.size(); ++pi) {
+    const auto& p = e.points[pi];
     if (p.blade != udd_blade) {
       udd_blade = p.blade;
       const std::vector<double>& Lk = local_map_rows_[0][static_cast<std::size_t>(p.blade)];
       for (int c = 0; c < nu; ++c) {
         double a = 0.0;
         for (int j = 0; j < n; ++j) a += Lk[static_cast<std::size_t>(c * n + j)] * qdd(j);
-        udd(c) = a;
+        udd[static_cast<std::size_t>(c)] = a;
+      }
+      A = &e.frames[static_cast<std::size_t>(p.blade)];
+    }
+    if (p.station != station) {
+      station = p.station;
+      const auto& so = e.stations_out[station];
+      for (int a = 0; a < 3; ++a) {
+        double s0 = so.acc0[a], s1 = so.acc1[a];
+        for (int cc = kThetaP; cc < nu; ++cc) {
+          s0 += so.J0[static_cast<std::size_t>(a * nu + cc)] * udd[static_cast<std::size_t>(cc)];
+          s1 += so.J1[static_cast<std::size_t>(a * nu + cc)] * udd[static_cast<std::size_t>(cc)];
+        }
+        a0[a] = s0;
+        a1[a] = s1;
       }
     }
-    const Vector3d acc = p.J * udd + p.bias;
+    const double ar[3] = {a0[0] + p.y * a1[0], a0[1] + p.y * a1[1], a0[2] + p.y * a1[2]};
+    const auto& Am = *A;
+    const Vector3d acc(udd[0] + (Am[0] * ar[0] + Am[1] * ar[1] + Am[2] * ar[2]),
+                       udd[1] + (Am[3] * ar[0] + Am[4] * ar[1] + Am[5] * ar[2]),
+                       udd[2] + (Am[6] * ar[0] + Am[7] * ar[1] + Am[8] * ar[2]));
+    e.point_acc[pi] = acc;
     const Vector3d f = p.force - p.mass * acc;
     F += f;
     Mh += (p.R - hub_centre).cross(f);
@@ -1853,16 +1890,7 @@ void FeatherStopDynamics::station_loads(const Eigen::Ref<const VectorXd>& q, con
   for (std::size_t i = 0; i < e.points.size(); ++i) {
     const auto& p = e.points[i];
     if (!(st[points_[i % np].station].radius > rc)) continue;
-    const Vector3d acc = [&] {  // u_ddot of the point's blade, as fill_outputs forms it
-      const std::vector<double>& Lk = local_map_rows_[0][static_cast<std::size_t>(p.blade)];
-      Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLocalCoordinates> udd(local_);
-      for (int c = 0; c < local_; ++c) {
-        double a = 0.0;
-        for (int j = 0; j < layout_.n; ++j) a += Lk[static_cast<std::size_t>(c * layout_.n + j)] * o.q_ddot(j);
-        udd(c) = a;
-      }
-      return Vector3d(p.J * udd + p.bias);
-    }();
+    const Vector3d& acc = e.point_acc[i];  // as fill_outputs formed it
     const auto kb = static_cast<std::size_t>(p.blade);
     M[kb] += (p.R - cut[kb]).cross(Vector3d(p.force - p.mass * acc));
   }
