@@ -24,6 +24,8 @@ namespace {
 
 // Local coordinates of a blade point (the Jet gradient index).
 enum Local : int { kX0 = 0, kY0, kZ0, kThetaP, kPsiP, kPsiK, kBetaK, kCollective, kFirstMode };
+// The local coordinates whose rows of the map u_k = L_k q are every blade's (the hub's motion, the azimuth).
+constexpr int kCommonRows = kBetaK;
 
 using Eigen::MatrixXd;
 using Eigen::Vector3d;
@@ -648,7 +650,11 @@ struct Evaluation {
   std::vector<S> M, Q;     // n x n row-major, n (Q - bias)
   std::vector<S> M_u, f_u; // per blade: nu x nu row-major, nu
   std::vector<S> ud, uv, zv, zd, Sz;  // scratch
-  std::vector<S> T;        // nu x n column-major: M_u L_k
+  // M += sum_k L_k' M_u L_k with L_k's first kCommonRows rows (the hub's translations and angles, the
+  // azimuth) the same for every blade: those rows' part once for the rotor (blade_terms).
+  std::vector<S> T;        // (nu - kCommonRows) x n column-major: rows kCommonRows.. of M_u L_k
+  std::vector<S> S_hub;    // kCommonRows x n column-major: sum_k rows 0..kCommonRows-1 of M_u L_k
+  std::vector<S> H_hub, f_hub;  // sum_k M_u's kCommonRows x kCommonRows block (row-major) and f_u's first rows
   std::array<S, 3 * kMaxLocalCoordinates> J;  // a point's partial velocities, row a: dR_a/du (rotating)
   std::array<S, 3 * kMaxLocalCoordinates> sJ;  // per blade: sum m J over its points, column-major
   std::array<S, 3> f_sum;  // per blade: sum of the points' forces (rotating components)
@@ -681,6 +687,8 @@ struct Evaluation {
     double weight;
   };
   std::vector<std::vector<MapEntry>> map_nonzeros[2];  // of L_k per blade, [unlocked, locked gimbal]
+  std::vector<MapEntry> common_nonzeros[2];               // of its rows < kCommonRows (every blade's)
+  std::vector<std::vector<MapEntry>> blade_nonzeros[2];   // of its rows >= kCommonRows, per blade
   double prescribed_power = 0, holding_torque = 0;  // of the last double evaluation (for the outputs)
   // Outputs (double evaluations with outputs wanted). A point's acceleration is affine in its chordwise
   // offset y, as its partial velocities: a = u_ddot(X0) + A (J0 u_ddot + acc0 + y (J1 u_ddot + acc1)) with
@@ -727,7 +735,10 @@ struct Evaluation {
     zv.assign(sz(modes), S(0.0));
     zd.assign(sz(modes), S(0.0));
     Sz.assign(sz(modes), S(0.0));
-    T.assign(sz(nu * n), S(0.0));
+    T.assign(sz((nu - kCommonRows) * n), S(0.0));
+    S_hub.assign(sz(kCommonRows * n), S(0.0));
+    H_hub.assign(sz(kCommonRows * kCommonRows), S(0.0));
+    f_hub.assign(sz(kCommonRows), S(0.0));
     cyclic_pitch_rate.assign(sz(nb), S(0.0));
     qdd.assign(sz(n), S(0.0));
     udd.assign(sz(nu), S(0.0));
@@ -745,6 +756,20 @@ struct Evaluation {
         for (int l = 0; l < nu; ++l)
           for (int j = 0; j < n; ++j)
             if (Lk[sz(l * n + j)] != 0.0) map_nonzeros[lock][sz(k)].push_back({l, j, Lk[sz(l * n + j)]});
+      }
+      // The common rows (FeatherStopDynamics::local_map: the wing modes' hub motion and the azimuth) and each
+      // blade's own rows (the gimbal's flap, the blade modes).
+      common_nonzeros[lock].clear();
+      blade_nonzeros[lock].assign(sz(nb), {});
+      for (int k = 0; k < nb; ++k) {
+        std::vector<MapEntry> common;
+        for (const MapEntry& m : map_nonzeros[lock][sz(k)]) (m.local < kCommonRows ? common : blade_nonzeros[lock][sz(k)]).push_back(m);
+        if (k == 0) common_nonzeros[lock] = common;
+        const auto same = [](const MapEntry& a, const MapEntry& b) {
+          return a.local == b.local && a.coord == b.coord && a.weight == b.weight;
+        };
+        if (!std::equal(common.begin(), common.end(), common_nonzeros[lock].begin(), common_nonzeros[lock].end(), same))
+          throw std::logic_error("featherstop: the local maps' hub rows differ between blades");
       }
     }
   }
@@ -1414,6 +1439,9 @@ void FeatherStopDynamics::blade_terms(Evaluation<S>& e) const {
   constexpr int kFew = 8, kMost = kMaxLocalCoordinates - kPsiK;
   BladeKinematics<S>& b = e.blade;
   const Context<S> c{*this, &b};
+  for (auto& v : e.S_hub) v = S(0.0);
+  for (auto& v : e.H_hub) v = S(0.0);
+  for (auto& v : e.f_hub) v = S(0.0);
   for (int k = 0; k < rotor.blade_count; ++k) {
     if (local_ - kPsiK <= kFew) b.template begin_blade<kFew>(*this, k, e);
     else b.template begin_blade<kMost>(*this, k, e);
@@ -1441,25 +1469,57 @@ void FeatherStopDynamics::blade_terms(Evaluation<S>& e) const {
     // Symmetrize M_u, then M += L_k' M_u L_k and Q += L_k' f_u.
     for (int i = 0; i < nu; ++i)
       for (int j = i + 1; j < nu; ++j) Mu[i * nu + j] = Mu[j * nu + i];
-    // The nonzeros of L_k (a few per row: the mode data, the multiblade weights), so the products skip
-    // its structural zeros.
-    // In two passes: T = M_u L_k stored by columns (M_u symmetric: column m is row m, so each nonzero adds
-    // a contiguous row), then the lower triangle of M += L_k' T (mirrored after the blades).
-    const auto& nz = e.map_nonzeros[e.gimbal_locked ? 1 : 0][static_cast<std::size_t>(k)];
-    S* __restrict T = e.T.data();  // T(l, j) at T[j * nu + l]
-    for (int i = 0; i < nu * n; ++i) T[i] = S(0.0);
-    for (const auto& [m, j, w] : nz) {
-      const S* __restrict Mum = Mu + m * nu;
-      S* __restrict Tj = T + j * nu;
-      for (int l = 0; l < nu; ++l) Tj[l] += Mum[l] * w;
+    // Over the nonzeros of L_k (a few per row: the mode data, the multiblade weights), so the products skip
+    // its structural zeros. With L_k = [P; B_k] (P the rows < kCommonRows, every blade's) and M_u in blocks
+    // H, C (rows < kCommonRows) and D: L_k' M_u L_k = P' (H P + C B_k) + B_k' (C' P + D B_k). Per blade
+    // T = rows kCommonRows.. of M_u L_k (by columns: M_u symmetric, so column m is row m and each nonzero
+    // adds a contiguous row), C B_k into S_hub and H into H_hub; after the blades S_hub += H_hub P once and
+    // M += P' S_hub: the lower triangle only (mirrored at the end).
+    constexpr int hc = kCommonRows;
+    const int nt = nu - hc;
+    const int lock = e.gimbal_locked ? 1 : 0;
+    S* __restrict T = e.T.data();  // T(l, j) at T[j * nt + l - hc]
+    S* __restrict Sh = e.S_hub.data();  // S_hub(l, j) at Sh[j * hc + l]
+    for (int i = 0; i < nt * n; ++i) T[i] = S(0.0);
+    for (int l = 0; l < hc; ++l) {
+      for (int m = 0; m < hc; ++m) e.H_hub[static_cast<std::size_t>(l * hc + m)] += Mu[l * nu + m];
+      e.f_hub[static_cast<std::size_t>(l)] += fu[l];
     }
-    for (const auto& [l, i, a] : nz) {
+    for (const auto& [m, j, w] : e.common_nonzeros[lock]) {
+      const S* __restrict Mum = Mu + m * nu + hc;
+      S* __restrict Tj = T + j * nt;
+      for (int l = 0; l < nt; ++l) Tj[l] += Mum[l] * w;
+    }
+    const auto& own = e.blade_nonzeros[lock][static_cast<std::size_t>(k)];
+    for (const auto& [m, j, w] : own) {
+      const S* __restrict Mum = Mu + m * nu;
+      S* __restrict Tj = T + j * nt;
+      S* __restrict Shj = Sh + j * hc;
+      for (int l = 0; l < hc; ++l) Shj[l] += Mum[l] * w;
+      for (int l = 0; l < nt; ++l) Tj[l] += Mum[hc + l] * w;
+    }
+    for (const auto& [l, i, a] : own) {
       S* __restrict Mi = e.M.data() + static_cast<std::size_t>(i * n);
-      for (int j = 0; j <= i; ++j) Mi[j] += a * T[j * nu + l];
+      const S* __restrict Tl = T + l - hc;
+      for (int j = 0; j <= i; ++j) Mi[j] += a * Tl[j * nt];
       e.Q[static_cast<std::size_t>(i)] += a * fu[l];
     }
     if constexpr (std::is_same_v<S, double>)
       if (e.want_outputs) e.frames.push_back(b.Av);
+  }
+  // The common rows' part, once: S_hub += H_hub P (H_hub symmetric), M += P' S_hub, Q += P' f_hub.
+  constexpr int hc = kCommonRows;
+  const int lock = e.gimbal_locked ? 1 : 0;
+  for (const auto& [m, j, w] : e.common_nonzeros[lock]) {
+    const S* __restrict Hm = e.H_hub.data() + m * hc;
+    S* __restrict Shj = e.S_hub.data() + j * hc;
+    for (int l = 0; l < hc; ++l) Shj[l] += Hm[l] * w;
+  }
+  for (const auto& [l, i, a] : e.common_nonzeros[lock]) {
+    S* __restrict Mi = e.M.data() + static_cast<std::size_t>(i * n);
+    const S* __restrict Sl = e.S_hub.data() + l;
+    for (int j = 0; j <= i; ++j) Mi[j] += a * Sl[j * hc];
+    e.Q[static_cast<std::size_t>(i)] += a * e.f_hub[static_cast<std::size_t>(l)];
   }
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) e.Mat(i, j) = e.Mat(j, i);
