@@ -23,6 +23,7 @@
 #include "core/summary.hpp"
 #include "core/thread_pool.hpp"
 #include "io/study_input.hpp"
+#include "io/study_output.hpp"
 #include "study/manifest.hpp"
 #include "study/study.hpp"
 #include "study_cluster.hpp"
@@ -228,13 +229,7 @@ Outcome run(const Loaded& l, const Invocation& inv, StudyCluster& cluster, bool 
 }
 
 int write(const Loaded& l, const Outcome& o, const Invocation& inv, const StudyCluster& cluster) {
-  const auto csv = study::table_csv(l.spec, l.cases, o.rows);
-  {
-    std::ofstream out(inv.out / "study.csv", std::ios::trunc);
-    out << csv;
-    if (!out) throw std::runtime_error("cannot write " + (inv.out / "study.csv").string());
-  }
-  write_json(inv.out / "study.json", study::table_json(l.spec, l.cases, o.rows));
+  io::write_study(l.spec, l.cases, o.rows, inv.out);
   std::cout << fmt::format("study {}: {} cases ({} run, {} finished before), {} not ok\n", l.spec.file, l.cases.size(),
                            o.ran, o.reused, o.failed);
   std::cout << fmt::format("derived models (structures, modal bases){}: {} computed, {} reused\n",

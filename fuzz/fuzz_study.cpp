@@ -14,6 +14,7 @@
 #include "core/input.hpp"
 #include "fuzz_support.hpp"
 #include "io/study_input.hpp"
+#include "io/study_output.hpp"
 #include "study/study.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -32,8 +33,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         {"fold_angle_deg": 45, "modes": [1, 2.5, "x"], "pk": null}]})");
     std::vector<ff::study::Row> rows(cases.size());
     for (auto& r : rows) r = {"ok", "", ff::study::collect(spec, summary), false};
-    (void)ff::study::table_csv(spec, cases, rows);
-    (void)ff::study::table_json(spec, cases, rows);
+    (void)ff::io::study_csv(spec, cases, rows);
+    (void)ff::io::study_json(spec, cases, rows);
   } catch (const ff::InputError&) {
   }
   return 0;

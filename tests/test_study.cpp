@@ -10,6 +10,7 @@
 #include "core/diagnostics.hpp"
 #include "core/input.hpp"
 #include "io/study_input.hpp"
+#include "io/study_output.hpp"
 #include "study/manifest.hpp"
 #include "study/study.hpp"
 #include "test_support.hpp"
@@ -221,11 +222,11 @@ TEST(StudyTable, CsvHasUnitsInHeadersAndKeepsFailedRows) {
   const auto cases = study::expand(spec);
   std::vector<study::Row> rows{{"ok", "", {nlohmann::json(101.25)}, false},
                                {"input_error", "s.yaml:3: bad, \"x\"", {nlohmann::json()}, false}};
-  EXPECT_EQ(study::table_csv(spec, cases, rows),
+  EXPECT_EQ(io::study_csv(spec, cases, rows),
             "case,k [in-lb/rad],boundary [kt],status,message\n"
             "k=0,0,101.25,ok,\n"
             "k=338,338,,input_error,\"s.yaml:3: bad, \"\"x\"\"\"\n");
-  const auto j = study::table_json(spec, cases, rows);
+  const auto j = io::study_json(spec, cases, rows);
   EXPECT_EQ(j["cases"][1]["status"], "input_error");
   EXPECT_TRUE(j["cases"][1]["values"]["boundary"].is_null());
   EXPECT_EQ(j["cases"][0]["parameters"]["k"], 0.0);

@@ -1,4 +1,5 @@
-// The study as read from its file: baseline, command, sweeps, named cases and collected quantities (data only).
+// The study as read from its file (baseline, command, sweeps, named cases, collected quantities), its expanded cases
+// and collected rows: data only.
 #pragma once
 
 #include <charconv>
@@ -9,10 +10,15 @@
 #include <system_error>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace ff::study {
 
 /// How a sweep changes its key: replace the value, or multiply it (a number, or every row of a table column).
 enum class Mode { set, scale };
+
+/// The shortest decimal that reads back as exactly v ("0.1", "1e-05", "338"; study.cpp).
+[[nodiscard]] std::string format_number(double v);
 
 /// A swept value as it is applied: its text (what the override sets) and, when a number, its value.
 struct Value {
@@ -115,5 +121,21 @@ struct Spec {
       ref = (std::filesystem::path(spec.baseline).parent_path() / o.value.text).lexically_normal().string();
   return ref;
 }
+
+/// One case of an expanded study.
+struct Case {
+  std::string name;     ///< the folder name: from its parameter values, or its own name
+  std::vector<std::optional<Value>> parameters;  ///< per sweep: its value (a named case: when it sets that sweep's key)
+  std::vector<Override> overrides;
+  bool named = false;
+};
+
+/// One row of the collected table.
+struct Row {
+  std::string status;   ///< the summary's status ("ok", ...), or the error kind of a case that failed to run
+  std::string message;
+  std::vector<nlohmann::json> values;  ///< per collected quantity (null when absent)
+  bool reused = false;  ///< finished in an earlier run (manifest), not run again
+};
 
 }  // namespace ff::study

@@ -13,14 +13,6 @@
 
 namespace ff::study {
 
-/// One case of an expanded study.
-struct Case {
-  std::string name;     ///< the folder name: from its parameter values, or its own name
-  std::vector<std::optional<Value>> parameters;  ///< per sweep: its value (a named case: when it sets that sweep's key)
-  std::vector<Override> overrides;
-  bool named = false;
-};
-
 /// Most cases a study may expand to (a sweep's range holds at most as many values).
 constexpr std::size_t kMaxStudyCases = 100000;
 
@@ -28,8 +20,6 @@ constexpr std::size_t kMaxStudyCases = 100000;
 [[nodiscard]] std::vector<double> linear_range(double from, double to, int count);
 /// Geometrically spaced values from..to (both > 0).
 [[nodiscard]] std::vector<double> log_range(double from, double to, int count);
-/// The shortest decimal that reads back as exactly v ("0.1", "1e-05", "338").
-[[nodiscard]] std::string format_number(double v);
 /// A folder-name label: letters, digits, '.', '-', '+' and '_' kept, anything else replaced by '_'.
 [[nodiscard]] std::string sanitize(const std::string& s);
 
@@ -69,22 +59,10 @@ struct ScopedFile {
 /// Checks the syntax of a collect path; returns "" or what is wrong.
 [[nodiscard]] std::string check_path(const std::string& path);
 
-/// One row of the collected table.
-struct Row {
-  std::string status;   ///< the summary's status ("ok", ...), or the error kind of a case that failed to run
-  std::string message;
-  std::vector<nlohmann::json> values;  ///< per collected quantity (null when absent)
-  bool reused = false;  ///< finished in an earlier run (manifest), not run again
-};
-
 /// Collects the quantities of `spec` from a case's summary.json document (null where a path is absent).
 [[nodiscard]] std::vector<nlohmann::json> collect(const Spec& spec, const nlohmann::json& summary);
 
-/// The collected table as CSV: case, the sweep parameters, the quantities ("name [unit]" headers), status,
-/// message; one row per case in expansion order.
-[[nodiscard]] std::string table_csv(const Spec& spec, const std::vector<Case>& cases, const std::vector<Row>& rows);
-/// The same as JSON: {study, baseline, command, columns, cases: [{case, parameters, values, status, message}]}.
-[[nodiscard]] nlohmann::json table_json(const Spec& spec, const std::vector<Case>& cases, const std::vector<Row>& rows);
+// The collected table as study.csv / study.json: io/study_output.hpp.
 
 /// The manifest record of a finished case (one file per case, manifest/<hash>.json, written atomically).
 struct Record {
