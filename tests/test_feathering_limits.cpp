@@ -3,6 +3,7 @@
 // the reruns at the limits, the maneuver trim's lift, and the case reader's errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -10,6 +11,8 @@
 
 #include "aero/airfoil_set.hpp"
 #include "aero/airfoil_table.hpp"
+#include "analysis/featherstop/featherstop_maneuver.hpp"
+#include "analysis/featherstop/featherstop_operating.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "analysis/limits/feathering_limits.hpp"
 #include "core/diagnostics.hpp"
@@ -336,6 +339,78 @@ TEST(FeatheringLimits, LoadFactorTrimIsTheManeuverTrimOfTheLimits) {
     std::cout << "load-factor trim n = " << n << ": " << t.angle / kDegToRad << " deg, achieved " << t.achieved_load_factor
               << " in " << t.runs << " runs\n";
   }
+}
+
+// One feather-stop system per limits analysis (issue 9): N rotor speeds x (no-gust, 1-cosine gust at two sizes,
+// sharp-edged gust, maneuver trim at two angles, push-over) build one FeatherStopDynamics (its construction counter;
+// the per-run models of before built 1 + 2 per run and rpm, here 2 x (1 + 2 x 6) = 26), the load-factor trim one.
+// A run on the reused system, built at another rotor speed, with the run's rotor speed, collective, gust and tilt as
+// workspace parameters, is the run of a system built from its own model (operating_model at that rpm, the collective
+// constant, the gust in the model, tilted()): the parameters stand for the model fields one by one in the same
+// arithmetic (psi = Omega t as the constant schedule's integral, base + dalpha as tilted() adds it), so every sample
+// of every channel is equal to the last bit (no tolerance).
+TEST(FeatheringLimits, OneSystemPerAnalysisAndEachRunIsTheRebuiltOnes) {
+  const FeatherStopModel m = stopped_rotor(true);
+  auto q = stopped_request();
+  q.rotor_speeds = {0.0, 10.0};  // 10 rad/s: a revolution of 0.63 s, the maneuver window
+  q.settle_time = 0.02;
+  q.ring_time = 0.02;
+  q.gust_length = 5.0;  // 0.1 s
+  q.maneuver = true;
+  q.push_over = true;
+  q.sharp_edged = true;
+  q.weight = 2.0 * 4.0 * 0.5 * 1.225 * 50.0 * 50.0 * 1.5 * 5.7 * (2.0 * kDegToRad);  // ~2 deg per g
+  q.load_factor = 2.0;
+  RunOptions o = tight_run();
+  o.sample_rate = 200.0;
+  o.relative_tolerance = 1e-6;
+  o.absolute_tolerance = 1e-8;
+  const long before = FeatherStopDynamics::built_count();
+  const auto r = limits::run(m, o, q);
+  EXPECT_EQ(FeatherStopDynamics::built_count() - before, 1);
+  ASSERT_EQ(r.points.size(), 2u);
+  for (const auto& p : r.points) {
+    EXPECT_TRUE(p.summary.ok()) << p.summary.message;
+    EXPECT_GE(p.runs.size(), 6u);  // steady, gust, gust_small, gust_sharp, maneuver (and trimmed): one system
+  }
+  const long trim_before = FeatherStopDynamics::built_count();
+  const auto t = featherstop::load_factor_trim(m, o, 2.0, q.weight, 0.05);
+  EXPECT_TRUE(t.summary.ok()) << t.summary.message;
+  EXPECT_EQ(FeatherStopDynamics::built_count() - trim_before, 1) << t.runs << " runs";
+
+  // a 1-cosine gust run at 10 rad/s, the wing and shaft 1.5 deg up, on a system built at 0 rpm
+  const double omega = 10.0, collective = 80.0 * kDegToRad, dalpha = 1.5 * kDegToRad;
+  featherstop::Gust g;
+  g.vertical = {GustProfile::one_minus_cosine, 0.8, 0.0, 0.03, 4.0};
+  RunOptions ro = o;
+  ro.end_time = 0.2;
+  ro.initial = InitialCondition::trimmed;
+  FeatherStopModel with_station = m;
+  with_station.rotor.load_station_radius = 1.0;
+  const FeatherStopDynamics system(operating_model(with_station, 0.0, 50.0));
+  DynamicsWorkspace ws(system);
+  ws.set_rotor_speed(omega);
+  ws.set_collective(collective);
+  ws.set_gust(g);
+  ws.set_tilt(dalpha);
+  const FeatherStopResult reused = simulate(system, ws, ro, false);
+  FeatherStopModel own = operating_model(with_station, omega, 50.0);
+  own.rotor.controls.collective = rotor::CollectiveSchedule::constant(collective);
+  own.excitation.gust = g;
+  const FeatherStopResult rebuilt = simulate(tilted(own, dalpha), ro);
+  ASSERT_TRUE(reused.summary.ok()) << reused.summary.message;
+  ASSERT_TRUE(rebuilt.summary.ok()) << rebuilt.summary.message;
+  ASSERT_EQ(reused.time, rebuilt.time);
+  ASSERT_EQ(reused.channels.size(), rebuilt.channels.size());
+  double peak_gust_moment = 0.0;
+  for (std::size_t c = 0; c < reused.channels.size(); ++c) {
+    EXPECT_EQ(reused.channels[c].name, rebuilt.channels[c].name);
+    EXPECT_TRUE(reused.channels[c].values == rebuilt.channels[c].values) << reused.channels[c].name;
+    if (reused.channels[c].name == "blade2_station_flap_moment")
+      for (double v : reused.channels[c].values) peak_gust_moment = std::max(peak_gust_moment, std::abs(v));
+  }
+  EXPECT_EQ(reused.statistics.steps, rebuilt.statistics.steps);
+  EXPECT_GT(peak_gust_moment, 0.0);  // the gust and the station loads are in the compared channels
 }
 
 // A failed point keeps its row: a load station beyond the tip fails the model check of that point's runs.

@@ -30,31 +30,31 @@ const aero::AirfoilTable& airfoil_at(const aero::AirfoilSet& set, double r_over_
 
 template <class S>
 Vec3S<S> wing_interference_velocity_of(const FeatherStopModel& model, double airspeed, const Vec3S<S>& offset_from_ca) {
-  return wing_interference_velocity_of(model, airspeed, aero::wing_field_trig(model.interference.placement),
-                                       offset_from_ca);
+  return wing_interference_velocity_of(model, model.interference.placement, airspeed,
+                                       aero::wing_field_trig(model.interference.placement), offset_from_ca);
 }
 template Vec3S<double> wing_interference_velocity_of(const FeatherStopModel&, double, const Vec3S<double>&);
 template Vec3S<JacobianDual> wing_interference_velocity_of(const FeatherStopModel&, double, const Vec3S<JacobianDual>&);
 
 template <class S>
-Vec3S<S> wing_interference_velocity_of(const FeatherStopModel& model, double airspeed, const aero::WingFieldTrig& trig,
-                                       const Vec3S<S>& offset_from_ca) {
+Vec3S<S> wing_interference_velocity_of(const FeatherStopModel& model, const aero::WingPlacement& placement, double airspeed,
+                                       const aero::WingFieldTrig& trig, const Vec3S<S>& offset_from_ca) {
   using ff::value_of;
   const Eigen::Vector3d off(value_of(offset_from_ca[0]), value_of(offset_from_ca[1]), value_of(offset_from_ca[2]));
   constexpr bool is_double = std::is_same_v<S, double>;
   Eigen::Matrix3d G;
   const Eigen::Vector3d w = aero::wing_perturbation_and_gradient_fixed(
-      model.interference.section, model.interference.placement, trig, airspeed, off, is_double ? nullptr : &G);
+      model.interference.section, placement, trig, airspeed, off, is_double ? nullptr : &G);
   Vec3S<S> out{S(w(0)), S(w(1)), S(w(2))};
   if constexpr (!is_double)
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) out[a] += G(a, b) * (offset_from_ca[b] - off(b));
   return out;
 }
-template Vec3S<double> wing_interference_velocity_of(const FeatherStopModel&, double, const aero::WingFieldTrig&,
-                                                     const Vec3S<double>&);
-template Vec3S<JacobianDual> wing_interference_velocity_of(const FeatherStopModel&, double, const aero::WingFieldTrig&,
-                                                           const Vec3S<JacobianDual>&);
+template Vec3S<double> wing_interference_velocity_of(const FeatherStopModel&, const aero::WingPlacement&, double,
+                                                     const aero::WingFieldTrig&, const Vec3S<double>&);
+template Vec3S<JacobianDual> wing_interference_velocity_of(const FeatherStopModel&, const aero::WingPlacement&, double,
+                                                           const aero::WingFieldTrig&, const Vec3S<JacobianDual>&);
 
 template <class S>
 BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, double airspeed, const BladeStation& station,
@@ -174,8 +174,8 @@ BladeStripAirload blade_strip_airload(const FeatherStopModel& model, const Blade
 }
 
 template <class S>
-WingStripAirloadOf<S> wing_strip_airload_of(const FeatherStopModel& model, double airspeed, std::size_t strip, const S* q,
-                                            const S* q_dot, const Eigen::Vector3d& gust) {
+WingStripAirloadOf<S> wing_strip_airload_of(const FeatherStopModel& model, double airspeed, double wing_angle_of_attack,
+                                            std::size_t strip, const S* q, const S* q_dot, const Eigen::Vector3d& gust) {
   const auto& wp = model.wing_pylon;
   const std::size_t n = wp.modes.size();
   WingStripAirloadOf<S> out;
@@ -193,7 +193,7 @@ WingStripAirloadOf<S> wing_strip_airload_of(const FeatherStopModel& model, doubl
   }
   aero::generic::WingMotion<S> m;
   m.airspeed = S(airspeed);
-  m.wing_alpha = flight.wing_angle_of_attack;
+  m.wing_alpha = wing_angle_of_attack;
   // Eq. 96 reads V_P = -eta_dot - ...: that is the physics (a wing moving down meets the air from below)
   // only with eta positive up, so eta_dot is the upward rate, -phi_z q_dot (docs/THEORY.md's open question).
   m.beam_rate = -down_rate;
@@ -214,9 +214,9 @@ WingStripAirloadOf<S> wing_strip_airload_of(const FeatherStopModel& model, doubl
   out.pitching_moment = out.detail.pitching;
   return out;
 }
-template WingStripAirloadOf<double> wing_strip_airload_of(const FeatherStopModel&, double, std::size_t, const double*,
-                                                          const double*, const Eigen::Vector3d&);
-template WingStripAirloadOf<JacobianDual> wing_strip_airload_of(const FeatherStopModel&, double, std::size_t,
+template WingStripAirloadOf<double> wing_strip_airload_of(const FeatherStopModel&, double, double, std::size_t,
+                                                          const double*, const double*, const Eigen::Vector3d&);
+template WingStripAirloadOf<JacobianDual> wing_strip_airload_of(const FeatherStopModel&, double, double, std::size_t,
                                                                 const JacobianDual*, const JacobianDual*,
                                                                 const Eigen::Vector3d&);
 
@@ -239,7 +239,8 @@ WingStripAirload wing_strip_airload(const FeatherStopModel& model, std::size_t s
     check.density = model.flight.density;
     (void)aero::wing_strip_loads(sec, check);  // throws naming the property
   }
-  const WingStripAirloadOf<double> a = wing_strip_airload_of(model, model.flight.airspeed, strip, q.data(), q_dot.data(), gust);
+  const WingStripAirloadOf<double> a = wing_strip_airload_of(model, model.flight.airspeed, model.flight.wing_angle_of_attack,
+                                                              strip, q.data(), q_dot.data(), gust);
   const auto& g = a.detail;
   out.detail = {g.v_P, g.v_T, g.inflow_angle, g.alpha, g.speed, g.cl, g.cd, g.lift, g.drag, g.thrust, g.inplane, g.pitching};
   out.force = Eigen::Vector3d(a.force_x, 0.0, a.force_z);

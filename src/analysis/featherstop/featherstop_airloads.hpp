@@ -109,19 +109,22 @@ BladeStripAirloadOf<S> blade_strip_airload_of(const FeatherStopModel& model, dou
 /// duals its derivative along the offset by the field's analytic gradient.
 template <class S>
 Vec3S<S> wing_interference_velocity_of(const FeatherStopModel& model, double airspeed, const Vec3S<S>& offset_from_ca);
-/// The same with the placement's trigonometry formed once (aero::wing_field_trig; the same numbers).
+/// The same with the wing's placement given (model.interference.placement, or a workspace's tilted one) and its
+/// trigonometry formed once (aero::wing_field_trig(placement); the same numbers).
 template <class S>
-Vec3S<S> wing_interference_velocity_of(const FeatherStopModel& model, double airspeed, const aero::WingFieldTrig& trig,
-                                       const Vec3S<S>& offset_from_ca);
+Vec3S<S> wing_interference_velocity_of(const FeatherStopModel& model, const aero::WingPlacement& placement, double airspeed,
+                                       const aero::WingFieldTrig& trig, const Vec3S<S>& offset_from_ca);
 /// wing_strip_airload's force X, Z and pitching moment from the strip motion (q, q_dot of the modes).
 template <class S>
 struct WingStripAirloadOf {
   S force_x{0.0}, force_z{0.0}, pitching_moment{0.0};
   aero::generic::WingLoads<S> detail;
 };
+/// wing_angle_of_attack: alpha_w in place of model.flight.wing_angle_of_attack (a workspace's tilt; the double API passes
+/// the model's).
 template <class S>
-WingStripAirloadOf<S> wing_strip_airload_of(const FeatherStopModel& model, double airspeed, std::size_t strip, const S* q,
-                                            const S* q_dot, const Eigen::Vector3d& gust);
+WingStripAirloadOf<S> wing_strip_airload_of(const FeatherStopModel& model, double airspeed, double wing_angle_of_attack,
+                                            std::size_t strip, const S* q, const S* q_dot, const Eigen::Vector3d& gust);
 template <class S>
 S induced_velocity_rate_of(const FeatherStopModel& model, const S& nu, const S& thrust, double axial_velocity);
 

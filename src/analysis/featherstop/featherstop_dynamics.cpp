@@ -430,7 +430,7 @@ struct FeatherStopDynamics::BladeKinematics {
       e.uv[z(l)] += w * q[j];
       e.ud[z(l)] += w * qd[j];
     }
-    e.uv[kThetaP] += d.model_.wing_pylon.conversion_angle;
+    e.uv[kThetaP] += e.conversion_angle;
     // The gimbal's flap enters even when locked (held at its value).
     S beta(d.precone_);
     if (L.a_prime >= 0) beta = d.precone_ + d.cos_k_[kk] * q[L.a_prime] + d.sin_k_[kk] * q[L.b_prime];
@@ -673,6 +673,11 @@ struct Evaluation {
   // The workspace's operating point (DynamicsWorkspace::set_*): NaN / true: the model's.
   double fixed_collective = std::nan(""), rotor_speed = std::nan(""), airspeed = 0;
   bool interference = true, blade_aero = true;
+  // The workspace's gust (set_gust; else the model's) and the angles set_tilt raises (else the model's).
+  const Gust* gust_input = nullptr;
+  const std::vector<double>* steady_force = nullptr;  // set_steady_force's (null: the model's)
+  double conversion_angle = 0, wing_angle_of_attack = 0;
+  aero::WingPlacement placement;  // the interference's wing, with interference_trig
   bool gimbal_locked = false, want_outputs = false;
   bool cyclic_active = false;
   CyclicPitch cyclic;
@@ -743,7 +748,11 @@ struct Evaluation {
     qdd.assign(sz(n), S(0.0));
     udd.assign(sz(nu), S(0.0));
     x_seed.assign(sz(state), S(0.0));
-    interference_trig = aero::wing_field_trig(d.model().interference.placement);
+    gust_input = &d.model().excitation.gust;
+    conversion_angle = d.model().wing_pylon.conversion_angle;
+    wing_angle_of_attack = d.model().flight.wing_angle_of_attack;
+    placement = d.model().interference.placement;
+    interference_trig = aero::wing_field_trig(placement);
     const auto& stations = d.model().rotor.stations;
     station_airfoil.assign(stations.size(), nullptr);
     strip_hints.assign(sz(nb) * stations.size(), {});
@@ -795,6 +804,18 @@ struct DynamicsWorkspace::Impl {
   double collective_offset = 0, fixed_collective = std::nan(""), rotor_speed = std::nan(""), airspeed = 0;
   bool interference = true, blade_aero = true;
   std::optional<BladeModeStiffness> stiffness;
+  Gust gust;                                       // set_gust's (used once has_gust)
+  bool has_gust = false;
+  double tilt = std::nan("");                      // set_tilt's (NaN: none)
+  std::vector<double> steady_force;                // set_steady_force's (used once has_steady_force)
+  bool has_steady_force = false;
+  double conversion_angle = 0, wing_angle_of_attack = 0;  // the model's, raised by the tilt
+  template <class S>
+  void tilt_placement(Evaluation<S>& e) const {
+    e.placement = dynamics->model().interference.placement;
+    if (!std::isnan(tilt)) e.placement.angle_of_attack += tilt;
+    e.interference_trig = aero::wing_field_trig(e.placement);
+  }
   template <class S>
   void parameters(Evaluation<S>& e) const {
     e.collective_offset = collective_offset;
@@ -804,6 +825,10 @@ struct DynamicsWorkspace::Impl {
     e.interference = interference;
     e.blade_aero = blade_aero;
     e.stiffness = stiffness ? &*stiffness : nullptr;
+    e.gust_input = has_gust ? &gust : &dynamics->model().excitation.gust;
+    e.conversion_angle = conversion_angle;
+    e.wing_angle_of_attack = wing_angle_of_attack;
+    e.steady_force = has_steady_force ? &steady_force : nullptr;
   }
 };
 
@@ -811,6 +836,8 @@ DynamicsWorkspace::DynamicsWorkspace(const FeatherStopDynamics& d) : impl(std::m
   Impl& w = *impl;
   w.dynamics = &d;
   w.airspeed = d.model().flight.airspeed;
+  w.conversion_angle = d.model().wing_pylon.conversion_angle;
+  w.wing_angle_of_attack = d.model().flight.wing_angle_of_attack;
   w.value.size(d);
   w.dual.size(d);
   const auto& L = d.layout();
@@ -864,6 +891,45 @@ void DynamicsWorkspace::set_airspeed(double airspeed) {
   impl->airspeed = std::isnan(airspeed) ? impl->dynamics->model().flight.airspeed : airspeed;
 }
 void DynamicsWorkspace::set_interference(bool on) { impl->interference = on; }
+void DynamicsWorkspace::set_gust(const Gust& gust) {
+  validate_gust(gust, impl->airspeed);
+  impl->gust = gust;
+  impl->has_gust = true;
+}
+void DynamicsWorkspace::reset_gust() { impl->has_gust = false; }
+const Gust& DynamicsWorkspace::gust() const { return impl->has_gust ? impl->gust : impl->dynamics->model().excitation.gust; }
+void DynamicsWorkspace::set_tilt(double dalpha) {
+  Impl& w = *impl;
+  const FeatherStopModel& m = w.dynamics->model();
+  w.tilt = dalpha;
+  // as featherstop::tilted: each angle += dalpha (NaN: the model's)
+  w.conversion_angle = m.wing_pylon.conversion_angle;
+  w.wing_angle_of_attack = m.flight.wing_angle_of_attack;
+  if (!std::isnan(dalpha)) {
+    w.conversion_angle += dalpha;
+    w.wing_angle_of_attack += dalpha;
+  }
+  w.tilt_placement(w.value);
+  w.tilt_placement(w.dual);
+}
+double DynamicsWorkspace::tilt() const { return impl->tilt; }
+void DynamicsWorkspace::set_steady_force(const std::vector<double>& force) {
+  const std::size_t n = impl->dynamics->model().wing_pylon.modes.size();
+  if (!force.empty() && force.size() != n)
+    throw std::invalid_argument("featherstop: steady force: expected " + std::to_string(n) + " values (one per mode), found " +
+                                std::to_string(force.size()));
+  impl->steady_force = force;
+  impl->has_steady_force = true;
+}
+void DynamicsWorkspace::reset_steady_force() { impl->has_steady_force = false; }
+double DynamicsWorkspace::airspeed() const { return impl->airspeed; }
+double DynamicsWorkspace::collective(double t) const {
+  const auto& sched = impl->dynamics->model().rotor.controls.collective;
+  if (!std::isnan(impl->fixed_collective)) return impl->fixed_collective;
+  double c = sched.value(t);
+  if (impl->collective_offset != 0.0) c += impl->collective_offset;
+  return c;
+}
 void DynamicsWorkspace::set_blade_aerodynamics(bool on) { impl->blade_aero = on; }
 DynamicsWorkspace::DynamicsWorkspace(DynamicsWorkspace&&) noexcept = default;
 
@@ -964,7 +1030,7 @@ struct FeatherStopDynamics::Excitation {
   template <class S>
   void add(const Context<S>& c, Evaluation<S>& e) const {
     const FeatherStopModel& model = c.d.model_;
-    e.gust = gust_active(model) ? gust_velocity(model, e.time, e.airspeed) : Vector3d::Zero();
+    e.gust = gust_active(*e.gust_input) ? gust_velocity(*e.gust_input, e.time, e.airspeed) : Vector3d::Zero();
     e.cyclic_active = cyclic_excitation_active(model);
     for (auto& v : e.cyclic_pitch_rate) v = S(0.0);
     e.cyclic = cyclic_pitch(model, e.time);
@@ -1141,7 +1207,7 @@ struct FeatherStopDynamics::WingInterference {
     S off[3];
     b.mul3_a(b.strip.b, off);
     const Vec3S<S> o{off[0], off[1], off[2]};
-    e.strip_interference = wing_interference_velocity_of(c.d.model_, e.airspeed, e.interference_trig, o);
+    e.strip_interference = wing_interference_velocity_of(c.d.model_, e.placement, e.airspeed, e.interference_trig, o);
   }
   template <class S>
   void end_blade(const Context<S>&, Evaluation<S>&) const {}
@@ -1233,9 +1299,10 @@ struct FeatherStopDynamics::WingModes {
         e.kinetic += 0.5 * me * qd[i] * qd[i];
         e.potential += 0.5 * me * w * w * q[i] * q[i];
       }
-      if (!wp.steady_force.empty()) {  // the start's balance of the rigid-body modes (constant: no work counted)
-        e.Q[static_cast<std::size_t>(i)] += wp.steady_force[static_cast<std::size_t>(i)];
-        if constexpr (std::is_same_v<S, double>) e.potential -= wp.steady_force[static_cast<std::size_t>(i)] * q[i];
+      const std::vector<double>& sf = e.steady_force != nullptr ? *e.steady_force : wp.steady_force;
+      if (!sf.empty()) {  // the start's balance of the rigid-body modes (constant: no work counted)
+        e.Q[static_cast<std::size_t>(i)] += sf[static_cast<std::size_t>(i)];
+        if constexpr (std::is_same_v<S, double>) e.potential -= sf[static_cast<std::size_t>(i)] * q[i];
       }
       if (!wp.gravity_generalized_force.empty()) {
         const double gf = wp.gravity_generalized_force[static_cast<std::size_t>(i)] * g;
@@ -1255,7 +1322,7 @@ struct FeatherStopDynamics::WingAero {
     const auto& wp = d.model_.wing_pylon;
     if (!(d.model_.flight.density > 0.0) || d.layout_.wing_modes == 0) return;
     if (wp.tail.active()) {  // the horizontal tail on the modes' empennage data
-      const TailLoadOf<S> tl = tail_load_of(d.model_, e.airspeed, e.time, e.q(), e.qd());
+      const TailLoadOf<S> tl = tail_load_of(d.model_, *e.gust_input, e.airspeed, e.time, e.q(), e.qd());
       for (int i = 0; i < d.layout_.wing_modes; ++i) {
         const auto ii = static_cast<std::size_t>(i);
         const S gi = wp.tail.phi_x[ii] * tl.force_x + wp.tail.phi_z[ii] * tl.force_z;
@@ -1264,7 +1331,8 @@ struct FeatherStopDynamics::WingAero {
       }
     }
     for (std::size_t s = 0; s < wp.strips.size(); ++s) {
-      const WingStripAirloadOf<S> w = wing_strip_airload_of(d.model_, e.airspeed, s, e.q(), e.qd(), e.gust);
+      const WingStripAirloadOf<S> w =
+          wing_strip_airload_of(d.model_, e.airspeed, e.wing_angle_of_attack, s, e.q(), e.qd(), e.gust);
       for (int i = 0; i < d.layout_.wing_modes; ++i) {
         const auto& sd = wp.modes[static_cast<std::size_t>(i)].strips;
         const S gi = sd.phi_x[s] * w.force_x + sd.phi_z[s] * w.force_z + sd.phi_theta[s] * w.pitching_moment;
@@ -1283,7 +1351,7 @@ struct FeatherStopDynamics::Vane {
     const FeatherStopDynamics& d = c.d;
     if (!vane_active(d.model_) || !(d.model_.flight.density > 0.0) || d.layout_.wing_modes == 0) return;
     const auto& vane = d.model_.excitation.vane;
-    const VaneLoadOf<S> vl = vane_load_of(d.model_, e.airspeed, e.time, e.q(), e.qd());
+    const VaneLoadOf<S> vl = vane_load_of(d.model_, *e.gust_input, e.conversion_angle, e.airspeed, e.time, e.q(), e.qd());
     for (int j = 0; j < d.layout_.wing_modes; ++j) {
       const auto jj = static_cast<std::size_t>(j);
       const S gf = vane.phi_x[jj] * vl.force[0] + vane.phi_y[jj] * vl.force[1] + vane.phi_z[jj] * vl.force[2];
@@ -1645,9 +1713,10 @@ bool FeatherStopDynamics::finish(double t, const S* x, bool gimbal_locked, Evalu
   // Induced velocity (uniform momentum inflow).
   if (L.inflow >= 0) {
     // Free-stream velocity through the disk along -e3 (the direction of the induced flow): (-U E1).(-e3).
-    const auto pf = kin::pylon_frame(model_.wing_pylon.conversion_angle, 0.0);
+    const auto pf = kin::pylon_frame(e.conversion_angle, 0.0);
     double axial = e.airspeed * pf[2];  // e3 . E1 (row-major)
-    if (gust_active(model_)) axial -= gust_velocity(model_, t, e.airspeed).dot(Vector3d(pf[2], pf[5], pf[8]));  // eq. 142
+    if (gust_active(*e.gust_input))
+      axial -= gust_velocity(*e.gust_input, t, e.airspeed).dot(Vector3d(pf[2], pf[5], pf[8]));  // eq. 142
     x_dot[L.inflow] = induced_velocity_rate_of(model_, e.inflow, e.thrust, axial);
   }
 
@@ -1761,6 +1830,18 @@ void FeatherStopDynamics::state_outputs(double t, const double* xp, DynamicsOutp
   }
   o.collective = model_.rotor.controls.collective.value(t);
   blade_outputs(xp, o);
+}
+
+void FeatherStopDynamics::state_outputs(double t, const double* xp, DynamicsOutputs& o, const DynamicsWorkspace& ws) const {
+  if (layout_.psi >= 0 || std::isnan(ws.impl->rotor_speed)) {
+    state_outputs(t, xp, o);
+  } else {
+    const RotorMotion m = rotor_motion(t, VectorXd(), ws);
+    o.azimuth = m.psi;
+    o.rotor_speed = m.omega;
+    blade_outputs(xp, o);
+  }
+  o.collective = ws.collective(t);
 }
 
 void FeatherStopDynamics::blade_outputs(const double* xp, DynamicsOutputs& o) const {
@@ -1906,7 +1987,7 @@ void FeatherStopDynamics::fill_outputs(const double* xp, const Evaluation<double
       M1 += (R - root).cross(f);
     }
   }
-  double theta_p = model_.wing_pylon.conversion_angle, psi_p = 0.0;
+  double theta_p = e.conversion_angle, psi_p = 0.0;
   for (int i = 0; i < Lay.wing_modes; ++i) {
     theta_p += model_.wing_pylon.modes[static_cast<std::size_t>(i)].ca.phi_theta * q(i);
     psi_p += model_.wing_pylon.modes[static_cast<std::size_t>(i)].ca.phi_psi * q(i);

@@ -109,6 +109,29 @@ class DynamicsWorkspace {
   /// without the blade strips).
   void set_blade_aerodynamics(bool on);
 
+  // The excitation and attitude of a time-domain run on a system built once (the feathering limits: every gust
+  // size and shape and every maneuver angle on one system; featherstop::simulate on a system).
+  /// The gust (eq. 142) in place of the model's excitation.gust (Gust{}: none), met at the workspace's airspeed.
+  /// Throws std::invalid_argument naming the field as validate_excitation does.
+  void set_gust(const Gust& gust);
+  /// The model's gust again.
+  void reset_gust();
+  [[nodiscard]] const Gust& gust() const;
+  /// The wing and shaft angles of attack raised together by dalpha [rad], as featherstop::tilted does to a model:
+  /// flight.wing_angle_of_attack (wing strips), interference.placement.angle_of_attack (the wing's upwash at the
+  /// blades) and wing_pylon.conversion_angle (hub kinematics, inflow, vane, hub loads) each + dalpha. NaN: the
+  /// model's (no increment).
+  void set_tilt(double dalpha);
+  [[nodiscard]] double tilt() const;
+  /// The rigid-body modes' steady force (WingPylon::steady_force: one per wing-pylon mode, or empty: none) in place
+  /// of the model's: the balance of a run's own start (simulate on a system sets it after its trim).
+  void set_steady_force(const std::vector<double>& force);
+  /// The model's steady force again.
+  void reset_steady_force();
+  [[nodiscard]] double airspeed() const;
+  /// The collective the evaluation uses at t [rad] (the constant one, else the schedule plus the offset).
+  [[nodiscard]] double collective(double t) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl;
 
@@ -145,6 +168,8 @@ class FeatherStopDynamics {
   /// The outputs that follow from the state alone (rotor speed and azimuth, collective, blade flap, lag
   /// and elastic pitch, tip-path plane): what a state sample reports without evaluating the equations.
   void state_outputs(double t, const double* x, DynamicsOutputs& outputs) const;
+  /// The same at the workspace's rotor speed and collective.
+  void state_outputs(double t, const double* x, DynamicsOutputs& outputs, const DynamicsWorkspace& ws) const;
 
   /// Exact Jacobian d x_dot / d x (state_size x state_size) of the first-order system at (t, x), by
   /// forward-mode differentiation of the same equations (dual numbers through the kinematics, airloads,

@@ -88,13 +88,21 @@ Eigen::Vector3d gust_velocity(const FeatherStopModel& model, double t) {
 }
 
 Eigen::Vector3d gust_velocity(const FeatherStopModel& model, double t, double U) {
-  const Gust& g = model.excitation.gust;
+  return gust_velocity(model.excitation.gust, t, U);
+}
+
+Eigen::Vector3d gust_velocity(const Gust& g, double t, double U) {
   // eq. 142
   return {-component_velocity(g.head_on, t, U), 0.0, -component_velocity(g.vertical, t, U)};
 }
 
-bool gust_active(const FeatherStopModel& model) {
-  return component_active(model.excitation.gust.head_on) || component_active(model.excitation.gust.vertical);
+bool gust_active(const FeatherStopModel& model) { return gust_active(model.excitation.gust); }
+
+bool gust_active(const Gust& g) { return component_active(g.head_on) || component_active(g.vertical); }
+
+void validate_gust(const Gust& g, double airspeed) {
+  validate_gust(g.head_on, "excitation.gust.head_on", airspeed);
+  validate_gust(g.vertical, "excitation.gust.vertical", airspeed);
 }
 
 CyclicPitch cyclic_pitch(const FeatherStopModel& model, double t) {
@@ -131,6 +139,13 @@ bool vane_active(const FeatherStopModel& model) {
 
 template <class S>
 VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, double airspeed, double t, const S* q, const S* q_dot) {
+  return vane_load_of(model, model.excitation.gust, model.wing_pylon.conversion_angle, airspeed, t, q, q_dot);
+}
+template VaneLoadOf<double> vane_load_of(const FeatherStopModel&, double, double, const double*, const double*);
+
+template <class S>
+VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, const Gust& gust, double conversion_angle, double airspeed,
+                           double t, const S* q, const S* q_dot) {
   using std::atan2;
   using std::cos;
   using std::sin;
@@ -142,7 +157,7 @@ VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, double airspeed, doubl
   const std::size_t n = wp.modes.size();
   VaneLoadOf<S> r;
   S v[3] = {S(0.0), S(0.0), S(0.0)};
-  S theta_p(wp.conversion_angle);
+  S theta_p(conversion_angle);
   for (std::size_t j = 0; j < n; ++j) {
     v[0] += vane.phi_x[j] * q_dot[j];
     v[1] += vane.phi_y[j] * q_dot[j];
@@ -150,7 +165,7 @@ VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, double airspeed, doubl
     theta_p += wp.modes[j].ca.phi_theta * q[j];  // the vane pitches with the pylon
   }
   // Air relative to the vane: free stream, gust (the vane is in the same air as wing and rotor), motion.
-  const Eigen::Vector3d g = gust_velocity(model, t, airspeed);
+  const Eigen::Vector3d g = gust_velocity(gust, t, airspeed);
   const S air_x = (-airspeed + g.x()) - v[0];
   const S air_z = (0.0 + g.z()) - v[2];
   const S v_T = -air_x;  // along the flight path, as the wing strips' eq. 97
@@ -165,12 +180,14 @@ VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, double airspeed, doubl
   r.force[2] = r.lift * (-cos(phi));
   return r;
 }
-template VaneLoadOf<double> vane_load_of(const FeatherStopModel&, double, double, const double*, const double*);
-template VaneLoadOf<JacobianDual> vane_load_of(const FeatherStopModel&, double, double, const JacobianDual*,
-                                               const JacobianDual*);
+template VaneLoadOf<double> vane_load_of(const FeatherStopModel&, const Gust&, double, double, double, const double*,
+                                         const double*);
+template VaneLoadOf<JacobianDual> vane_load_of(const FeatherStopModel&, const Gust&, double, double, double,
+                                               const JacobianDual*, const JacobianDual*);
 
 template <class S>
-TailLoadOf<S> tail_load_of(const FeatherStopModel& model, double airspeed, double t, const S* q, const S* q_dot) {
+TailLoadOf<S> tail_load_of(const FeatherStopModel& model, const Gust& gust, double airspeed, double t, const S* q,
+                           const S* q_dot) {
   using std::atan2;
   using std::cos;
   using std::sin;
@@ -185,7 +202,7 @@ TailLoadOf<S> tail_load_of(const FeatherStopModel& model, double airspeed, doubl
     vz += tail.phi_z[j] * q_dot[j];
     theta += tail.phi_theta[j] * q[j];
   }
-  const Eigen::Vector3d g = gust_velocity(model, t, airspeed);
+  const Eigen::Vector3d g = gust_velocity(gust, t, airspeed);
   const S v_T = -((-airspeed + g.x()) - vx);  // along the flight path, as the vane's
   const S v_P = -((0.0 + g.z()) - vz);                     // upward into the lower surface (Z_F down)
   const S phi = atan2(v_P, v_T);
@@ -195,8 +212,9 @@ TailLoadOf<S> tail_load_of(const FeatherStopModel& model, double airspeed, doubl
   r.force_z = r.lift * (-cos(phi));
   return r;
 }
-template TailLoadOf<double> tail_load_of(const FeatherStopModel&, double, double, const double*, const double*);
-template TailLoadOf<JacobianDual> tail_load_of(const FeatherStopModel&, double, double, const JacobianDual*,
+template TailLoadOf<double> tail_load_of(const FeatherStopModel&, const Gust&, double, double, const double*,
+                                         const double*);
+template TailLoadOf<JacobianDual> tail_load_of(const FeatherStopModel&, const Gust&, double, double, const JacobianDual*,
                                                const JacobianDual*);
 
 VaneLoad vane_load(const FeatherStopModel& model, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot) {
@@ -221,6 +239,10 @@ VaneLoad vane_load(const FeatherStopModel& model, double t, const Eigen::VectorX
 }
 
 double excitation_time_scale(const FeatherStopModel& model, double end_time) {
+  return excitation_time_scale(model, model.excitation.gust, model.flight.airspeed, end_time);
+}
+
+double excitation_time_scale(const FeatherStopModel& model, const Gust& gust, double airspeed, double end_time) {
   double scale = 0.0;
   auto take = [&](double v) {
     if (v > 0.0 && std::isfinite(v) && (scale == 0.0 || v < scale)) scale = v;
@@ -232,9 +254,9 @@ double excitation_time_scale(const FeatherStopModel& model, double end_time) {
     if (w > 0.0) take(2.0 * kPi / w);
   };
   const Excitation& x = model.excitation;
-  for (const GustComponent* g : {&x.gust.head_on, &x.gust.vertical}) {
+  for (const GustComponent* g : {&gust.head_on, &gust.vertical}) {
     if (!component_active(*g)) continue;
-    if (g->shape == GustProfile::one_minus_cosine && model.flight.airspeed > 0.0) take(g->length / model.flight.airspeed);
+    if (g->shape == GustProfile::one_minus_cosine && airspeed > 0.0) take(g->length / airspeed);
     if (g->shape == GustProfile::sinusoidal && g->frequency > 0.0) take(2.0 * kPi / g->frequency);
   }
   if (cyclic_excitation_active(model))
@@ -246,15 +268,20 @@ double excitation_time_scale(const FeatherStopModel& model, double end_time) {
 }
 
 std::vector<double> excitation_event_times(const FeatherStopModel& model, double end_time) {
+  return excitation_event_times(model, model.excitation.gust, model.flight.airspeed, end_time);
+}
+
+std::vector<double> excitation_event_times(const FeatherStopModel& model, const Gust& gust, double airspeed,
+                                           double end_time) {
   std::vector<double> t;
   auto add = [&](double v) {
     if (v > 0.0 && v <= end_time) t.push_back(v);
   };
   const Excitation& x = model.excitation;
-  for (const GustComponent* g : {&x.gust.head_on, &x.gust.vertical}) {
+  for (const GustComponent* g : {&gust.head_on, &gust.vertical}) {
     if (!component_active(*g)) continue;
     add(g->start_time);
-    if (g->shape == GustProfile::one_minus_cosine) add(g->start_time + g->length / model.flight.airspeed);
+    if (g->shape == GustProfile::one_minus_cosine) add(g->start_time + g->length / airspeed);
   }
   if (cyclic_excitation_active(model)) add(x.cyclic.start_time);
   if (vane_active(model) && x.vane.oscillation.amplitude != 0.0) add(x.vane.start_time);

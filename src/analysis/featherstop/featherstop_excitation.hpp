@@ -23,8 +23,14 @@ struct SweptValue {
 [[nodiscard]] Eigen::Vector3d gust_velocity(const FeatherStopModel& model, double t);
 /// The same at airspeed U (a 1-cosine gust lasts length / U) in place of model.flight.airspeed.
 [[nodiscard]] Eigen::Vector3d gust_velocity(const FeatherStopModel& model, double t, double airspeed);
+/// The same for a gust in place of the model's (a workspace's, DynamicsWorkspace::set_gust).
+[[nodiscard]] Eigen::Vector3d gust_velocity(const Gust& gust, double t, double airspeed);
 /// True when a gust component has a shape and a nonzero amplitude.
 [[nodiscard]] bool gust_active(const FeatherStopModel& model);
+[[nodiscard]] bool gust_active(const Gust& gust);
+/// Throws std::invalid_argument naming the field (excitation.gust.*) when the gust is inconsistent at airspeed U
+/// (as validate_excitation).
+void validate_gust(const Gust& gust, double airspeed);
 
 /// Lateral A_1(t) and longitudinal B_1(t) cyclic with rates and accelerations (eqs. 143-150).
 struct CyclicPitch {
@@ -54,6 +60,10 @@ struct VaneLoadOf {
 };
 template <class S>
 VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, double airspeed, double t, const S* q, const S* q_dot);
+/// The same with the gust and the pylon's conversion angle in place of the model's (a workspace's parameters).
+template <class S>
+VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, const Gust& gust, double conversion_angle, double airspeed,
+                           double t, const S* q, const S* q_dot);
 /// The horizontal tail's (WingPylon::tail) force in fixed axes X_F, Z_F from the modal coordinates: quasi-steady
 /// lift normal to the air relative to the tail, as the vane's; the gust meets it with the wing.
 template <class S>
@@ -62,12 +72,16 @@ struct TailLoadOf {
   S force_x{0.0}, force_z{0.0};
 };
 template <class S>
-TailLoadOf<S> tail_load_of(const FeatherStopModel& model, double airspeed, double t, const S* q, const S* q_dot);
+TailLoadOf<S> tail_load_of(const FeatherStopModel& model, const Gust& gust, double airspeed, double t, const S* q,
+                           const S* q_dot);
 /// True when the vane has area and lift slope > 0 (its airload acts even at zero incidence: damping).
 [[nodiscard]] bool vane_active(const FeatherStopModel& model);
 
 /// Times in (0, end_time] where an active excitation starts, ends or jumps (the integrator stops there).
 [[nodiscard]] std::vector<double> excitation_event_times(const FeatherStopModel& model, double end_time);
+/// The same with a gust at airspeed U in place of the model's (a workspace's parameters).
+[[nodiscard]] std::vector<double> excitation_event_times(const FeatherStopModel& model, const Gust& gust, double airspeed,
+                                                         double end_time);
 
 /// The shortest time scale of the active excitation over [0, end_time] [s]: a 1-cosine gust's duration
 /// L_g / U, the period of a sinusoidal gust, of the swept cyclic and of the vane oscillation at their
@@ -75,6 +89,9 @@ TailLoadOf<S> tail_load_of(const FeatherStopModel& model, double airspeed, doubl
 /// The simulation limits its step to a fraction of it, so an integrator coasting with long steps
 /// through a quiet start (a rotor at rest) cannot step over the excitation.
 [[nodiscard]] double excitation_time_scale(const FeatherStopModel& model, double end_time);
+/// The same with a gust at airspeed U in place of the model's.
+[[nodiscard]] double excitation_time_scale(const FeatherStopModel& model, const Gust& gust, double airspeed,
+                                           double end_time);
 
 /// Throws std::invalid_argument naming the field when the excitation is inconsistent (negative
 /// lengths, a 1-cosine gust without airspeed, vane mode data of the wrong length ...).

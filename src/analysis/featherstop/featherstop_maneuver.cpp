@@ -36,16 +36,21 @@ std::size_t first_sample_at(const std::vector<double>& time, double t) {
 }
 
 SideLift side_lift(const FeatherStopModel& m, const FeatherStopResult& r, std::size_t begin, std::size_t end,
-                   std::size_t load_begin, std::size_t load_end) {
+                   std::size_t load_begin, std::size_t load_end, double dalpha) {
   SideLift s;
   const auto nw = m.wing_pylon.modes.size();
   Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nw)), qd = q;
   for (std::size_t i = 0; i < nw; ++i) q(static_cast<Eigen::Index>(i)) = window_mean(r, r.coordinate_names[i], begin, end);
-  for (std::size_t j = 0; j < m.wing_pylon.strips.size(); ++j)
-    s.wing -= wing_strip_airload(m, j, q, qd).force.z();  // force along Z_F (down)
+  // the angles as tilted(m, dalpha) has them
+  double alpha = m.flight.wing_angle_of_attack, theta = m.wing_pylon.conversion_angle, psi = 0.0;
+  if (!std::isnan(dalpha)) {
+    alpha += dalpha;
+    theta += dalpha;
+  }
+  for (std::size_t j = 0; j < m.wing_pylon.strips.size(); ++j)  // force along Z_F (down)
+    s.wing -= wing_strip_airload_of(m, m.flight.airspeed, alpha, j, q.data(), qd.data(), Eigen::Vector3d::Zero()).force_z;
   const double hx = window_mean(r, "hub_force_X", load_begin, load_end), hy = window_mean(r, "hub_force_Y", load_begin, load_end),
                hz = window_mean(r, "hub_force_Z", load_begin, load_end);
-  double theta = m.wing_pylon.conversion_angle, psi = 0.0;
   for (std::size_t i = 0; i < nw; ++i) {
     theta += m.wing_pylon.modes[i].ca.phi_theta * q(static_cast<Eigen::Index>(i));
     psi += m.wing_pylon.modes[i].ca.phi_psi * q(static_cast<Eigen::Index>(i));
@@ -98,7 +103,12 @@ LoadFactorTrim load_factor_trim(const FeatherStopModel& model, const RunOptions&
   t.load_factor = load_factor;
   t.weight = weight;
   const double omega = model.rotor.speed.schedule.value(0.0);
-  const FeatherStopModel op = operating_model(model, omega, model.flight.airspeed);
+  // One system at the operating point; the wing and shaft angle of each run a parameter of its workspace (tilted()'s
+  // angles: DynamicsWorkspace::set_tilt), not a tilted model.
+  const FeatherStopDynamics system(operating_model(model, omega, model.flight.airspeed));
+  const FeatherStopModel& op = system.model();
+  DynamicsWorkspace ws(system);
+  const bool locked = gimbal_locked_at(model.rotor.flapping, model.rotor.gimbal.lockout, omega);
   const bool turning = omega > 0.0;
   const double period = turning ? 2.0 * kPi / omega : 0.0;
   const double end = settle_time + (turning ? period : 0.5);
@@ -108,13 +118,14 @@ LoadFactorTrim load_factor_trim(const FeatherStopModel& model, const RunOptions&
   ro.initial = InitialCondition::trimmed;
   ro.trim.windmilling = false;
   ro.end_time = end;
-  auto run_once = [&](const FeatherStopModel& m) {
+  auto run_once = [&](double dalpha) {  // NaN: untilted
     ++t.runs;
-    FeatherStopResult r = simulate(m, ro);
+    ws.set_tilt(dalpha);
+    FeatherStopResult r = simulate(system, ws, ro, locked);
     if (!r.summary.ok()) absorb(t.summary, Summary{r.summary.status, "load-factor trim run: " + r.summary.message, {}});
     return r;
   };
-  const FeatherStopResult steady = run_once(op);
+  const FeatherStopResult steady = run_once(std::nan(""));
   if (!steady.summary.ok()) return t;
   // the window: whole revolutions ending at the run's end (rotating; the closing sample left out), or the settled part
   const std::vector<double>& lt = steady.load_time.empty() ? steady.time : steady.load_time;
@@ -128,10 +139,9 @@ LoadFactorTrim load_factor_trim(const FeatherStopModel& model, const RunOptions&
   t.rotor_lift_1g = l1.rotor;
   const ManeuverTrim trim =
       maneuver_trim(maneuver_first_angle(op, load_factor, weight), load_factor, [&](double da, double& achieved) {
-        const FeatherStopModel mm = tilted(op, da);
-        const FeatherStopResult r = run_once(mm);
+        const FeatherStopResult r = run_once(da);
         if (!r.summary.ok()) return false;
-        const SideLift ln = side_lift(mm, r, s0, s1, w0, w1);
+        const SideLift ln = side_lift(op, r, s0, s1, w0, w1, da);
         t.wing_lift_increment = ln.wing - l1.wing;
         t.rotor_lift_increment = ln.rotor - l1.rotor;
         achieved = 1.0 + 2.0 * (t.wing_lift_increment + t.rotor_lift_increment) / weight;

@@ -3,6 +3,7 @@
 // `flight.load_factor` both use it.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -18,12 +19,14 @@ namespace ff::featherstop {
 
 /// The force normal to the flight path (up) on one side's wing strips (eqs. 96-105) and its rotor (the hub force of
 /// eqs. 82-88 turned to fixed axes) at the window-mean state of a run [N]: coordinates over samples [begin, end) of
-/// r.time, hub forces over [load_begin, load_end) of the load channels' time base.
+/// r.time, hub forces over [load_begin, load_end) of the load channels' time base. dalpha: the run's wing and shaft
+/// angle increment (the workspace's tilt: the angles of tilted(m, dalpha)); NaN: none.
 struct SideLift {
   double wing = 0, rotor = 0;
 };
 [[nodiscard]] SideLift side_lift(const FeatherStopModel& m, const FeatherStopResult& r, std::size_t begin,
-                                 std::size_t end, std::size_t load_begin, std::size_t load_end);
+                                 std::size_t end, std::size_t load_begin, std::size_t load_end,
+                                 double dalpha = std::nan(""));
 
 /// The model with the wing and shaft angles of attack raised together by dalpha [rad] (the wing, the
 /// interference's wing and the pylon's conversion angle: "the wing and shaft angles of attack were adjusted to
@@ -46,7 +49,7 @@ struct ManeuverTrim {
 
 /// A feather-stop model's flight trimmed to load factor n (wing and shaft angles together, as the limits'
 /// maneuver): runs at the model's initial rotor speed and collective, held constant (operating_model), without
-/// and with the angle increment; n = 1 + 2 (dL_wing + dN_rotor) / W over whole revolutions after `settle_time`
+/// and with the angle increment, all on one system (the angle a parameter of its workspace); n = 1 + 2 (dL_wing + dN_rotor) / W over whole revolutions after `settle_time`
 /// (the settled part at rest).
 [[nodiscard]] LoadFactorTrim load_factor_trim(const FeatherStopModel& model, const RunOptions& options,
                                               double load_factor, double weight, double settle_time = 0.5);

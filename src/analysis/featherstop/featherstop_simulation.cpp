@@ -69,15 +69,10 @@ struct TrimResult {
   VectorXd x;
   double collective_offset = 0;
 };
-TrimResult trim(const FeatherStopModel& model, const RunOptions& opt) {
-  const bool locked0 = model.rotor.flapping == FlappingModel::gimbal && model.rotor.gimbal.lockout.locked_from_start;
-  FeatherStopModel base = model;
-  base.interference.enabled = false;  // axisymmetric equilibrium (see docs)
-  // The steady condition before any gust or excitation (eqs. 142-152); the vane's steady incidence stays.
-  base.excitation.gust = Gust{};
-  base.excitation.cyclic = CyclicExcitation{};
-  base.excitation.vane.oscillation.amplitude = 0.0;
-  const FeatherStopDynamics dyn0(base);
+// On a system and workspace whose parameters give the steady condition (interference off, no excitation); the
+// workspace's collective offset is the windmilling unknown (left at the last residual's).
+TrimResult trim_on(const FeatherStopDynamics& dyn0, DynamicsWorkspace& ws, const RunOptions& opt, bool locked0) {
+  const FeatherStopModel& model = dyn0.model();
   const CoordinateLayout& L = dyn0.layout();
   std::vector<int> unknown;
   for (int i = 0; i < L.n; ++i) {
@@ -95,7 +90,6 @@ TrimResult trim(const FeatherStopModel& model, const RunOptions& opt) {
   VectorXd z = VectorXd::Zero(nu);
   const VectorXd x0 = dyn0.undeflected_state();
   // One system and workspace; the collective offset is a parameter of the workspace, not a new model.
-  DynamicsWorkspace ws(dyn0);
   VectorXd xd(L.state_size);
   DynamicsOutputs o;
   auto residual = [&](const VectorXd& zz) {
@@ -143,6 +137,19 @@ TrimResult trim(const FeatherStopModel& model, const RunOptions& opt) {
   for (std::size_t k = 0; k < unknown.size(); ++k) t.x(unknown[k]) = z(static_cast<Eigen::Index>(k));
   t.collective_offset = wind ? z(nu - 1) : 0.0;
   return t;
+}
+
+TrimResult trim(const FeatherStopModel& model, const RunOptions& opt) {
+  const bool locked0 = model.rotor.flapping == FlappingModel::gimbal && model.rotor.gimbal.lockout.locked_from_start;
+  FeatherStopModel base = model;
+  base.interference.enabled = false;  // axisymmetric equilibrium (see docs)
+  // The steady condition before any gust or excitation (eqs. 142-152); the vane's steady incidence stays.
+  base.excitation.gust = Gust{};
+  base.excitation.cyclic = CyclicExcitation{};
+  base.excitation.vane.oscillation.amplitude = 0.0;
+  const FeatherStopDynamics dyn0(base);
+  DynamicsWorkspace ws(dyn0);
+  return trim_on(dyn0, ws, opt, locked0);
 }
 
 // ------------------------------------------------------------------------------------- SUNDIALS glue
@@ -423,7 +430,7 @@ class Recorder {
     xd_.resize(L.state_size);
     bool ok = true;
     if (loads) ok = dyn_.rhs(t, x.data(), locked, xd_.data(), ws, &o);
-    else dyn_.state_outputs(t, x.data(), o);
+    else dyn_.state_outputs(t, x.data(), o, ws);
     r_.time.push_back(t);
     if (loads && own_load_time) r_.load_time.push_back(t);
     std::size_t c = 0;
@@ -578,6 +585,29 @@ void rigid_body_balance(FeatherStopModel& model, const VectorXd& x) {
     if (wp.modes[i].rigid_body) wp.steady_force[i] = -f(static_cast<Eigen::Index>(i));
 }
 
+// RunOptions::initial_state on the start x (coordinates and their rates by name).
+void apply_initial_state(const CoordinateLayout& layout, const RunOptions& options, VectorXd& x) {
+  const auto& names = layout.names;
+  for (const auto& [key, value] : options.initial_state) {
+    bool found = false;
+    for (std::size_t i = 0; i < names.size() && !found; ++i) {
+      if (key == names[i]) {
+        x(static_cast<Eigen::Index>(i)) = value;
+        found = true;
+      } else if (key == names[i] + "_rate") {
+        x(static_cast<Eigen::Index>(i) + layout.n) = value;
+        found = true;
+      }
+    }
+    if (!found) {
+      std::string known;
+      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+      throw std::invalid_argument("featherstop run options: initial_state: expected a coordinate name (" + known +
+                                  ") or one with _rate, found '" + key + "'");
+    }
+  }
+}
+
 struct Start {
   FeatherStopModel model;  // with the trim collective offset
   VectorXd x;
@@ -595,55 +625,34 @@ Start start_state(const FeatherStopModel& model, const RunOptions& options) {
     s.x = FeatherStopDynamics(model).undeflected_state();
   }
   rigid_body_balance(s.model, s.x);  // before any initial_state below: the balance is the steady condition's
-  if (!options.initial_state.empty()) {
-    const FeatherStopDynamics dyn(s.model);
-    const auto& names = dyn.layout().names;
-    for (const auto& [key, value] : options.initial_state) {
-      bool found = false;
-      for (std::size_t i = 0; i < names.size() && !found; ++i) {
-        if (key == names[i]) {
-          s.x(static_cast<Eigen::Index>(i)) = value;
-          found = true;
-        } else if (key == names[i] + "_rate") {
-          s.x(static_cast<Eigen::Index>(i) + dyn.layout().n) = value;
-          found = true;
-        }
-      }
-      if (!found) {
-        std::string known;
-        for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-        throw std::invalid_argument("featherstop run options: initial_state: expected a coordinate name (" + known +
-                                    ") or one with _rate, found '" + key + "'");
-      }
-    }
-  }
+  if (!options.initial_state.empty()) apply_initial_state(FeatherStopDynamics(s.model).layout(), options, s.x);
   return s;
 }
 
 }  // namespace
 
-FeatherStopResult simulate(const FeatherStopModel& model, const RunOptions& options) {
-  check_options(options);
-  validate(model);
-  Start s = start_state(model, options);
-  const FeatherStopDynamics dyn(s.model);
+namespace {
+
+// The integration from x0 on a system and workspace (both simulate()s). locked_given: the gimbal held or free from
+// the start as `locked` says, no lockout events (an operating system's); else the model's lockout.
+FeatherStopResult integrate(const FeatherStopDynamics& dyn, DynamicsWorkspace& ws, const VectorXd& x0,
+                            const RunOptions& options, bool locked_given, bool locked) {
   const CoordinateLayout& L = dyn.layout();
   FeatherStopResult result;
   result.coordinate_names = L.names;
-  result.trim_collective = s.model.rotor.controls.collective.value(0.0);
+  result.trim_collective = ws.collective(0.0);
 
-  DynamicsWorkspace ws(dyn);
   Context ctx;
   ctx.dyn = &dyn;
   ctx.ws = &ws;
-  const auto& lock = s.model.rotor.gimbal.lockout;
+  const auto& lock = dyn.model().rotor.gimbal.lockout;
   const bool gimbal = L.a_prime >= 0;
-  ctx.locked = gimbal && lock.locked_from_start;
-  if (gimbal && !ctx.locked) {
+  ctx.locked = gimbal && (locked_given ? locked : lock.locked_from_start);
+  if (gimbal && !ctx.locked && !locked_given) {
     ctx.lock_time = lock.at_time >= 0 ? lock.at_time : -1;
     ctx.lock_speed = lock.below_rotor_speed >= 0 ? lock.below_rotor_speed : -1;
   }
-  VectorXd x = s.x;
+  VectorXd x = x0;
   // A lock already due at t = 0 (rotor speed below the trigger, or time 0) clamps at once.
   if (gimbal && !ctx.locked) {
     const auto mo = dyn.rotor_motion(0.0, x);
@@ -671,7 +680,7 @@ FeatherStopResult simulate(const FeatherStopModel& model, const RunOptions& opti
   // The step limit: the case's, else a tenth of the excitation's own time scale (a rotor at rest gives
   // the integrator nothing to resolve until the gust arrives; without a limit it coasts in steps longer
   // than the gust).
-  const double excitation_scale = excitation_time_scale(s.model, options.end_time);
+  const double excitation_scale = excitation_time_scale(dyn.model(), ws.gust(), ws.airspeed(), options.end_time);
   const double max_step = options.max_step > 0 ? options.max_step : excitation_scale / 10.0;
   Integrator_ integ(options, ctx, x, max_step);
   const bool roots_wanted = gimbal && !ctx.locked && (ctx.lock_time >= 0 || ctx.lock_speed >= 0);
@@ -680,14 +689,14 @@ FeatherStopResult simulate(const FeatherStopModel& model, const RunOptions& opti
   const auto samples = static_cast<long>(std::floor(options.end_time * options.sample_rate + 1e-9));
   const long progress_every = std::max(1L, samples / 20);
   // Corners of the collective schedule inside the run (prescribed pitch-rate jumps).
-  const auto& coll = s.model.rotor.controls.collective;
+  const auto& coll = dyn.model().rotor.controls.collective;
   std::vector<double> corners;
   for (double tc : coll.times())
     if (tc > 0.0 && tc <= options.end_time) corners.push_back(tc);
   // Starts, ends and jumps of the excitation (eqs. 142-152): stops where nothing jumps but the inputs'
   // smoothness (the collective rate is the same on both sides, so the corner step below is a plain restart).
   {
-    const auto ev = excitation_event_times(s.model, options.end_time);
+    const auto ev = excitation_event_times(dyn.model(), ws.gust(), ws.airspeed(), options.end_time);
     if (!ev.empty()) {
       corners.insert(corners.end(), ev.begin(), ev.end());
       std::sort(corners.begin(), corners.end());
@@ -786,6 +795,62 @@ FeatherStopResult simulate(const FeatherStopModel& model, const RunOptions& opti
   result.final_coordinates.assign(x.data(), x.data() + L.n);
   result.final_rates.assign(x.data() + L.n, x.data() + 2 * L.n);
   return result;
+}
+
+}  // namespace
+
+FeatherStopResult simulate(const FeatherStopModel& model, const RunOptions& options) {
+  check_options(options);
+  validate(model);
+  const Start s = start_state(model, options);
+  const FeatherStopDynamics dyn(s.model);
+  DynamicsWorkspace ws(dyn);
+  return integrate(dyn, ws, s.x, options, false, false);
+}
+
+FeatherStopResult simulate(const FeatherStopDynamics& system, DynamicsWorkspace& ws, const RunOptions& options,
+                           bool gimbal_locked) {
+  check_options(options);
+  const FeatherStopModel& m = system.model();
+  auto refuse = [](const std::string& what) {
+    throw std::invalid_argument("featherstop run on a system: " + what + " (an operating system: operating_model)");
+  };
+  if (m.rotor.controls.collective.times().size() > 1) refuse("the collective schedule must be constant");
+  if (m.rotor.gimbal.lockout.at_time >= 0.0 || m.rotor.gimbal.lockout.below_rotor_speed >= 0.0)
+    refuse("the gimbal lockout must be decided at the start (gimbal_locked)");
+  if (cyclic_excitation_active(m) || m.excitation.vane.oscillation.amplitude != 0.0)
+    refuse("no swept cyclic or vane oscillation (the gust is the workspace's)");
+  const bool rigid = std::any_of(m.wing_pylon.modes.begin(), m.wing_pylon.modes.end(), [](const auto& md) { return md.rigid_body; });
+  VectorXd x0;
+  // The trim's steady condition on the same system: interference and gust off (as the model path's trim system); the
+  // collective offset the trim's windmilling unknown; the rigid-body modes' balance at the start (rigid_body_balance:
+  // zero steady forces while it is formed); then the run's interference and gust back.
+  const Gust gust = ws.gust();
+  ws.set_interference(false);
+  ws.set_gust(Gust{});
+  ws.reset_steady_force();
+  if (options.initial == InitialCondition::trimmed) {
+    const TrimResult t = trim_on(system, ws, options, gimbal_locked);
+    ws.set_collective_offset(t.collective_offset);
+    x0 = t.x;
+  } else {
+    x0 = system.undeflected_state();
+  }
+  if (rigid) {
+    ws.set_steady_force(std::vector<double>(m.wing_pylon.modes.size(), 0.0));  // as rigid_body_balance's model
+    VectorXd xd(system.layout().state_size);
+    DynamicsOutputs o;
+    (void)system.rhs(0.0, x0.data(), gimbal_locked, xd.data(), ws, &o);
+    const VectorXd f = system.mass_matrix(0.0, x0, ws) * o.q_ddot;
+    std::vector<double> sf(m.wing_pylon.modes.size(), 0.0);
+    for (std::size_t i = 0; i < sf.size(); ++i)
+      if (m.wing_pylon.modes[i].rigid_body) sf[i] = -f(static_cast<Eigen::Index>(i));
+    ws.set_steady_force(sf);
+  }
+  ws.set_interference(true);
+  ws.set_gust(gust);
+  if (!options.initial_state.empty()) apply_initial_state(system.layout(), options, x0);
+  return integrate(system, ws, x0, options, true, gimbal_locked);
 }
 
 Linearization linearize(const FeatherStopModel& model, const RunOptions& options, double t) {

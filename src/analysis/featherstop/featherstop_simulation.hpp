@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/featherstop/featherstop_dynamics.hpp"  // FeatherStopDynamics, DynamicsWorkspace
 #include "analysis/featherstop/featherstop_validate.hpp"  // validate, FeatherStopModel
 #include "data/featherstop_run.hpp"  // RunOptions, FeatherStopResult
 
@@ -21,6 +22,17 @@ namespace ff::featherstop {
 /// Runs the simulation. Throws std::invalid_argument for an invalid model or options (validate());
 /// a blow-up is not an exception: the result says what happened and keeps every sample up to it.
 [[nodiscard]] FeatherStopResult simulate(const FeatherStopModel& model, const RunOptions& options);
+/// The same on a system built once and a workspace whose parameters are the run's (rotor speed, airspeed, constant
+/// collective, gust, tilt: DynamicsWorkspace::set_*), so that runs differing in those build no model or system:
+/// the feathering limits' gusts and maneuver angles at every rotor speed, the load-factor trim. The trimmed start
+/// (options.initial) iterates on the same workspace with the interference and gust off (the model path's trim
+/// system), then sets its collective offset; gimbal_locked: the gimbal held from the start (no lockout events).
+/// For a system of an operating model (operating_model: constant collective, lockout decided at the start, no swept
+/// cyclic or vane oscillation) without rigid-body modes; std::invalid_argument otherwise. The result is the one
+/// simulate() gives for the model with those values (test FeatheringLimits.OneSystemPerAnalysisAndEachRunIsTheRebuiltOnes).
+/// The workspace is left with the interference on and the trim's collective offset.
+[[nodiscard]] FeatherStopResult simulate(const FeatherStopDynamics& system, DynamicsWorkspace& ws, const RunOptions& options,
+                                         bool gimbal_locked);
 /// The feather-stop analysis entry point (the same as simulate).
 [[nodiscard]] FeatherStopResult run(const FeatherStopModel& model, const RunOptions& options);
 

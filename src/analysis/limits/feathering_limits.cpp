@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -139,6 +140,14 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
     if (progress) *progress << "limits: " << s << "\n" << std::flush;
   };
   result.wing_angle_of_attack = base.flight.wing_angle_of_attack;
+  // One feather-stop system for the whole analysis (built at the first rotor speed that gets that far; a model that
+  // fails its check fails every point the same way): every rotor speed, windmilling collective, gust and maneuver
+  // angle below is a parameter of its workspaces (the trim's, and `ws` for the runs), as in a system built from
+  // operating_model at that rpm with the gust or tilted() angles: no model copy or rebuilt system per run.
+  FeatherStopModel model = base;
+  model.rotor.load_station_radius = q.load_station_radius;
+  std::optional<stability::OperatingSystem> system;
+  std::optional<featherstop::DynamicsWorkspace> ws;
   for (const double omega : q.rotor_speeds) {
     LimitsPoint p;
     p.rotor_speed = omega;
@@ -154,24 +163,34 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
     try {
       // Constant rpm at the windmilling collective (zero rotor torque: the collective a slow feathering passes
       // through at this rpm; at 0 rpm zero aerodynamic torque at rest, the feathered collective).
-      FeatherStopModel op = featherstop::operating_model(base, omega, q.airspeed);
-      op.rotor.load_station_radius = q.load_station_radius;
+      if (!system) {
+        system.emplace(model, omega, q.airspeed);
+        ws.emplace(system->dynamics());
+      }
+      const FeatherStopModel& op = system->model();  // the rotor speed, collective, gust and tilt: ws's parameters
       stability::TrimSettings ts = q.trim;
       ts.windmilling = true;
-      const auto eq = stability::trim_equilibrium(op, ts);
+      const auto eq = stability::trim_equilibrium(*system, omega, q.airspeed, ts);
       p.collective = eq.collective;
       p.trim_torque = eq.torque;
-      op.rotor.controls.collective = rotor::CollectiveSchedule::constant(eq.collective);
+      ws->set_rotor_speed(omega);
+      ws->set_airspeed(q.airspeed);
+      ws->set_collective(eq.collective);
+      ws->set_collective_offset(0.0);
+      const bool locked = system->gimbal_locked(omega);
       say(fmt::format("{}: windmilling collective {:.2f} deg", where, eq.collective / kDegToRad));
 
       featherstop::RunOptions ro = options;
       ro.progress = nullptr;
       ro.initial = featherstop::InitialCondition::trimmed;
       ro.trim.windmilling = false;
-      auto simulate = [&](const std::string& name, const FeatherStopModel& m, double end) {
+      // one run: the gust (none: Gust{}) and the wing and shaft angle increment (NaN: none) set on the workspace
+      auto simulate = [&](const std::string& name, const featherstop::Gust& gust, double tilt, double end) {
         ro.end_time = end;
         say(fmt::format("{}: run {} to {:.3f} s", where, name, end));
-        FeatherStopResult r = featherstop::simulate(m, ro);
+        ws->set_gust(gust);
+        ws->set_tilt(tilt);
+        FeatherStopResult r = featherstop::simulate(system->dynamics(), *ws, ro, locked);
         LimitsRun lr;
         lr.name = name;
         lr.summary = r.summary;
@@ -241,16 +260,17 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
                                       100.0 * flo / allowable));
         return lo;
       };
-      auto with_gust = [&](double amplitude, featherstop::GustProfile shape) {
-        FeatherStopModel m = op;
-        auto& v = m.excitation.gust.vertical;  // upward (eq. 142)
+      auto gust_of = [&](double amplitude, featherstop::GustProfile shape) {
+        featherstop::Gust g;
+        auto& v = g.vertical;  // upward (eq. 142)
         v.shape = shape;
         v.amplitude = amplitude;
         v.start_time = q.settle_time;
         v.length = q.gust_length;
-        return m;
+        return g;
       };
-      const FeatherStopResult steady = simulate("steady", op, steady_end);
+      const double no_tilt = std::nan("");
+      const FeatherStopResult steady = simulate("steady", featherstop::Gust{}, no_tilt, steady_end);
       if (!steady.summary.ok()) throw SolverError("the no-gust run stopped: " + steady.summary.message);
       const StationHistory H0 = station_history(steady, nb);
       const std::size_t g0 = index_at(H0.time, q.settle_time), g1 = index_at(H0.time, gust_end + 1e-12);
@@ -269,7 +289,7 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
       // ---- gust: the increment per unit gust, its linearity (1-cosine), the limit gust up and down; the sharp-edged
       // gust (a step at settle_time, held) over the same window
       auto gust_limits = [&](featherstop::GustProfile shape, const std::string& tag, GustLimits& out) {
-        const FeatherStopResult g = simulate("gust" + tag, with_gust(q.gust_amplitude, shape), gust_end);
+        const FeatherStopResult g = simulate("gust" + tag, gust_of(q.gust_amplitude, shape), no_tilt, gust_end);
         const std::size_t run = p.runs.size() - 1;
         if (!g.summary.ok()) return;
         const StationHistory H = station_history(g, nb);
@@ -280,7 +300,7 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
         out.increment_per_unit_gust = peak_of(zero_like(D), D, g0, n, 1.0, false);
         if (q.linearity_ratio > 0.0 && shape == featherstop::GustProfile::one_minus_cosine) {
           const double a2 = q.linearity_ratio * q.gust_amplitude;
-          const FeatherStopResult g2 = simulate("gust_small", with_gust(a2, shape), gust_end);
+          const FeatherStopResult g2 = simulate("gust_small", gust_of(a2, shape), no_tilt, gust_end);
           if (g2.summary.ok()) {
             const StationHistory H2 = station_history(g2, nb);
             mark(p.runs.size() - 1, H2, zero_like(H2), 0.0, g0, std::min(n, H2.time.size()));
@@ -294,7 +314,7 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
         out.limit_gust_up = out.limit_gust_up_linear = limit_scale(B, D, g0, n, p.gust_allowable, +1);
         out.limit_gust_down = out.limit_gust_down_linear = -limit_scale(B, D, g0, n, p.gust_allowable, -1);
         auto gust_peak = [&](const std::string& name, double u) {
-          const FeatherStopResult c = simulate(name, with_gust(u, shape), gust_end);
+          const FeatherStopResult c = simulate(name, gust_of(u, shape), no_tilt, gust_end);
           if (!c.summary.ok()) return -1.0;
           const StationHistory Hc = station_history(c, nb);
           mark(p.runs.size() - 1, Hc, zero_like(Hc), 0.0, g0, std::min(n, Hc.time.size()));
@@ -352,10 +372,9 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
         StationHistory Hn;
         double n_at = 0.0;
         auto maneuver_at = [&](const std::string& name, double da) {
-          FeatherStopModel mm = tilted(op, da);
-          const FeatherStopResult r = simulate(name, mm, maneuver_end);
+          const FeatherStopResult r = simulate(name, featherstop::Gust{}, da, maneuver_end);
           if (!r.summary.ok()) return -1.0;
-          const SideLift ln = side_lift(mm, r, s0, s1, w0, w1);
+          const SideLift ln = side_lift(op, r, s0, s1, w0, w1, da);
           p.wing_lift_increment = ln.wing - l1.wing;
           p.rotor_lift_increment = ln.rotor - l1.rotor;
           n_at = 1.0 + 2.0 * (p.wing_lift_increment + p.rotor_lift_increment) / q.weight;

@@ -39,6 +39,9 @@ using featherstop::tilted;
 
 /// Every rotor speed of the request: the windmilling collective, the no-gust, gust and maneuver runs, the
 /// limits. A point that fails keeps its row (its Summary says why). `progress`: one line per run (may be null).
+/// One feather-stop system for the whole request (stability::OperatingSystem): the rotor speed, windmilling
+/// collective, gust and maneuver angle of every run are parameters of its workspaces (featherstop::simulate on a
+/// system), so N rotor speeds with their gust and maneuver runs build one FeatherStopDynamics.
 [[nodiscard]] FeatheringLimitsResult run(const featherstop::FeatherStopModel& base,
                                          const featherstop::RunOptions& options, const FeatheringLimitsRequest& request,
                                          std::ostream* progress = nullptr);
