@@ -11,6 +11,7 @@
 #include "aero/airfoil_table.hpp"
 #include "analysis/featherstop/featherstop_dynamics.hpp"
 #include "analysis/featherstop/featherstop_excitation.hpp"
+#include "analysis/featherstop/featherstop_maneuver.hpp"  // tilted
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "core/units.hpp"
 
@@ -427,6 +428,37 @@ TEST(FeatherStopRigidBody, APlungeRateDecaysAtTheWingLiftRateFromABalancedStart)
   // without the balance the steady lift would accelerate it: the check can fail
   EXPECT_GT(std::abs(0.5 * kRho * U * U * 2.0 * kChordW * kLengthW * kSlopeW * 3.0 * kDegToRad / kMass * t * t / 2.0),
             0.1 * expected);
+}
+
+// The rigid-body balance on a system built once (issue 9): a trimmed run at 3 deg with the wing 1 deg up and a
+// 1-cosine gust as workspace parameters (set_tilt, set_gust; the steady force formed at that run's own start,
+// set_steady_force) is the run of the model tilted() with the gust in it, every sample of every channel to the last
+// bit: the same arithmetic (no tolerance). Without the balance the steady lift would accelerate the plunge: the
+// comparison fails.
+TEST(FeatherStopRigidBody, ARunOnASystemBalancesItsOwnStartAsTheModelRunDoes) {
+  FeatherStopModel m = rigid_aircraft(60.0);
+  m.flight.wing_angle_of_attack = 3.0 * kDegToRad;
+  RunOptions o;
+  o.end_time = 0.25;
+  o.sample_rate = 200.0;
+  o.initial = InitialCondition::trimmed;
+  Gust g;
+  g.vertical = {GustProfile::one_minus_cosine, 0.5, 0.0, 0.05, 6.0};
+  const double dalpha = 1.0 * kDegToRad;
+  const FeatherStopDynamics system(m);
+  DynamicsWorkspace ws(system);
+  ws.set_gust(g);
+  ws.set_tilt(dalpha);
+  const FeatherStopResult reused = simulate(system, ws, o, false);
+  FeatherStopModel own = tilted(m, dalpha);
+  own.excitation.gust = g;
+  const FeatherStopResult rebuilt = simulate(own, o);
+  ASSERT_EQ(reused.summary.status, ff::Status::ok) << reused.summary.message;
+  ASSERT_EQ(rebuilt.summary.status, ff::Status::ok) << rebuilt.summary.message;
+  ASSERT_EQ(reused.channels.size(), rebuilt.channels.size());
+  for (std::size_t c = 0; c < reused.channels.size(); ++c)
+    EXPECT_TRUE(reused.channels[c].values == rebuilt.channels[c].values) << reused.channels[c].name;
+  EXPECT_GT(std::abs(channel(reused, "q1").values.back()), 0.0);  // the gust moved the plunge
 }
 
 TEST(FeatherStopExcitation, ZeroAmplitudesChangeNothingBitwise) {
