@@ -19,7 +19,8 @@ and blades: the governing one).
 Each evidence item states its quantity's sense: "higher" when a larger value is favourable (a stability boundary, a
 divergence speed, a limit), "lower" when a smaller one is (a vibration peak). Agreement: the report's guideline
 says whether raising the parameter is favourable ("+"), unfavourable ("-") or of small influence ("small": within
-SMALL of no change).
+SMALL of no change); "none" where the report says nothing of that characteristic (the row is computed, its
+"agrees" is "no statement").
 """
 import csv
 import json
@@ -47,8 +48,32 @@ WING_LIMITS = ("wing stiffness: \"The influence on gust and maneuver limits is s
                "loads are more critical\" (IV.B.3, l. 3201)")
 SPACING_LIMITS = ("wing-rotor spacing: \"The influence on gust and maneuver limits is small since the blade is "
                   "critical\" (IV.B.4, l. 3225)")
+HUB_LIMITS_FEATHERING = ("Table IX: hub type affects the gust and maneuver limits; of feathering the report says only: "
+                         "the hingeless rotor's blade loads \"may result in maneuver limit during feathering, in the "
+                         "same range as those of the stiffer, gimbaled semirigid prop rotor\" (IV.B.2.d, l. 3179)")
+HUB_GUST_FEATHERING = ("Table IX: hub type affects the gust and maneuver limits; the gust limit during feathering of "
+                       "the hingeless rotor is not discussed (IV.B.2.d speaks of folding, l. 3177)")
+SWEEP_LIMITS = ("wing-rotor spacing, \"two means ... wing sweep and mast length\": \"The influence on gust and maneuver "
+                "limits is small since the blade is critical\" (IV.B.4, l. 3225)")
+INCIDENCE_LIMITS = ("pylon incidence: \"+-5 degrees of incidence reduces the response by about 25 percent. However this "
+                    "approach to reducing response is limited by blade load considerations\" (IV.B.5, l. 3243)")
 LIMIT_GUST = [f"limit_gust_f{f}_b{b}" for f in (0, 30, 60, 90) for b in (1, 2, 3)]
 LIMIT_N = [f"limit_n_f{f}_b{b}" for f in (0, 30, 60, 90) for b in (1, 2, 3)]
+# The feathering limits (ARAP06 at constant rpm; the smallest over 20-80 % hover rpm).
+FEATHERING_GUST = [f"limit_gust_{p}" for p in (20, 40, 60, 80)]
+FEATHERING_N = [f"limit_n_{p}" for p in (20, 40, 60, 80)]
+
+
+def feathering(parameter, low, high, report, expected, gust_expected=None, gust_report=None):
+    """The two feathering-limits rows (gust, maneuver) of one parameter from table9_limits_feathering.yaml."""
+    return [dict(parameter=parameter, characteristic="limits, gust while feathering",
+                 study="study_table9_limits_feathering", low=low, high=high, quantity=FEATHERING_GUST, sense="higher",
+                 report=gust_report or report, expected=gust_expected or expected),
+            dict(parameter=parameter, characteristic="limits, maneuver while feathering",
+                 study="study_table9_limits_feathering", low=low, high=high, quantity=FEATHERING_N, sense="higher",
+                 report=report, expected=expected)]
+
+
 EVIDENCE = [
     dict(parameter="Disc loading", characteristic="stability, gimbal free, mid rpm",
          study="study_fig88_disc_loading_free", low="dl12_free", high="dl20_free", quantity="boundary_2",
@@ -131,6 +156,16 @@ EVIDENCE = [
     dict(parameter="Wing-rotor spacing (mast length)", characteristic="limits, maneuver while folding",
          study="study_table9_limits_folding", low="mast100", high="mast144", quantity=LIMIT_N, sense="higher",
          report=SPACING_LIMITS, expected="small"),
+    # The limits column during feathering (examples/d270a/studies/table9_limits_feathering.yaml: ARAP06 at 175 kt,
+    # 20-80 % hover rpm, the fold hinge lug's allowables; the smallest limit over the rotor speeds).
+    *feathering("Proprotor blade stiffness and hub type", "hingeless", "d270a", HUB_LIMITS_FEATHERING, "small",
+                gust_expected="none", gust_report=HUB_GUST_FEATHERING),
+    *feathering("Disc loading", "dl12", "dl20", DL_LIMITS, "small"),
+    *feathering("Wing stiffness (torsion)", "gj0.5", "gj2", WING_LIMITS, "small"),
+    *feathering("Wing-rotor spacing (mast length)", "mast100", "mast144", SPACING_LIMITS, "small"),
+    *feathering("Wing forward sweep", "sweep0", "sweep12", SWEEP_LIMITS, "small"),
+    *feathering("Pylon incidence (0 -> +5 deg)", "d270a", "inc5", INCIDENCE_LIMITS, "-"),
+    *feathering("Pylon incidence (0 -> -5 deg)", "d270a", "inc-5", INCIDENCE_LIMITS, "-"),
     dict(parameter="Feathering time", characteristic="response, 1 s -> 3 s",
          study="study_fig82_feathering_time", low="t2=1.2_end_time=2.2", high="t2=3.2_end_time=4.2",
          quantity="ca_acc_z", sense="lower",
@@ -201,7 +236,9 @@ def assess(root, item):
     row["relative_change"] = f"{change:+.3f}"
     gain = change if item["sense"] == "higher" else -change
     row["favourable"] = "small" if abs(change) < SMALL else ("yes" if gain > 0 else "no")
-    if item["expected"] == "small":
+    if item["expected"] == "none":
+        row["agrees"] = "no statement"
+    elif item["expected"] == "small":
         row["agrees"] = "yes" if abs(change) < SMALL else "no"
     else:
         want = 1.0 if item["expected"] == "+" else -1.0

@@ -79,6 +79,20 @@ r = lr[("dl12 -> dl20", "limits, maneuver while folding")]
 assert (r["relative_change"], r["favourable"], r["agrees"]) == ("+0.000", "small", "yes"), r
 r = lr[("gj0.5 -> gj2", "limits, gust while folding")]
 assert r["agrees"] == "not computed" and "no case gj0.5" in r["note"], r
+# The feathering limits rows: the smallest over the rotor speeds; hub type's gust row has no report statement
+# ("none": computed, "no statement"), its maneuver row "small" (l. 3179).
+fg = {f"limit_gust_{p}": 800.0 for p in (20, 40, 60, 80)}
+fn = {f"limit_n_{p}": 1.2 for p in (20, 40, 60, 80)}
+study("limits/study_table9_limits_feathering", {"hingeless": ("ok", {**fg, **fn, "limit_gust_20": 1000.0}),
+                                               "d270a": ("ok", {**fg, **fn, "limit_gust_60": 600.0, "limit_n_80": 1.05})})
+subprocess.run([sys.executable, script, lim], check=True, stdout=subprocess.DEVNULL)
+with open(os.path.join(lim, "table_ix.csv"), newline="") as f:
+    fr = {(r["cases"], r["characteristic"]): r for r in csv.DictReader(f) if r["study"] == "study_table9_limits_feathering"}
+r = fr[("hingeless -> d270a", "limits, gust while feathering")]
+assert (r["low"], r["high"], r["relative_change"], r["favourable"], r["agrees"]) == ("800", "600", "-0.250", "no",
+                                                                                    "no statement"), r
+r = fr[("hingeless -> d270a", "limits, maneuver while feathering")]
+assert (r["relative_change"], r["favourable"], r["agrees"]) == ("-0.125", "no", "no"), r
 assert os.path.isfile(os.path.join(work, "table_ix.md"))
 # A case that is not ok but has its boundary (a point that did not trim elsewhere): compared, its status noted.
 partial = os.path.join(work, "partial")
