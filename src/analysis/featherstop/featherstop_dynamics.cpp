@@ -672,7 +672,7 @@ struct Evaluation {
   const BladeModeStiffness* stiffness = nullptr;  // the workspace's (its collective), else the system's
   // The workspace's operating point (DynamicsWorkspace::set_*): NaN / true: the model's.
   double fixed_collective = std::nan(""), rotor_speed = std::nan(""), airspeed = 0;
-  bool interference = true, blade_aero = true;
+  bool interference = true, blade_aero = true, oscillation = true;
   // The workspace's gust (set_gust; else the model's) and the angles set_tilt raises (else the model's).
   const Gust* gust_input = nullptr;
   const std::vector<double>* steady_force = nullptr;  // set_steady_force's (null: the model's)
@@ -802,7 +802,7 @@ struct DynamicsWorkspace::Impl {
   // collective (none: the system's), the operating point (rotor speed, airspeed, interference, blade strips).
   const FeatherStopDynamics* dynamics = nullptr;
   double collective_offset = 0, fixed_collective = std::nan(""), rotor_speed = std::nan(""), airspeed = 0;
-  bool interference = true, blade_aero = true;
+  bool interference = true, blade_aero = true, oscillation = true;
   std::optional<BladeModeStiffness> stiffness;
   Gust gust;                                       // set_gust's (used once has_gust)
   bool has_gust = false;
@@ -824,6 +824,7 @@ struct DynamicsWorkspace::Impl {
     e.airspeed = airspeed;
     e.interference = interference;
     e.blade_aero = blade_aero;
+    e.oscillation = oscillation;
     e.stiffness = stiffness ? &*stiffness : nullptr;
     e.gust_input = has_gust ? &gust : &dynamics->model().excitation.gust;
     e.conversion_angle = conversion_angle;
@@ -931,6 +932,7 @@ double DynamicsWorkspace::collective(double t) const {
   return c;
 }
 void DynamicsWorkspace::set_blade_aerodynamics(bool on) { impl->blade_aero = on; }
+void DynamicsWorkspace::set_oscillation(bool on) { impl->oscillation = on; }
 DynamicsWorkspace::DynamicsWorkspace(DynamicsWorkspace&&) noexcept = default;
 
 FeatherStopDynamics::RotorMotion FeatherStopDynamics::rotor_motion(double t, const VectorXd& x,
@@ -1031,7 +1033,7 @@ struct FeatherStopDynamics::Excitation {
   void add(const Context<S>& c, Evaluation<S>& e) const {
     const FeatherStopModel& model = c.d.model_;
     e.gust = gust_active(*e.gust_input) ? gust_velocity(*e.gust_input, e.time, e.airspeed) : Vector3d::Zero();
-    e.cyclic_active = cyclic_excitation_active(model);
+    e.cyclic_active = e.oscillation && cyclic_excitation_active(model);
     for (auto& v : e.cyclic_pitch_rate) v = S(0.0);
     e.cyclic = cyclic_pitch(model, e.time);
   }
@@ -1351,7 +1353,8 @@ struct FeatherStopDynamics::Vane {
     const FeatherStopDynamics& d = c.d;
     if (!vane_active(d.model_) || !(d.model_.flight.density > 0.0) || d.layout_.wing_modes == 0) return;
     const auto& vane = d.model_.excitation.vane;
-    const VaneLoadOf<S> vl = vane_load_of(d.model_, *e.gust_input, e.conversion_angle, e.airspeed, e.time, e.q(), e.qd());
+    const VaneLoadOf<S> vl = vane_load_of(d.model_, *e.gust_input, e.conversion_angle, e.airspeed, e.time, e.q(), e.qd(),
+                                          e.oscillation);
     for (int j = 0; j < d.layout_.wing_modes; ++j) {
       const auto jj = static_cast<std::size_t>(j);
       const S gf = vane.phi_x[jj] * vl.force[0] + vane.phi_y[jj] * vl.force[1] + vane.phi_z[jj] * vl.force[2];
@@ -2049,8 +2052,13 @@ void FeatherStopDynamics::station_loads(const Eigen::Ref<const VectorXd>& q, con
 
 VectorXd FeatherStopDynamics::collective_corner(double t, const VectorXd& x, double rate_before, double rate_after,
                                                 bool gimbal_locked) const {
-  const CoordinateLayout& L = layout_;
   DynamicsWorkspace ws(*this);
+  return collective_corner(t, x, rate_before, rate_after, gimbal_locked, ws);
+}
+
+VectorXd FeatherStopDynamics::collective_corner(double t, const VectorXd& x, double rate_before, double rate_after,
+                                                bool gimbal_locked, DynamicsWorkspace& ws) const {
+  const CoordinateLayout& L = layout_;
   Evaluation<double>& e = ws.impl->value;
   ws.impl->parameters(e);
   evaluate(t, x.data(), gimbal_locked, e, false, rate_before);
@@ -2079,6 +2087,11 @@ VectorXd FeatherStopDynamics::collective_corner(double t, const VectorXd& x, dou
 
 double FeatherStopDynamics::kinetic_energy(double t, const VectorXd& x, double collective_rate, bool gimbal_locked) const {
   DynamicsWorkspace ws(*this);
+  return kinetic_energy(t, x, collective_rate, gimbal_locked, ws);
+}
+
+double FeatherStopDynamics::kinetic_energy(double t, const VectorXd& x, double collective_rate, bool gimbal_locked,
+                                           DynamicsWorkspace& ws) const {
   ws.impl->parameters(ws.impl->value);
   evaluate(t, x.data(), gimbal_locked, ws.impl->value, false, collective_rate);
   return ws.impl->value.kinetic;

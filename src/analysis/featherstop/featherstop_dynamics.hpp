@@ -108,6 +108,9 @@ class DynamicsWorkspace {
   /// false: no blade airloads, as a model without airfoils (the stability's rotor derivatives: with and
   /// without the blade strips).
   void set_blade_aerodynamics(bool on);
+  /// false: the swept cyclic (eqs. 143-150) and the vane oscillation (eq. 151) off, the vane's steady incidence
+  /// kept: the steady condition a trim iterates on.
+  void set_oscillation(bool on);
 
   // The excitation and attitude of a time-domain run on a system built once (the feathering limits: every gust
   // size and shape and every maneuver angle on one system; featherstop::simulate on a system).
@@ -192,9 +195,15 @@ class FeatherStopDynamics {
   /// -M_ff^-1 (dp/d theta_c_dot) (rate_after - rate_before). Returns the state after the jump.
   [[nodiscard]] Eigen::VectorXd collective_corner(double t, const Eigen::VectorXd& x, double rate_before,
                                                   double rate_after, bool gimbal_locked) const;
+  /// The same at the workspace's parameters (its collective offset).
+  [[nodiscard]] Eigen::VectorXd collective_corner(double t, const Eigen::VectorXd& x, double rate_before,
+                                                  double rate_after, bool gimbal_locked, DynamicsWorkspace& ws) const;
   /// Kinetic energy at (t, x) with the collective rate given (for the energy jump at a corner) [J].
   [[nodiscard]] double kinetic_energy(double t, const Eigen::VectorXd& x, double collective_rate,
                                       bool gimbal_locked) const;
+  /// The same at the workspace's parameters.
+  [[nodiscard]] double kinetic_energy(double t, const Eigen::VectorXd& x, double collective_rate, bool gimbal_locked,
+                                      DynamicsWorkspace& ws) const;
 
   /// Rotor azimuth, speed and acceleration at t (prescribed schedule, or the state when free).
   struct RotorMotion {

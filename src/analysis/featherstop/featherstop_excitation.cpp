@@ -145,7 +145,7 @@ template VaneLoadOf<double> vane_load_of(const FeatherStopModel&, double, double
 
 template <class S>
 VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, const Gust& gust, double conversion_angle, double airspeed,
-                           double t, const S* q, const S* q_dot) {
+                           double t, const S* q, const S* q_dot, bool oscillation) {
   using std::atan2;
   using std::cos;
   using std::sin;
@@ -171,8 +171,8 @@ VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, const Gust& gust, doub
   const S v_T = -air_x;  // along the flight path, as the wing strips' eq. 97
   const S v_P = -air_z;  // upward into the lower surface (Z_F down), as eq. 96
   const S phi = atan2(v_P, v_T);
-  const SweptValue osc = swept_harmonic(vane.oscillation, vane.phase, vane.start_time, t, false);
-  r.incidence = theta_p + vane.steady_incidence + osc.value + phi;  // eqs. 151-152
+  const double osc = oscillation ? swept_harmonic(vane.oscillation, vane.phase, vane.start_time, t, false).value : 0.0;
+  r.incidence = theta_p + vane.steady_incidence + osc + phi;  // eqs. 151-152
   r.lift = 0.5 * model.flight.density * (v_T * v_T + v_P * v_P) * vane.area * vane.lift_slope * r.incidence;
   // Lift normal to the relative wind (cos(phi), 0, sin(phi)) toward -E3 (up) at phi = 0.
   r.force[0] = r.lift * sin(phi);
@@ -181,9 +181,9 @@ VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, const Gust& gust, doub
   return r;
 }
 template VaneLoadOf<double> vane_load_of(const FeatherStopModel&, const Gust&, double, double, double, const double*,
-                                         const double*);
+                                         const double*, bool);
 template VaneLoadOf<JacobianDual> vane_load_of(const FeatherStopModel&, const Gust&, double, double, double,
-                                               const JacobianDual*, const JacobianDual*);
+                                               const JacobianDual*, const JacobianDual*, bool);
 
 template <class S>
 TailLoadOf<S> tail_load_of(const FeatherStopModel& model, const Gust& gust, double airspeed, double t, const S* q,

@@ -60,10 +60,11 @@ struct VaneLoadOf {
 };
 template <class S>
 VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, double airspeed, double t, const S* q, const S* q_dot);
-/// The same with the gust and the pylon's conversion angle in place of the model's (a workspace's parameters).
+/// The same with the gust and the pylon's conversion angle in place of the model's (a workspace's parameters);
+/// oscillation false: the vane at its steady incidence (DynamicsWorkspace::set_oscillation).
 template <class S>
 VaneLoadOf<S> vane_load_of(const FeatherStopModel& model, const Gust& gust, double conversion_angle, double airspeed,
-                           double t, const S* q, const S* q_dot);
+                           double t, const S* q, const S* q_dot, bool oscillation = true);
 /// The horizontal tail's (WingPylon::tail) force in fixed axes X_F, Z_F from the modal coordinates: quasi-steady
 /// lift normal to the air relative to the tail, as the vane's; the gust meets it with the wing.
 template <class S>
