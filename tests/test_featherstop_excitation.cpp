@@ -461,6 +461,34 @@ TEST(FeatherStopRigidBody, ARunOnASystemBalancesItsOwnStartAsTheModelRunDoes) {
   EXPECT_GT(std::abs(channel(reused, "q1").values.back()), 0.0);  // the gust moved the plunge
 }
 
+// The trimmed start is the steady condition (eqs. 142-152): the swept cyclic (its cosine at full amplitude from t0 = 0,
+// eqs. 145-146) and the vane oscillation are off while the trim iterates on the run's one system
+// (DynamicsWorkspace::set_oscillation), the vane's steady incidence on: the start equals, to the last bit, that of
+// the model without them (the same arithmetic, no tolerance). With the cyclic left on in the trim the gimbal's
+// trimmed flap moves and the comparison fails.
+TEST(FeatherStopExcitation, TheTrimmedStartIsTheSteadyConditionWithoutTheOscillation) {
+  FeatherStopModel m = with_vane(60.0);
+  add_rotor(m, 2.0 * kDegToRad);
+  m.rotor.flapping = FlappingModel::gimbal;
+  m.rotor.gimbal.restraint = rotor::HubRestraint{2000.0, 2000.0};
+  m.excitation.vane.steady_incidence = 0.02;
+  FeatherStopModel z = m;
+  z.excitation.cyclic.start_time = 0.0;
+  z.excitation.cyclic.lateral_cos = {0.02, 30.0, 10.0};
+  z.excitation.vane.oscillation = {0.01, 30.0, 0.0};
+  RunOptions o;
+  o.end_time = 0.01;
+  o.sample_rate = 100.0;
+  o.initial = InitialCondition::trimmed;
+  const auto a = simulate(m, o), b = simulate(z, o);
+  ASSERT_EQ(a.summary.status, ff::Status::ok) << a.summary.message;
+  ASSERT_EQ(b.summary.status, ff::Status::ok) << b.summary.message;
+  const std::size_t nx = 2 * a.coordinate_names.size();  // the coordinates and their rates come first
+  for (std::size_t c = 0; c < nx; ++c) EXPECT_EQ(a.channels[c].values.front(), b.channels[c].values.front()) << a.channels[c].name;
+  EXPECT_NE(channel(a, "q1").values.front(), 0.0);  // the vane's steady lift holds the trimmed wing
+  EXPECT_NE(channel(a, "a_prime").values.back(), channel(b, "a_prime").values.back());  // the cyclic acted in the run
+}
+
 TEST(FeatherStopExcitation, ZeroAmplitudesChangeNothingBitwise) {
   FeatherStopModel m = wing_only(60.0);
   add_rotor(m, 2.0 * kDegToRad);

@@ -178,12 +178,28 @@ TEST(FeatherStopSimAero, WindmillingTrimSolvesTheCollectiveForZeroTorque) {
   opt.trim.windmilling = true;
   opt.end_time = 0.02;
   opt.sample_rate = 100.0;
+  const long before = FeatherStopDynamics::built_count();
   const auto r = simulate(m, opt);
+  // One system per run: the trim (its collective offset a workspace parameter), the start and the run on it.
+  EXPECT_EQ(FeatherStopDynamics::built_count() - before, 1);
   ASSERT_EQ(r.summary.status, ff::Status::ok) << r.summary.message;
   const double theta_134 = rotor::windmilling_collective(U, kR, kOmega, 0.0, 0.0);
   std::printf("windmilling collective: trim %.5f rad, eq. 134 %.5f rad\n", r.trim_collective, theta_134);
   EXPECT_LT(std::abs(channel(r, "rotor_torque").values.front()), 1e-6 * std::abs(channel(r, "rotor_thrust").values.front()) * kR + 1e-9);
   EXPECT_LT(std::abs(r.trim_collective - theta_134), 0.05 * theta_134);
+  // A collective schedule (flat to 5 ms, then 0.5 rad/s): the trim at t = 0 is the same arithmetic (equal to the last
+  // bit), and the offset moves the whole schedule, schedule(t) + offset at every sample, across its corner too.
+  {
+    FeatherStopModel ms = m;
+    const double th = m.rotor.controls.collective.value(0.0);
+    ms.rotor.controls.collective = rotor::CollectiveSchedule({0.0, 0.005, 0.02}, {th, th, th + 0.0075});
+    const auto rs = simulate(ms, opt);
+    ASSERT_EQ(rs.summary.status, ff::Status::ok) << rs.summary.message;
+    EXPECT_EQ(rs.trim_collective, r.trim_collective);
+    const auto& c = channel(rs, "collective").values;
+    for (std::size_t k = 0; k < rs.time.size(); ++k)  // 1e-12 rad: the sum's rounding
+      EXPECT_NEAR(c[k], ms.rotor.controls.collective.value(rs.time[k]) + (r.trim_collective - th), 1e-12) << rs.time[k];
+  }
   // The same with the rotor speed free (the psi equation is the zero-torque residual): the trimmed rotor
   // keeps its speed, and the collective is the same.
   m.rotor.speed.mode = RotorSpeedMode::free;

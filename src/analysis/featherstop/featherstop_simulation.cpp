@@ -53,16 +53,6 @@ void check_options(const RunOptions& o) {
   if (!(o.trim.tolerance > 0.0)) bad("trim.tolerance", "> 0", o.trim.tolerance);
 }
 
-FeatherStopModel with_collective_offset(const FeatherStopModel& m, double offset) {
-  if (offset == 0.0) return m;
-  FeatherStopModel r = m;
-  auto times = m.rotor.controls.collective.times();
-  auto values = m.rotor.controls.collective.values();
-  for (double& v : values) v += offset;
-  r.rotor.controls.collective = rotor::CollectiveSchedule(times, values);
-  return r;
-}
-
 // Static equilibrium at t = 0 of every coordinate except the azimuth (rates zero, rotor at its initial
 // speed), optionally with the collective for zero rotor torque. Newton with a central-difference Jacobian.
 struct TrimResult {
@@ -137,19 +127,6 @@ TrimResult trim_on(const FeatherStopDynamics& dyn0, DynamicsWorkspace& ws, const
   for (std::size_t k = 0; k < unknown.size(); ++k) t.x(unknown[k]) = z(static_cast<Eigen::Index>(k));
   t.collective_offset = wind ? z(nu - 1) : 0.0;
   return t;
-}
-
-TrimResult trim(const FeatherStopModel& model, const RunOptions& opt) {
-  const bool locked0 = model.rotor.flapping == FlappingModel::gimbal && model.rotor.gimbal.lockout.locked_from_start;
-  FeatherStopModel base = model;
-  base.interference.enabled = false;  // axisymmetric equilibrium (see docs)
-  // The steady condition before any gust or excitation (eqs. 142-152); the vane's steady incidence stays.
-  base.excitation.gust = Gust{};
-  base.excitation.cyclic = CyclicExcitation{};
-  base.excitation.vane.oscillation.amplitude = 0.0;
-  const FeatherStopDynamics dyn0(base);
-  DynamicsWorkspace ws(dyn0);
-  return trim_on(dyn0, ws, opt, locked0);
 }
 
 // ------------------------------------------------------------------------------------- SUNDIALS glue
@@ -562,29 +539,6 @@ class Recorder {
   std::vector<double> tip_flap_, tip_lag_;  // each blade mode's phi_eta, phi_xi at r = R
 };
 
-// The rigid-body modes' steady force (WingPylon::steady_force): the opposite of their generalized force at the
-// start x of the steady condition (as the trim's: no interference, gust or excitation), so that the start is an
-// equilibrium of them too (the small-perturbation flight-dynamics assumption: weight and trim hold the aircraft).
-void rigid_body_balance(FeatherStopModel& model, const VectorXd& x) {
-  auto& wp = model.wing_pylon;
-  if (std::none_of(wp.modes.begin(), wp.modes.end(), [](const auto& m) { return m.rigid_body; })) return;
-  wp.steady_force.assign(wp.modes.size(), 0.0);
-  FeatherStopModel base = model;
-  base.interference.enabled = false;
-  base.excitation.gust = Gust{};
-  base.excitation.cyclic = CyclicExcitation{};
-  base.excitation.vane.oscillation.amplitude = 0.0;
-  const FeatherStopDynamics dyn(base);
-  const bool locked0 = model.rotor.flapping == FlappingModel::gimbal && model.rotor.gimbal.lockout.locked_from_start;
-  DynamicsWorkspace ws(dyn);
-  VectorXd xd(dyn.layout().state_size);
-  DynamicsOutputs o;
-  (void)dyn.rhs(0.0, x.data(), locked0, xd.data(), ws, &o);
-  const VectorXd f = dyn.mass_matrix(0.0, x, ws) * o.q_ddot;
-  for (std::size_t i = 0; i < wp.modes.size(); ++i)
-    if (wp.modes[i].rigid_body) wp.steady_force[i] = -f(static_cast<Eigen::Index>(i));
-}
-
 // RunOptions::initial_state on the start x (coordinates and their rates by name).
 void apply_initial_state(const CoordinateLayout& layout, const RunOptions& options, VectorXd& x) {
   const auto& names = layout.names;
@@ -608,25 +562,49 @@ void apply_initial_state(const CoordinateLayout& layout, const RunOptions& optio
   }
 }
 
-struct Start {
-  FeatherStopModel model;  // with the trim collective offset
-  VectorXd x;
-  double collective_offset = 0;
-};
-Start start_state(const FeatherStopModel& model, const RunOptions& options) {
-  Start s;
+// The start x of a run on its own system and workspace (both simulate()s and linearize): the trim's steady
+// condition (interference, gust and oscillatory excitation off, eqs. 142-152; the vane's steady incidence kept) with
+// the collective offset the windmilling unknown, added to the collective (schedule or constant) at every evaluation;
+// then the rigid-body modes' steady force (WingPylon::steady_force): the opposite of their generalized force at that
+// start (zero steady forces while it is formed), so that the start is an equilibrium of them too (the small-perturbation
+// flight-dynamics assumption: weight and trim hold the aircraft); then the run's interference, gust and excitation
+// back and RunOptions::initial_state. The workspace keeps the trim's collective offset and the balance.
+VectorXd steady_start(const FeatherStopDynamics& dyn, DynamicsWorkspace& ws, const RunOptions& options, bool locked0) {
+  const FeatherStopModel& m = dyn.model();
+  const Gust gust = ws.gust();
+  ws.set_interference(false);  // axisymmetric equilibrium (see docs)
+  ws.set_gust(Gust{});
+  ws.set_oscillation(false);
+  ws.reset_steady_force();
+  VectorXd x0;
   if (options.initial == InitialCondition::trimmed) {
-    const TrimResult t = trim(model, options);
-    s.model = with_collective_offset(model, t.collective_offset);
-    s.x = t.x;
-    s.collective_offset = t.collective_offset;
+    const TrimResult t = trim_on(dyn, ws, options, locked0);
+    ws.set_collective_offset(t.collective_offset);
+    x0 = t.x;
   } else {
-    s.model = model;
-    s.x = FeatherStopDynamics(model).undeflected_state();
+    x0 = dyn.undeflected_state();
   }
-  rigid_body_balance(s.model, s.x);  // before any initial_state below: the balance is the steady condition's
-  if (!options.initial_state.empty()) apply_initial_state(FeatherStopDynamics(s.model).layout(), options, s.x);
-  return s;
+  if (std::any_of(m.wing_pylon.modes.begin(), m.wing_pylon.modes.end(), [](const auto& md) { return md.rigid_body; })) {
+    std::vector<double> sf(m.wing_pylon.modes.size(), 0.0);
+    ws.set_steady_force(sf);
+    VectorXd xd(dyn.layout().state_size);
+    DynamicsOutputs o;
+    (void)dyn.rhs(0.0, x0.data(), locked0, xd.data(), ws, &o);
+    const VectorXd f = dyn.mass_matrix(0.0, x0, ws) * o.q_ddot;
+    for (std::size_t i = 0; i < sf.size(); ++i)
+      if (m.wing_pylon.modes[i].rigid_body) sf[i] = -f(static_cast<Eigen::Index>(i));
+    ws.set_steady_force(sf);
+  }
+  ws.set_interference(true);
+  ws.set_gust(gust);
+  ws.set_oscillation(true);
+  if (!options.initial_state.empty()) apply_initial_state(dyn.layout(), options, x0);
+  return x0;
+}
+
+// The model's gimbal held from the start.
+bool locked_from_start(const FeatherStopModel& m) {
+  return m.rotor.flapping == FlappingModel::gimbal && m.rotor.gimbal.lockout.locked_from_start;
 }
 
 }  // namespace
@@ -720,9 +698,9 @@ FeatherStopResult integrate(const FeatherStopDynamics& dyn, DynamicsWorkspace& w
         const double tc = corners[next_corner++];
         const double before = coll.rate(tc - 1e-9 * std::max(1.0, tc)), after = coll.rate(tc);
         VectorXd xe = integ.state_at(tc);
-        const double t0 = dyn.kinetic_energy(tc, xe, before, ctx.locked);
-        xe = dyn.collective_corner(tc, xe, before, after, ctx.locked);
-        xe(L.work) += dyn.kinetic_energy(tc, xe, after, ctx.locked) - t0;
+        const double t0 = dyn.kinetic_energy(tc, xe, before, ctx.locked, ws);
+        xe = dyn.collective_corner(tc, xe, before, after, ctx.locked, ws);
+        xe(L.work) += dyn.kinetic_energy(tc, xe, after, ctx.locked, ws) - t0;
         integ.statistics(result.statistics);  // the counts so far: ReInit restarts them
         integ.reinit(tc, xe);
         // ReInit keeps the old tstop (SUNDIALS 6.4 has no ClearStopTime): move it past the end.
@@ -734,11 +712,11 @@ FeatherStopResult integrate(const FeatherStopDynamics& dyn, DynamicsWorkspace& w
       const int flag = integ.advance(tout, t);
       if (flag == 2) {  // gimbal lockout event: clamp where it is, rates to zero
         VectorXd xe = integ.state();
-        VectorXd xd;
+        VectorXd xd(L.state_size);
         DynamicsOutputs before, after;
-        (void)dyn.rhs(t, xe, false, xd, &before);
+        (void)dyn.rhs(t, xe.data(), false, xd.data(), ws, &before);
         xe(L.n + L.a_prime) = xe(L.n + L.b_prime) = 0.0;
-        (void)dyn.rhs(t, xe, true, xd, &after);
+        (void)dyn.rhs(t, xe.data(), true, xd.data(), ws, &after);
         xe(L.work) -= before.kinetic_energy - after.kinetic_energy;  // energy taken out by the lock
         ctx.locked = true;
         result.gimbal_lock_time = t;
@@ -802,10 +780,11 @@ FeatherStopResult integrate(const FeatherStopDynamics& dyn, DynamicsWorkspace& w
 FeatherStopResult simulate(const FeatherStopModel& model, const RunOptions& options) {
   check_options(options);
   validate(model);
-  const Start s = start_state(model, options);
-  const FeatherStopDynamics dyn(s.model);
+  // One system: the trim, the rigid-body balance and the run differ in the workspace's parameters only.
+  const FeatherStopDynamics dyn(model);
   DynamicsWorkspace ws(dyn);
-  return integrate(dyn, ws, s.x, options, false, false);
+  const VectorXd x0 = steady_start(dyn, ws, options, locked_from_start(model));
+  return integrate(dyn, ws, x0, options, false, false);
 }
 
 FeatherStopResult simulate(const FeatherStopDynamics& system, DynamicsWorkspace& ws, const RunOptions& options,
@@ -820,46 +799,18 @@ FeatherStopResult simulate(const FeatherStopDynamics& system, DynamicsWorkspace&
     refuse("the gimbal lockout must be decided at the start (gimbal_locked)");
   if (cyclic_excitation_active(m) || m.excitation.vane.oscillation.amplitude != 0.0)
     refuse("no swept cyclic or vane oscillation (the gust is the workspace's)");
-  const bool rigid = std::any_of(m.wing_pylon.modes.begin(), m.wing_pylon.modes.end(), [](const auto& md) { return md.rigid_body; });
-  VectorXd x0;
-  // The trim's steady condition on the same system: interference and gust off (as the model path's trim system); the
-  // collective offset the trim's windmilling unknown; the rigid-body modes' balance at the start (rigid_body_balance:
-  // zero steady forces while it is formed); then the run's interference and gust back.
-  const Gust gust = ws.gust();
-  ws.set_interference(false);
-  ws.set_gust(Gust{});
-  ws.reset_steady_force();
-  if (options.initial == InitialCondition::trimmed) {
-    const TrimResult t = trim_on(system, ws, options, gimbal_locked);
-    ws.set_collective_offset(t.collective_offset);
-    x0 = t.x;
-  } else {
-    x0 = system.undeflected_state();
-  }
-  if (rigid) {
-    ws.set_steady_force(std::vector<double>(m.wing_pylon.modes.size(), 0.0));  // as rigid_body_balance's model
-    VectorXd xd(system.layout().state_size);
-    DynamicsOutputs o;
-    (void)system.rhs(0.0, x0.data(), gimbal_locked, xd.data(), ws, &o);
-    const VectorXd f = system.mass_matrix(0.0, x0, ws) * o.q_ddot;
-    std::vector<double> sf(m.wing_pylon.modes.size(), 0.0);
-    for (std::size_t i = 0; i < sf.size(); ++i)
-      if (m.wing_pylon.modes[i].rigid_body) sf[i] = -f(static_cast<Eigen::Index>(i));
-    ws.set_steady_force(sf);
-  }
-  ws.set_interference(true);
-  ws.set_gust(gust);
-  if (!options.initial_state.empty()) apply_initial_state(system.layout(), options, x0);
+  const VectorXd x0 = steady_start(system, ws, options, gimbal_locked);
   return integrate(system, ws, x0, options, true, gimbal_locked);
 }
 
 Linearization linearize(const FeatherStopModel& model, const RunOptions& options, double t) {
   check_options(options);
   validate(model);
-  const Start s = start_state(model, options);
-  const FeatherStopDynamics dyn(s.model);
+  const FeatherStopDynamics dyn(model);
+  DynamicsWorkspace ws(dyn);
+  const VectorXd x0 = steady_start(dyn, ws, options, locked_from_start(model));
   const CoordinateLayout& L = dyn.layout();
-  const bool locked = L.a_prime >= 0 && s.model.rotor.gimbal.lockout.locked_from_start;
+  const bool locked = L.a_prime >= 0 && model.rotor.gimbal.lockout.locked_from_start;
   std::vector<int> states;
   for (int i = 0; i < 2 * L.n; ++i) {
     const int c = i % L.n;
@@ -873,7 +824,8 @@ Linearization linearize(const FeatherStopModel& model, const RunOptions& options
                               : i < 2 * L.n ? L.names[static_cast<std::size_t>(i - L.n)] + "_rate"
                                             : "induced_velocity");
   // The exact Jacobian of the first-order system (forward-mode duals), restricted to these states.
-  const MatrixXd J = dyn.jacobian(t, s.x, locked);
+  MatrixXd J(L.state_size, L.state_size);
+  (void)dyn.jacobian(t, x0.data(), locked, J.data(), ws);
   const auto m = static_cast<Eigen::Index>(states.size());
   lin.A = MatrixXd::Zero(m, m);
   for (Eigen::Index c = 0; c < m; ++c)

@@ -25,10 +25,11 @@ namespace ff::featherstop {
 /// The same on a system built once and a workspace whose parameters are the run's (rotor speed, airspeed, constant
 /// collective, gust, tilt: DynamicsWorkspace::set_*), so that runs differing in those build no model or system:
 /// the feathering limits' gusts and maneuver angles at every rotor speed, the load-factor trim. The trimmed start
-/// (options.initial) iterates on the same workspace with the interference and gust off (the model path's trim
-/// system), then sets its collective offset; gimbal_locked: the gimbal held from the start (no lockout events).
-/// For a system of an operating model (operating_model: constant collective, lockout decided at the start, no swept
-/// cyclic or vane oscillation) without rigid-body modes; std::invalid_argument otherwise. The result is the one
+/// (options.initial) iterates on the same workspace with the interference, gust and oscillation off (as the
+/// model path's steady start on its one system), then sets its collective offset and balances the rigid-body modes;
+/// gimbal_locked: the gimbal held from the start (no lockout events). For a system of an operating model
+/// (operating_model: constant collective, lockout decided at the start, no swept cyclic or vane oscillation);
+/// std::invalid_argument otherwise. The result is the one
 /// simulate() gives for the model with those values (test FeatheringLimits.OneSystemPerAnalysisAndEachRunIsTheRebuiltOnes).
 /// The workspace is left with the interference on and the trim's collective offset.
 [[nodiscard]] FeatherStopResult simulate(const FeatherStopDynamics& system, DynamicsWorkspace& ws, const RunOptions& options,
