@@ -28,15 +28,21 @@ string(JSON beam_name GET "${modes}" conversion_angles 0 modes 0 name)
 string(JSON beam_hz GET "${modes}" conversion_angles 0 modes 0 frequency_hz)
 ff_expect_match("elastic-fuselage deck: symmetric mode 1" "${beam_name}" "^wing 1st beam$" "Table V, l. 2960")
 
+# The study's cases 0..LAST (the study.json `doc` of the last ff_run_study) each completed; their peak crew-station
+# vertical acceleration printed in g beside the report's +-0.65 g (l. 3500).
+function(ff_crew_station_peaks prefix last note)
+  foreach(i RANGE ${last})
+    string(JSON name GET "${doc}" cases ${i} case)
+    string(JSON status GET "${doc}" cases ${i} status)
+    ff_expect_match("${prefix}${name}: status" "${status}" "^ok$" "the run completes")
+    string(JSON acc GET "${doc}" cases ${i} values crew_acc_z)
+    ff_ratio(${acc} 386.08858 g)
+    message(STATUS "${prefix}${name}: peak crew-station vertical acceleration ${g} g (report +-0.65 g, l. 3500${note})")
+  endforeach()
+endfunction()
+
 ff_run_study(${EXAMPLE_DIR}/elastic_fuselage/study_fig83_crew_station.yaml fig83)
-foreach(i 0 1)
-  string(JSON name GET "${doc}" cases ${i} case)
-  string(JSON status GET "${doc}" cases ${i} status)
-  ff_expect_match("${name}: status" "${status}" "^ok$" "the run completes")
-  string(JSON acc GET "${doc}" cases ${i} values crew_acc_z)
-  ff_ratio(${acc} 386.08858 g)
-  message(STATUS "${name}: peak crew-station vertical acceleration ${g} g (report +-0.65 g, l. 3500: not reproduced, docs)")
-endforeach()
+ff_crew_station_peaks("" 1 ": not reproduced, docs")
 
 # "The largest response occurs at a frequency of approximately two cycles per second, the wing beam bending natural
 # frequency" (l. 3500). After the rotor stops, the crew station rings at the wing beam mode: the dominant mode (largest
@@ -76,14 +82,7 @@ endforeach()
 # against the report's +-0.65 g); the plunge and pitch displacements drift with the flight path (no gravity, no
 # pilot) and are not asserted.
 ff_run_study(${EXAMPLE_DIR}/elastic_fuselage/study_fig83_rigid_body.yaml fig83_rigid)
-foreach(i 0 1 2)
-  string(JSON name GET "${doc}" cases ${i} case)
-  string(JSON status GET "${doc}" cases ${i} status)
-  ff_expect_match("rigid-body ${name}: status" "${status}" "^ok$" "the run completes")
-  string(JSON acc GET "${doc}" cases ${i} values crew_acc_z)
-  ff_ratio(${acc} 386.08858 g)
-  message(STATUS "rigid-body ${name}: peak crew-station vertical acceleration ${g} g (report +-0.65 g, l. 3500)")
-endforeach()
+ff_crew_station_peaks("rigid-body " 2 "")
 ff_run(identify ${OUT_DIR}/fig83_rigid/feather_1s/time_history.csv --channels crew_acc_z --start 2.5 --end 5.2
        --out ${OUT_DIR}/identify_rigid)
 ff_dominant_frequency(${OUT_DIR}/identify_rigid/summary.json best_f)
