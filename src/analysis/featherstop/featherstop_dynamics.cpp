@@ -2051,12 +2051,6 @@ void FeatherStopDynamics::station_loads(const Eigen::Ref<const VectorXd>& q, con
 }
 
 VectorXd FeatherStopDynamics::collective_corner(double t, const VectorXd& x, double rate_before, double rate_after,
-                                                bool gimbal_locked) const {
-  DynamicsWorkspace ws(*this);
-  return collective_corner(t, x, rate_before, rate_after, gimbal_locked, ws);
-}
-
-VectorXd FeatherStopDynamics::collective_corner(double t, const VectorXd& x, double rate_before, double rate_after,
                                                 bool gimbal_locked, DynamicsWorkspace& ws) const {
   const CoordinateLayout& L = layout_;
   Evaluation<double>& e = ws.impl->value;
@@ -2083,11 +2077,6 @@ VectorXd FeatherStopDynamics::collective_corner(double t, const VectorXd& x, dou
     for (Eigen::Index i = 0; i < nf; ++i) y(L.n + free[static_cast<std::size_t>(i)]) += dq(i);
   }
   return y;
-}
-
-double FeatherStopDynamics::kinetic_energy(double t, const VectorXd& x, double collective_rate, bool gimbal_locked) const {
-  DynamicsWorkspace ws(*this);
-  return kinetic_energy(t, x, collective_rate, gimbal_locked, ws);
 }
 
 double FeatherStopDynamics::kinetic_energy(double t, const VectorXd& x, double collective_rate, bool gimbal_locked,

@@ -193,15 +193,11 @@ class FeatherStopDynamics {
   /// A corner of the piecewise-linear collective schedule is a jump of the prescribed pitch rate: the
   /// generalized momenta of the free coordinates are continuous, so their rates jump by
   /// -M_ff^-1 (dp/d theta_c_dot) (rate_after - rate_before). Returns the state after the jump.
-  [[nodiscard]] Eigen::VectorXd collective_corner(double t, const Eigen::VectorXd& x, double rate_before,
-                                                  double rate_after, bool gimbal_locked) const;
-  /// The same at the workspace's parameters (its collective offset).
+  /// Evaluated at the workspace's parameters (its collective offset).
   [[nodiscard]] Eigen::VectorXd collective_corner(double t, const Eigen::VectorXd& x, double rate_before,
                                                   double rate_after, bool gimbal_locked, DynamicsWorkspace& ws) const;
-  /// Kinetic energy at (t, x) with the collective rate given (for the energy jump at a corner) [J].
-  [[nodiscard]] double kinetic_energy(double t, const Eigen::VectorXd& x, double collective_rate,
-                                      bool gimbal_locked) const;
-  /// The same at the workspace's parameters.
+  /// Kinetic energy at (t, x) with the collective rate given (for the energy jump at a corner), at the workspace's
+  /// parameters [J].
   [[nodiscard]] double kinetic_energy(double t, const Eigen::VectorXd& x, double collective_rate, bool gimbal_locked,
                                       DynamicsWorkspace& ws) const;
 
