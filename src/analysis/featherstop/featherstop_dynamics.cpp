@@ -677,6 +677,8 @@ struct Evaluation {
   const Gust* gust_input = nullptr;
   const std::vector<double>* steady_force = nullptr;  // set_steady_force's (null: the model's)
   double conversion_angle = 0, wing_angle_of_attack = 0;
+  double gravity = 0;       // along Z_F: the model's, raised by set_frame_acceleration's
+  bool rigid_held = false;  // set_rigid_body_held: the rigid-body coordinates' rates and accelerations zero
   aero::WingPlacement placement;  // the interference's wing, with interference_trig
   bool gimbal_locked = false, want_outputs = false;
   bool cyclic_active = false;
@@ -751,6 +753,7 @@ struct Evaluation {
     gust_input = &d.model().excitation.gust;
     conversion_angle = d.model().wing_pylon.conversion_angle;
     wing_angle_of_attack = d.model().flight.wing_angle_of_attack;
+    gravity = d.model().flight.gravity;
     placement = d.model().interference.placement;
     interference_trig = aero::wing_field_trig(placement);
     const auto& stations = d.model().rotor.stations;
@@ -787,15 +790,17 @@ struct Evaluation {
 struct DynamicsWorkspace::Impl {
   Evaluation<double> value;
   Evaluation<JacobianDual> dual;
-  // Solve of the free coordinates, [unlocked, locked gimbal].
-  std::vector<int> free[2];
-  MatrixXd Mf[2];
-  VectorXd bf[2], sol[2];
+  // Solve of the free coordinates, [unlocked, locked gimbal] and the same with the rigid-body coordinates held
+  // (set_rigid_body_held): slot lock + 2 held (free_slot).
+  std::vector<int> free[4];
+  MatrixXd Mf[4];
+  VectorXd bf[4], sol[4];
   // constructed in place at their size: assigning a sized LDLT would copy its uninitialised status (UBSan)
-  std::optional<Eigen::LDLT<MatrixXd>> ldlt[2];
+  std::optional<Eigen::LDLT<MatrixXd>> ldlt[4];
   // The Cholesky factor of Mf (row-major, lower) when Mf is positive definite beyond round-off (a mass
   // matrix), else Eigen's LDLT above; sized once.
-  std::vector<double> chol[2];
+  std::vector<double> chol[4];
+  std::vector<int> rigid;  // the rigid-body coordinates (AirframeMode::rigid_body)
   std::vector<JacobianDual> x_dot_dual;
   std::vector<double> x_dot;
   // The evaluation parameters: collective offset or constant collective and the blade stiffness at that
@@ -810,6 +815,9 @@ struct DynamicsWorkspace::Impl {
   std::vector<double> steady_force;                // set_steady_force's (used once has_steady_force)
   bool has_steady_force = false;
   double conversion_angle = 0, wing_angle_of_attack = 0;  // the model's, raised by the tilt
+  double frame_acceleration = 0;                   // set_frame_acceleration's (0: none)
+  bool rigid_held = false;                         // set_rigid_body_held's
+  [[nodiscard]] int free_slot(bool gimbal_locked) const { return (gimbal_locked ? 1 : 0) + (rigid_held ? 2 : 0); }
   template <class S>
   void tilt_placement(Evaluation<S>& e) const {
     e.placement = dynamics->model().interference.placement;
@@ -830,6 +838,9 @@ struct DynamicsWorkspace::Impl {
     e.conversion_angle = conversion_angle;
     e.wing_angle_of_attack = wing_angle_of_attack;
     e.steady_force = has_steady_force ? &steady_force : nullptr;
+    const double g = dynamics->model().flight.gravity;
+    e.gravity = frame_acceleration == 0.0 ? g : g + frame_acceleration;  // as a model with flight.gravity raised
+    e.rigid_held = rigid_held;
   }
 };
 
@@ -842,15 +853,21 @@ DynamicsWorkspace::DynamicsWorkspace(const FeatherStopDynamics& d) : impl(std::m
   w.value.size(d);
   w.dual.size(d);
   const auto& L = d.layout();
-  for (int lock = 0; lock < 2; ++lock) {
-    for (int i = 0; i < L.n; ++i)
-      if (!(lock == 1 && (i == L.a_prime || i == L.b_prime))) w.free[lock].push_back(i);
-    const auto nf = static_cast<Eigen::Index>(w.free[lock].size());
-    w.Mf[lock] = MatrixXd::Zero(nf, nf);
-    w.bf[lock] = VectorXd::Zero(nf);
-    w.sol[lock] = VectorXd::Zero(nf);
-    w.ldlt[lock].emplace(nf);
-    w.chol[lock].assign(static_cast<std::size_t>(nf * nf), 0.0);
+  for (int i = 0; i < L.wing_modes; ++i)
+    if (d.model().wing_pylon.modes[static_cast<std::size_t>(i)].rigid_body) w.rigid.push_back(i);
+  for (int slot = 0; slot < 4; ++slot) {
+    const bool lock = (slot & 1) != 0, held = (slot & 2) != 0;
+    for (int i = 0; i < L.n; ++i) {
+      if (lock && (i == L.a_prime || i == L.b_prime)) continue;
+      if (held && std::find(w.rigid.begin(), w.rigid.end(), i) != w.rigid.end()) continue;
+      w.free[slot].push_back(i);
+    }
+    const auto nf = static_cast<Eigen::Index>(w.free[slot].size());
+    w.Mf[slot] = MatrixXd::Zero(nf, nf);
+    w.bf[slot] = VectorXd::Zero(nf);
+    w.sol[slot] = VectorXd::Zero(nf);
+    w.ldlt[slot].emplace(nf);
+    w.chol[slot].assign(static_cast<std::size_t>(nf * nf), 0.0);
   }
   w.x_dot_dual.assign(static_cast<std::size_t>(L.state_size), JacobianDual(0.0));
   w.x_dot.assign(static_cast<std::size_t>(L.state_size), 0.0);
@@ -923,6 +940,18 @@ void DynamicsWorkspace::set_steady_force(const std::vector<double>& force) {
   impl->has_steady_force = true;
 }
 void DynamicsWorkspace::reset_steady_force() { impl->has_steady_force = false; }
+void DynamicsWorkspace::set_frame_acceleration(double up) {
+  if (!std::isfinite(up))
+    throw std::invalid_argument("featherstop: frame acceleration: expected a finite value, found " + std::to_string(up));
+  impl->frame_acceleration = up;
+}
+double DynamicsWorkspace::frame_acceleration() const { return impl->frame_acceleration; }
+double DynamicsWorkspace::gravity() const {
+  const double g = impl->dynamics->model().flight.gravity;
+  return impl->frame_acceleration == 0.0 ? g : g + impl->frame_acceleration;
+}
+void DynamicsWorkspace::set_rigid_body_held(bool held) { impl->rigid_held = held; }
+bool DynamicsWorkspace::rigid_body_held() const { return impl->rigid_held; }
 double DynamicsWorkspace::airspeed() const { return impl->airspeed; }
 double DynamicsWorkspace::collective(double t) const {
   const auto& sched = impl->dynamics->model().rotor.controls.collective;
@@ -1110,7 +1139,7 @@ struct FeatherStopDynamics::BladeInertia {
     if (!(sm.mass > 0.0)) return;
     const auto z = [](int i) { return static_cast<std::size_t>(i); };
     const int nu = b.nu, k = b.blade;
-    const double g = d.model_.flight.gravity;
+    const double g = e.gravity;  // the model's, or the accelerating frame's (set_frame_acceleration)
     S* Mu = e.M_u.data() + static_cast<std::size_t>(k * nu * nu);
     S* fu = e.f_u.data() + static_cast<std::size_t>(k * nu);
     const double m = sm.mass, I = sm.inertia;
@@ -1286,7 +1315,7 @@ struct FeatherStopDynamics::WingModes {
   void add(const Context<S>& c, Evaluation<S>& e) const {
     const FeatherStopDynamics& d = c.d;
     const auto& wp = d.model_.wing_pylon;
-    const double g = d.model_.flight.gravity;
+    const double g = e.gravity;
     const S* q = e.q();
     const S* qd = e.qd();
     for (int i = 0; i < d.layout_.wing_modes; ++i) {
@@ -1609,6 +1638,9 @@ void FeatherStopDynamics::evaluate(double t, const S* x, bool gimbal_locked, Eva
     e.qd()[L.a_prime] = S(0.0);
     e.qd()[L.b_prime] = S(0.0);
   }
+  if (e.rigid_held)
+    for (int i = 0; i < L.wing_modes; ++i)
+      if (model_.wing_pylon.modes[static_cast<std::size_t>(i)].rigid_body) e.qd()[i] = S(0.0);
   for (auto& v : e.M) v = S(0.0);
   for (auto& v : e.Q) v = S(0.0);
   if constexpr (std::is_same_v<S, double>) {
@@ -1664,19 +1696,20 @@ bool FeatherStopDynamics::finish(double t, const S* x, bool gimbal_locked, Evalu
   const int n = L.n;
   auto& w = *ws.impl;
   const int lock = gimbal_locked ? 1 : 0;
-  const std::vector<int>& free = w.free[lock];
+  const int slot = w.free_slot(gimbal_locked);
+  const std::vector<int>& free = w.free[slot];
   const auto nf = static_cast<int>(free.size());
-  MatrixXd& Mf = w.Mf[lock];
+  MatrixXd& Mf = w.Mf[slot];
   for (int i = 0; i < nf; ++i)
     for (int j = 0; j < nf; ++j) Mf(i, j) = value_of(e.Mat(free[static_cast<std::size_t>(i)], free[static_cast<std::size_t>(j)]));
   for (auto& v : e.qdd) v = S(0.0);
   if (nf > 0) {
-    auto& ldlt = *w.ldlt[lock];
-    double* chol = w.chol[lock].data();
+    auto& ldlt = *w.ldlt[slot];
+    double* chol = w.chol[slot].data();
     const bool use_chol = mass_cholesky_factor(Mf, chol, nf);
     if (!use_chol) ldlt.compute(Mf);
-    VectorXd& b = w.bf[lock];
-    VectorXd& sol = w.sol[lock];
+    VectorXd& b = w.bf[slot];
+    VectorXd& sol = w.sol[slot];
     const auto solve = [&] {  // sol = Mf^-1 b
       if (use_chol) {
         sol = b;
@@ -1713,6 +1746,8 @@ bool FeatherStopDynamics::finish(double t, const S* x, bool gimbal_locked, Evalu
     x_dot[L.a_prime] = x_dot[L.b_prime] = S(0.0);
     x_dot[n + L.a_prime] = x_dot[n + L.b_prime] = S(0.0);
   }
+  if (w.rigid_held)
+    for (const int i : w.rigid) x_dot[i] = x_dot[n + i] = S(0.0);
   // Induced velocity (uniform momentum inflow).
   if (L.inflow >= 0) {
     // Free-stream velocity through the disk along -e3 (the direction of the induced flow): (-U E1).(-e3).
@@ -2063,7 +2098,7 @@ VectorXd FeatherStopDynamics::collective_corner(double t, const VectorXd& x, dou
         e.M_u.data() + static_cast<std::size_t>(k * nu * nu), nu, nu);
     b += local_map(k, gimbal_locked).transpose() * Mu.col(kCollective);
   }
-  const auto& free = ws.impl->free[gimbal_locked ? 1 : 0];
+  const auto& free = ws.impl->free[ws.impl->free_slot(gimbal_locked)];
   const auto nf = static_cast<Eigen::Index>(free.size());
   MatrixXd Mf(nf, nf);
   VectorXd bf(nf);

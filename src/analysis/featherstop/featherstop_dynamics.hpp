@@ -131,6 +131,20 @@ class DynamicsWorkspace {
   void set_steady_force(const std::vector<double>& force);
   /// The model's steady force again.
   void reset_steady_force();
+  /// The evaluation seen from axes accelerating upward (along -Z_F) at `up` [m/s^2]: a steady maneuver's
+  /// (n - 1) g0, the rigid-body coordinates at rest in that frame. Every mass carries its apparent weight
+  /// (d'Alembert): the gravity of the blade mass points and of the modes' gravity_generalized_force along Z_F is
+  /// flight.gravity + up, as in a system built from a model with flight.gravity raised by `up` (the model's
+  /// 0 or g0 as typed). 0: the model's. Throws std::invalid_argument when not finite.
+  void set_frame_acceleration(double up);
+  [[nodiscard]] double frame_acceleration() const;
+  /// The gravity along Z_F the evaluation uses [m/s^2] (the model's plus the frame acceleration).
+  [[nodiscard]] double gravity() const;
+  /// true: the rigid-body coordinates (AirframeMode::rigid_body) held at their values, their rates and
+  /// accelerations zero (as a clamped gimbal's): the other coordinates' equations are those of the model without
+  /// the rigid-body modes at that state (a trim's static equilibrium: a rigid-body coordinate has none of its own).
+  void set_rigid_body_held(bool held);
+  [[nodiscard]] bool rigid_body_held() const;
   [[nodiscard]] double airspeed() const;
   /// The collective the evaluation uses at t [rad] (the constant one, else the schedule plus the offset).
   [[nodiscard]] double collective(double t) const;

@@ -47,12 +47,34 @@ struct InnerTrim {
   }
 };
 
-// The trim at one operating point on the sweep's system: interference off (axisymmetric equilibrium), every
-// collective tried a parameter of the system's workspace (an offset from the system's), not a rebuilt model.
+// The trim's unknowns: select_states' less the rigid-body coordinates, which the trim holds (the workspace's
+// set_rigid_body_held: a rigid-body coordinate has no static equilibrium of its own; a feather-stop run balances its
+// loads at the start).
+StateSelection trim_states(const FeatherStopDynamics& dyn, bool locked) {
+  StateSelection all = select_states(dyn, locked);
+  const auto& modes = dyn.model().wing_pylon.modes;
+  auto rigid = [&](int c) { return c < static_cast<int>(modes.size()) && modes[static_cast<std::size_t>(c)].rigid_body; };
+  if (std::none_of(all.coordinates.begin(), all.coordinates.end(), rigid)) return all;
+  StateSelection s;
+  for (int c : all.coordinates)
+    if (!rigid(c)) s.coordinates.push_back(c);
+  const auto& L = dyn.layout();
+  for (int c : s.coordinates) s.states.push_back(c);
+  for (int c : s.coordinates) s.states.push_back(L.n + c);
+  if (L.inflow >= 0) {
+    s.inflow = static_cast<int>(s.states.size());
+    s.states.push_back(L.inflow);
+  }
+  return s;
+}
+
+// The trim at one operating point on the sweep's system: interference off (axisymmetric equilibrium), the rigid-body
+// coordinates held, every collective tried a parameter of the system's workspace (an offset from the system's), not
+// a rebuilt model.
 struct TrimSystem {
   TrimSystem(OperatingSystem& s, double rotor_speed, double airspeed)
       : sys(s), dyn(s.dynamics()), omega(rotor_speed), U(airspeed), locked(s.gimbal_locked(rotor_speed)),
-        sel(select_states(dyn, locked)) {}
+        sel(trim_states(dyn, locked)) {}
   featherstop::DynamicsWorkspace& at(double c) { return sys.trim_workspace(omega, U, c); }
   OperatingSystem& sys;
   const FeatherStopDynamics& dyn;
@@ -149,6 +171,7 @@ featherstop::DynamicsWorkspace& OperatingSystem::trim_workspace(double rotor_spe
   ws_.set_airspeed(airspeed);
   ws_.set_interference(false);
   ws_.set_blade_aerodynamics(true);
+  ws_.set_rigid_body_held(true);
   ws_.set_collective(std::nan(""));
   ws_.set_collective_offset(collective - base_collective_);
   return ws_;
@@ -160,6 +183,7 @@ featherstop::DynamicsWorkspace& OperatingSystem::linear_workspace(double rotor_s
   ws_.set_airspeed(airspeed);
   ws_.set_interference(true);
   ws_.set_blade_aerodynamics(blade_aerodynamics);
+  ws_.set_rigid_body_held(false);
   ws_.set_collective(collective);  // in place of the schedule and the offset
   return ws_;
 }

@@ -55,7 +55,8 @@ class OperatingSystem {
   /// The gimbal held (locked from the start, or by its lockout at this rotor speed).
   [[nodiscard]] bool gimbal_locked(double rotor_speed) const;
   /// The workspace at the operating point with the trim's settings: interference off (axisymmetric
-  /// equilibrium), blade strips on, the collective an offset from base_collective().
+  /// equilibrium), blade strips on, the rigid-body coordinates held (set_rigid_body_held), the collective an
+  /// offset from base_collective().
   featherstop::DynamicsWorkspace& trim_workspace(double rotor_speed, double airspeed, double collective);
   /// The workspace at the operating point for the linearisation: interference as the model has it, the
   /// collective constant at `collective`, blade strips on or off.
@@ -86,7 +87,8 @@ struct Equilibrium {
 
 /// Static equilibrium of every coordinate at t = 0 with rates zero (Newton on q_ddot with the state
 /// Jacobian), the collective for zero holding torque when windmilling (the rotor turning). Interference
-/// is off during trim (axisymmetric equilibrium). The windmilling collective is bracketed by expanding
+/// is off during trim (axisymmetric equilibrium); rigid-body coordinates are held at 0 (they have no static
+/// equilibrium of their own: the feathering limits' free aircraft, whose runs balance them at the start). The windmilling collective is bracketed by expanding
 /// steps from the guess and found by Illinois steps (root_bracket.hpp); each collective's Newton starts
 /// from the converged equilibrium of the nearest collective tried, then the undeflected state, then the
 /// neighbouring point's, and last by a continuation walk in collective from the nearest converged one.
