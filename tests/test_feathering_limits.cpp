@@ -11,6 +11,7 @@
 
 #include "aero/airfoil_set.hpp"
 #include "aero/airfoil_table.hpp"
+#include "analysis/featherstop/featherstop_dynamics.hpp"
 #include "analysis/featherstop/featherstop_maneuver.hpp"
 #include "analysis/featherstop/featherstop_operating.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
@@ -104,6 +105,30 @@ limits::FeatheringLimitsRequest stopped_request() {
   q.gust_allowable.values = {1e9};
   q.maneuver_allowable.values = {1e9};
   return q;
+}
+
+// The stopped rotor on a free aircraft: a rigid-body plunge (generalized mass M_a: the airframe without the blades, a
+// unit Z_F translation of the conversion axis, the hub and the four wing strips) in place of the wing's mode, or
+// ahead of it (keep_wing_mode: the plunge, then the beam mode of stopped_rotor(true)).
+FeatherStopModel free_stopped_rotor(double airframe_mass, bool keep_wing_mode = false) {
+  FeatherStopModel m = stopped_rotor(true);
+  airframe::AirframeMode md;
+  md.name = "rigid-body plunge";
+  md.rigid_body = true;
+  md.frequency = 0.0;
+  md.generalized_mass = airframe_mass;
+  md.ca.phi_z = 1.0;
+  md.strips.phi_x.assign(4, 0.0);
+  md.strips.phi_z.assign(4, 1.0);
+  md.strips.phi_theta.assign(4, 0.0);
+  if (keep_wing_mode) {
+    m.wing_pylon.modes.insert(m.wing_pylon.modes.begin(), md);
+    m.wing_pylon.damping_ratio.insert(m.wing_pylon.damping_ratio.begin(), 0.0);
+  } else {
+    m.wing_pylon.modes = {md};
+    m.wing_pylon.damping_ratio = {0.0};
+  }
+  return m;
 }
 
 // Sum over strips outboard of the cut of c dr (r - rc).
@@ -411,6 +436,168 @@ TEST(FeatheringLimits, OneSystemPerAnalysisAndEachRunIsTheRebuiltOnes) {
   }
   EXPECT_EQ(reused.statistics.steps, rebuilt.statistics.steps);
   EXPECT_GT(peak_gust_moment, 0.0);  // the gust and the station loads are in the compared channels
+
+  // The free aircraft (a rigid-body plunge ahead of the wing mode): still one system for the analysis. Its windmilling
+  // trim holds the plunge (set_rigid_body_held: the plunge coordinate, its rate and acceleration 0), which leaves the
+  // wing mode's equations those of the model without the plunge: the held aircraft's collective, bit for bit (the
+  // plunge's columns enter every sum as exact zeros). Its maneuver runs are in the accelerating frame (a workspace
+  // parameter, set_frame_acceleration).
+  const FeatherStopModel f = free_stopped_rotor(600.0, true);
+  auto qf = q;
+  qf.rotor_speeds = {10.0};
+  qf.sharp_edged = false;
+  qf.push_over = false;
+  qf.weight = 2.0 * plunge_mass(f) * kStandardGravity;
+  const long free_before = FeatherStopDynamics::built_count();
+  const auto rf = limits::run(f, o, qf);
+  EXPECT_EQ(FeatherStopDynamics::built_count() - free_before, 1);
+  ASSERT_EQ(rf.points.size(), 1u);
+  EXPECT_TRUE(rf.points[0].summary.ok()) << rf.points[0].summary.message;
+  EXPECT_TRUE(rf.points[0].maneuver_done);
+  EXPECT_EQ(rf.points[0].collective, r.points[1].collective);
+  EXPECT_GT(rf.plunge_weight, 0.0);
+  const long free_trim_before = FeatherStopDynamics::built_count();
+  const auto tf = featherstop::load_factor_trim(f, o, 2.0, qf.weight, 0.05);
+  EXPECT_TRUE(tf.summary.ok()) << tf.summary.message;
+  EXPECT_EQ(FeatherStopDynamics::built_count() - free_trim_before, 1) << tf.runs << " runs";
+  // a run in the frame accelerating upward at 0.7 g0 on the reused system is the run of a model whose gravity is
+  // raised by 0.7 g0 (the model's 0 + the frame's: the same sum), the rigid-body balance of the start included
+  FeatherStopModel free_station = f;
+  free_station.rotor.load_station_radius = 1.0;
+  const FeatherStopDynamics free_system(operating_model(free_station, 0.0, 50.0));
+  DynamicsWorkspace fws(free_system);
+  fws.set_rotor_speed(omega);
+  fws.set_collective(collective);
+  fws.set_gust(g);
+  fws.set_tilt(dalpha);
+  fws.set_frame_acceleration(0.7 * kStandardGravity);
+  EXPECT_EQ(fws.gravity(), 0.7 * kStandardGravity);
+  const FeatherStopResult free_reused = simulate(free_system, fws, ro, false);
+  FeatherStopModel free_own = operating_model(free_station, omega, 50.0);
+  free_own.rotor.controls.collective = rotor::CollectiveSchedule::constant(collective);
+  free_own.excitation.gust = g;
+  free_own.flight.gravity += 0.7 * kStandardGravity;
+  const FeatherStopResult free_rebuilt = simulate(tilted(free_own, dalpha), ro);
+  ASSERT_TRUE(free_reused.summary.ok()) << free_reused.summary.message;
+  ASSERT_TRUE(free_rebuilt.summary.ok()) << free_rebuilt.summary.message;
+  ASSERT_EQ(free_reused.time, free_rebuilt.time);
+  ASSERT_EQ(free_reused.channels.size(), free_rebuilt.channels.size());
+  double peak_plunge = 0.0;
+  for (std::size_t c = 0; c < free_reused.channels.size(); ++c) {
+    EXPECT_TRUE(free_reused.channels[c].values == free_rebuilt.channels[c].values) << free_reused.channels[c].name;
+    if (free_reused.channels[c].name == free_reused.coordinate_names[0])
+      for (double v : free_reused.channels[c].values) peak_plunge = std::max(peak_plunge, std::abs(v));
+  }
+  EXPECT_GT(peak_plunge, 0.0);  // the plunge moves (the gust), in the compared channels
+}
+
+// The quasi-steady plunge of a free aircraft in a 1-cosine gust w(t) = (W / 2)(1 - cos(2 pi t / T)): the upward
+// plunge rate u of tau u' + u = w, u(0) = 0 (mass M, lift K (w - u) with K the lift per unit vertical velocity,
+// tau = M / K; no Kussner or Wagner lag: the strips are quasi-steady), in closed form
+//   u / (W/2) = 1 - e^(-t/tau) - (cos(omega t) + omega tau sin(omega t) - e^(-t/tau)) / (1 + (omega tau)^2),
+// and after the gust u(T) e^(-(t - T)/tau). Returns max over t of |w - u| / W (the share of the gust's relative
+// velocity left; 1 without plunge): Pratt-type alleviation of a quasi-steady free aircraft, a function of T / tau.
+double quasi_steady_plunge_relief(double tau, double T) {
+  const double w = 2.0 * kPi / T, a = w * tau, c = 1.0 / (1.0 + a * a);
+  auto u = [&](double t) {
+    const double e = std::exp(-t / tau);
+    return 0.5 * ((1.0 - e) - c * (std::cos(w * t) + a * std::sin(w * t) - e));
+  };
+  double best = 0.0;
+  const int n = 20000;  // the grid's error in the maximum: O((T / n)^2 |w''|) ~ 1e-8
+  for (int i = 0; i <= n; ++i) {
+    const double t = T * i / n;
+    best = std::max(best, std::abs(0.5 * (1.0 - std::cos(w * t)) - u(t)));
+  }
+  return std::max(best, u(T));  // after the gust |w - u| = u decays from u(T)
+}
+
+// Lift per unit vertical velocity K / (rho U / 2) of the free stopped rotor: sum a c dS of the wing strips plus
+// 2 pi sum c dr of the two horizontal blades (the vertical ones see the gust along their span); its plunging mass M
+// (the airframe plus every blade mass point) and B = sum m (r - rc) outboard of the station of one blade.
+struct FreeRotorData {
+  double lift_area = 0, mass = 0, B = 0;
+};
+FreeRotorData free_rotor_data(const FeatherStopModel& m, double airframe_mass, double rc) {
+  FreeRotorData d;
+  double wing = 0.0, blade = 0.0;
+  d.mass = airframe_mass;
+  for (const auto& w : m.wing_pylon.strips) wing += w.section.lift_slope * w.section.chord * w.section.length;
+  for (const auto& s : m.rotor.stations) {
+    blade += s.chord * s.width;
+    d.mass += 4.0 * s.mass;
+    if (s.radius > rc) d.B += s.mass * (s.radius - rc);
+  }
+  d.lift_area = wing + 2.0 * 2.0 * kPi * blade;
+  return d;
+}
+
+// Plunge relief: the free aircraft in the long 1-cosine gust (0 rpm, feathered). The horizontal blade's station
+// moment is A (w - u) - B u' (its strips' quasi-static lift, A = (rho / 2) U 2 pi sum c dr (r - rc), and the
+// d'Alembert force of its outboard masses as the hub accelerates, B = sum m (r - rc)); with tau u' = w - u that is
+// (A - B / tau)(w - u), so the increment per unit gust is (A - B / tau) times the closed-form relief above.
+TEST(FeatheringLimits, FreeAircraftPlungeRelievesTheGustAsTheQuasiSteadyClosedForm) {
+  const FeatherStopModel m = free_stopped_rotor(600.0);
+  auto q = stopped_request();
+  q.linearity_ratio = 0.0;
+  const auto r = limits::run(m, tight_run(), q);
+  const auto& p = r.points[0];
+  ASSERT_TRUE(p.summary.ok()) << p.summary.message;
+  const double hrU = 0.5 * 1.225 * 50.0;
+  const FreeRotorData d = free_rotor_data(m, 600.0, q.load_station_radius);
+  const double tau = d.mass / (hrU * d.lift_area), T = q.gust_length / q.airspeed;
+  const double A = hrU * 2.0 * kPi * strip_moment_arm(m, q.load_station_radius);
+  const double relief = quasi_steady_plunge_relief(tau, T);
+  const double expected = (A - d.B / tau) * relief;
+  // 1 %: as the held rotor's check (the drag's turn with the inflow 0.13 %, the collective modes' response ~1e-3,
+  // the strip lift's w / U nonlinearity 1e-4); the relief itself (x 0.60 of the held A here: 0.79 aerodynamic,
+  // 0.75 inertia) is far outside it
+  EXPECT_NEAR(p.increment_per_unit_gust, expected, 0.01 * expected);
+  EXPECT_LT(p.increment_per_unit_gust, 0.7 * A);
+  EXPECT_DOUBLE_EQ(r.plunge_weight, d.mass * kStandardGravity);
+  std::cout << "free plunge: increment per unit gust " << p.increment_per_unit_gust << " N m s/m, closed form " << expected
+            << " (held " << A << "; T / tau " << T / tau << ", aerodynamic relief " << relief << ", inertia 1 - B / (A tau) "
+            << 1.0 - d.B / (A * tau) << ")\n";
+}
+
+// The maneuver of the free aircraft: the load factor is its plunge acceleration, 1 + (dL_wing + dN_rotor) / (M g0)
+// (M = M_a + the blades), so the angle per g is M g0 / (q (sum a c dS + 2 pi sum c dr of two blades)); each run is in
+// the frame accelerating with it, where the blades carry their apparent weight (n - 1) g0 m: the static station
+// load per g is q 2 pi sum c dr (r - rc) alpha_per_g - B g0 (the lift's bending less the outboard masses'). The
+// feather-stop load-factor trim is the same: its angle the limits', its model in that frame (gravity (n - 1) g0).
+TEST(FeatheringLimits, FreeAircraftManeuverLoadFactorIsThePlungeAccelerationWithTheBladesApparentWeight) {
+  const FeatherStopModel m = free_stopped_rotor(600.0);
+  auto q = stopped_request();
+  q.maneuver = true;
+  q.linearity_ratio = 0.0;
+  q.load_factor = 2.0;
+  const FreeRotorData d = free_rotor_data(m, 600.0, q.load_station_radius);
+  const double g0 = kStandardGravity, qdyn = 0.5 * 1.225 * 50.0 * 50.0;
+  q.weight = 2.0 * d.mass * g0;
+  const auto r = limits::run(m, tight_run(), q);
+  const auto& p = r.points[0];
+  ASSERT_TRUE(p.summary.ok()) << p.summary.message;
+  ASSERT_TRUE(p.maneuver_done);
+  EXPECT_NEAR(p.achieved_load_factor, 2.0, 0.01);  // the secant step's tolerance
+  // 1 %: the strips' drag turn (0.13 %) and the blade lift's linearity at 5 deg (1e-3)
+  const double per_g = d.mass * g0 / (qdyn * d.lift_area);
+  EXPECT_NEAR(p.alpha_per_g, per_g, 0.01 * per_g);
+  // the station load: the lift's bending less the apparent weight's (the 1-g load, the blades' drag, across it);
+  // without the maneuver frame it would be 33 % larger here
+  const double bending = (qdyn * 2.0 * kPi * strip_moment_arm(m, q.load_station_radius) * p.alpha_per_g - d.B * g0) *
+                         (p.achieved_load_factor - 1.0);
+  const double expected = std::hypot(p.maneuver_load_1g, bending);
+  EXPECT_NEAR(p.maneuver_load_n, expected, 0.01 * expected);
+  std::cout << "free maneuver: n " << p.achieved_load_factor << ", " << p.alpha_per_g / kDegToRad << " deg per g (closed form "
+            << per_g / kDegToRad << "), load " << p.maneuver_load_n << " N m (closed form " << expected << ", apparent weight "
+            << d.B * g0 << " N m per g)\n";
+  // the load-factor trim at the limits' operating point (their windmilling collective, 90 deg at rest)
+  FeatherStopModel at_point = m;
+  at_point.rotor.controls.collective = rotor::CollectiveSchedule::constant(p.collective);
+  const auto t = featherstop::load_factor_trim(at_point, tight_run(), 2.0, q.weight);
+  ASSERT_TRUE(t.summary.ok()) << t.summary.message;
+  EXPECT_NEAR(t.angle, p.maneuver_alpha, 1e-6 * std::abs(t.angle));  // the two windows' settling
+  EXPECT_DOUBLE_EQ(t.model.flight.gravity, (t.achieved_load_factor - 1.0) * g0);
 }
 
 // A failed point keeps its row: a load station beyond the tip fails the model check of that point's runs.

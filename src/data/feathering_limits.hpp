@@ -112,6 +112,9 @@ struct FeatheringLimitsResult {
   std::vector<LimitsPoint> points;
   std::vector<std::string> notes;
   double wing_angle_of_attack = 0;  ///< [rad] the runs' steady wing angle (the feather-stop case's)
+  /// The free aircraft's plunging weight per side (a rigid-body plunge mode: plunge relief, the load factor its
+  /// acceleration; featherstop::plunge_mass g0) [N]; 0: the aircraft held (no rigid-body plunge).
+  double plunge_weight = 0;
 };
 
 /// A limits case as read: the feather-stop case it runs (not assembled) and the request.

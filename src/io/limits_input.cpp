@@ -124,11 +124,13 @@ FeatheringLimitsCase read_limits_document(const OpenCase& oc, const std::filesys
       i.found = fmt::format("{:g}", c.featherstop.load_factor);
       (ref ? ref->diagnostics() : oc.diagnostics()).add(i);
     }
-    auto no_rigid_body = [&] {  // the limits' maneuver trim and statics are of the elastic airframe
-      if (const auto& w = c.featherstop.inputs.computed_wing_modes; w && (w->options.rigid_plunge || w->options.rigid_pitch)) {
+    // rigid-body modes: the free aircraft (plunge, with or without pitch: plunge relief, the load factor its
+    // acceleration); pitch alone would hold the aircraft vertically but let it pitch, which no flight does
+    auto no_rigid_body = [&] {
+      if (const auto& w = c.featherstop.inputs.computed_wing_modes; w && w->options.rigid_pitch && !w->options.rigid_plunge) {
         InputIssue i = w->rigid_body_at;
-        i.expected = "no rigid-body modes (the featherstop command's)";
-        i.found = "rigid-body modes";
+        i.expected = "[plunge] or [plunge, pitch] (the free aircraft), or no rigid-body modes (the aircraft held)";
+        i.found = "[pitch] (free to pitch but held vertically)";
         (ref ? ref->diagnostics() : oc.diagnostics()).add(i);
       }
     };

@@ -152,6 +152,8 @@ nlohmann::json write_limits(const FeatheringLimitsResult& result, const Featheri
                          {"files", {"limits.csv", "runs.csv"}},
                          {"points", points},
                          {"notes", result.notes}};
+  if (result.plunge_weight > 0.0)  // the free aircraft (a rigid-body plunge): its plunging weight per side
+    summary["plunge_weight"] = u.from_si(result.plunge_weight, dim::force);
   for (auto it = extra.begin(); it != extra.end(); ++it) summary[it.key()] = it.value();
   write_json(out_dir / "summary.json", summary);
   return summary;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "analysis/featherstop/featherstop_airloads.hpp"
+#include "analysis/featherstop/featherstop_excitation.hpp"  // tail_load_of
 #include "analysis/featherstop/featherstop_operating.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "core/units.hpp"
@@ -57,7 +58,35 @@ SideLift side_lift(const FeatherStopModel& m, const FeatherStopResult& r, std::s
   }
   const auto P = rotor::kin::pylon_frame(theta, psi);  // row-major; fixed = P * pylon axes (as the hub loads)
   s.rotor = -(P[6] * hx + P[7] * hy + P[8] * hz);
+  // the tail (not tilted: "the wing and shaft angles of attack were adjusted"), no gust (the window is before one)
+  if (m.wing_pylon.tail.active()) s.tail = -tail_load_of(m, Gust{}, m.flight.airspeed, -1.0, q.data(), qd.data()).force_z;
   return s;
+}
+
+int plunge_mode(const FeatherStopModel& m) {
+  const auto& modes = m.wing_pylon.modes;
+  for (std::size_t i = 0; i < modes.size(); ++i)
+    if (modes[i].rigid_body && modes[i].ca.phi_theta == 0.0 && modes[i].ca.phi_z != 0.0) return static_cast<int>(i);
+  return -1;
+}
+
+double blade_mass(const FeatherStopModel& m) {
+  double blade = 0.0;
+  for (const auto& s : m.rotor.stations) blade += s.mass;
+  return m.rotor.blade_count * blade;
+}
+
+double plunge_mass(const FeatherStopModel& m) {
+  const int p = plunge_mode(m);
+  if (p < 0) return 0.0;
+  const auto& mode = m.wing_pylon.modes[static_cast<std::size_t>(p)];
+  return mode.generalized_mass / (mode.ca.phi_z * mode.ca.phi_z) + blade_mass(m);
+}
+
+double plunge_load_factor(const FeatherStopModel& m, double lift_increment, double frame_increment) {
+  const double M = plunge_mass(m);
+  if (!(M > 0.0)) throw std::logic_error("plunge_load_factor: the model has no rigid-body plunge");
+  return 1.0 + (lift_increment + blade_mass(m) * kStandardGravity * frame_increment) / (M * kStandardGravity);
 }
 
 FeatherStopModel tilted(const FeatherStopModel& base, double dalpha) {
@@ -137,19 +166,32 @@ LoadFactorTrim load_factor_trim(const FeatherStopModel& model, const RunOptions&
   const SideLift l1 = side_lift(op, steady, s0, s1, w0, w1);
   t.wing_lift_1g = l1.wing;
   t.rotor_lift_1g = l1.rotor;
-  const ManeuverTrim trim =
-      maneuver_trim(maneuver_first_angle(op, load_factor, weight), load_factor, [&](double da, double& achieved) {
-        const FeatherStopResult r = run_once(da);
-        if (!r.summary.ok()) return false;
-        const SideLift ln = side_lift(op, r, s0, s1, w0, w1, da);
-        t.wing_lift_increment = ln.wing - l1.wing;
-        t.rotor_lift_increment = ln.rotor - l1.rotor;
-        achieved = 1.0 + 2.0 * (t.wing_lift_increment + t.rotor_lift_increment) / weight;
-        return true;
-      });
+  // a rigid-body plunge: n is the free aircraft's acceleration, each run in the frame accelerating with it (as the
+  // feathering limits' maneuver, docs/THEORY.md), the frame's n from the last run's load factor per angle
+  const bool free_plunge = plunge_mode(op) >= 0;
+  const double first_angle =
+      maneuver_first_angle(op, load_factor, free_plunge ? 2.0 * plunge_mass(op) * kStandardGravity : weight);
+  double n_per_angle = (load_factor - 1.0) / first_angle;
+  const ManeuverTrim trim = maneuver_trim(first_angle, load_factor, [&](double da, double& achieved) {
+    const double frame = free_plunge ? n_per_angle * da : 0.0;
+    ws.set_frame_acceleration(frame * kStandardGravity);
+    const FeatherStopResult r = run_once(da);
+    if (!r.summary.ok()) return false;
+    const SideLift ln = side_lift(op, r, s0, s1, w0, w1, da);
+    t.wing_lift_increment = ln.wing - l1.wing;
+    t.rotor_lift_increment = ln.rotor - l1.rotor;
+    if (free_plunge) {
+      achieved = plunge_load_factor(op, t.wing_lift_increment + t.rotor_lift_increment + ln.tail - l1.tail, frame);
+      if (achieved != 1.0) n_per_angle = (achieved - 1.0) / da;
+    } else {
+      achieved = 1.0 + 2.0 * (t.wing_lift_increment + t.rotor_lift_increment) / weight;
+    }
+    return true;
+  });
   t.angle = trim.angle;
   t.achieved_load_factor = trim.load_factor;
   t.model = tilted(model, trim.angle);
+  if (free_plunge) t.model.flight.gravity += (trim.load_factor - 1.0) * kStandardGravity;  // the frame of n
   if (!trim.last_ok && t.summary.ok()) absorb(t.summary, Summary{Status::not_converged, "load-factor trim: a run failed", {}});
   return t;
 }

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/featherstop/featherstop_maneuver.hpp"
 #include "analysis/featherstop/featherstop_operating.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "analysis/stability/linear_system.hpp"  // trim_equilibrium: the windmilling collective
@@ -140,6 +141,7 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
     if (progress) *progress << "limits: " << s << "\n" << std::flush;
   };
   result.wing_angle_of_attack = base.flight.wing_angle_of_attack;
+  result.plunge_weight = featherstop::plunge_mass(base) * kStandardGravity;
   // One feather-stop system for the whole analysis (built at the first rotor speed that gets that far; a model that
   // fails its check fails every point the same way): every rotor speed, windmilling collective, gust and maneuver
   // angle below is a parameter of its workspaces (the trim's, and `ws` for the runs), as in a system built from
@@ -184,12 +186,15 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
       ro.progress = nullptr;
       ro.initial = featherstop::InitialCondition::trimmed;
       ro.trim.windmilling = false;
-      // one run: the gust (none: Gust{}) and the wing and shaft angle increment (NaN: none) set on the workspace
-      auto simulate = [&](const std::string& name, const featherstop::Gust& gust, double tilt, double end) {
+      // one run: the gust (none: Gust{}), the wing and shaft angle increment (NaN: none) and the frame's upward
+      // acceleration (a free aircraft's maneuver; 0: none) set on the workspace
+      auto simulate = [&](const std::string& name, const featherstop::Gust& gust, double tilt, double end,
+                          double frame_acceleration = 0.0) {
         ro.end_time = end;
         say(fmt::format("{}: run {} to {:.3f} s", where, name, end));
         ws->set_gust(gust);
         ws->set_tilt(tilt);
+        ws->set_frame_acceleration(frame_acceleration);
         FeatherStopResult r = featherstop::simulate(system->dynamics(), *ws, ro, locked);
         LimitsRun lr;
         lr.name = name;
@@ -368,16 +373,37 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
         const SideLift l1 = side_lift(op, steady, s0, s1, w0, w1);
         p.wing_lift_1g = l1.wing;
         p.rotor_lift_1g = l1.rotor;
+        // With a rigid-body plunge the aircraft is free: the load factor is its vertical acceleration
+        // (plunge_load_factor: the lift increment of wing, rotor and tail over the plunging weight), each run seen
+        // from the frame that accelerates with it (the workspace's frame acceleration (n - 1) g0: every mass's
+        // apparent weight, the rigid-body coordinates at rest there, their start balanced in it), n of the frame
+        // from the last run's load factor per angle. Held, n counts the lift against limits.aircraft.weight
+        // (docs/THEORY.md, Feathering limits, held or free).
+        const bool free_plunge = featherstop::plunge_mode(op) >= 0;
+        const double side_weight = free_plunge ? result.plunge_weight : 0.5 * q.weight;
+        if (free_plunge && std::abs(result.plunge_weight / (0.5 * q.weight) - 1.0) > 0.05)
+          p.notes.push_back(fmt::format("the load factor is the model's plunge acceleration: its plunging weight {:.6g} N "
+                                        "per side is {:.3f} times limits.aircraft.weight / 2",
+                                        result.plunge_weight, result.plunge_weight / (0.5 * q.weight)));
+        const double first_angle = maneuver_first_angle(op, q.load_factor, 2.0 * side_weight);
+        double n_per_angle = (q.load_factor - 1.0) / first_angle;
         // one run at a wing and shaft angle increment: the maneuver load (and its history) and the load factor
         StationHistory Hn;
         double n_at = 0.0;
         auto maneuver_at = [&](const std::string& name, double da) {
-          const FeatherStopResult r = simulate(name, featherstop::Gust{}, da, maneuver_end);
+          const double frame = free_plunge ? n_per_angle * da : 0.0;
+          const FeatherStopResult r = simulate(name, featherstop::Gust{}, da, maneuver_end, frame * kStandardGravity);
           if (!r.summary.ok()) return -1.0;
           const SideLift ln = side_lift(op, r, s0, s1, w0, w1, da);
           p.wing_lift_increment = ln.wing - l1.wing;
           p.rotor_lift_increment = ln.rotor - l1.rotor;
-          n_at = 1.0 + 2.0 * (p.wing_lift_increment + p.rotor_lift_increment) / q.weight;
+          if (free_plunge) {
+            n_at = featherstop::plunge_load_factor(op, p.wing_lift_increment + p.rotor_lift_increment + ln.tail - l1.tail,
+                                                   frame);
+            if (da != 0.0 && n_at != 1.0) n_per_angle = (n_at - 1.0) / da;
+          } else {
+            n_at = 1.0 + 2.0 * (p.wing_lift_increment + p.rotor_lift_increment) / q.weight;
+          }
           Hn = station_history(r, nb);
           int blade = 1;
           std::size_t at = w0;
@@ -390,7 +416,7 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
         // the first angle from the wing strips' lift slope (rigid wing); one secant step on the measured lift
         double load = -1.0;
         int pass = 0;
-        const ManeuverTrim trim = maneuver_trim(maneuver_first_angle(op, q.load_factor, q.weight), q.load_factor,
+        const ManeuverTrim trim = maneuver_trim(first_angle, q.load_factor,
                                                 [&](double da, double& achieved) {
                                                   load = maneuver_at(pass++ == 0 ? "maneuver" : "maneuver_trimmed", da);
                                                   achieved = n_at;
