@@ -277,6 +277,9 @@ std::vector<BadInput> table() {
   add({"missing_limits_amplitude", "d270a", "limits", lim, lim, Edit::remove_line, "amplitude: 600", "", "limits.amplitude", 2, {}, "", false});
   value("limits_sharp_edged_number", "d270a", "limits", lim, lim, "sharp_edged: true ", "sharp_edged: 3 ", "limits.sharp_edged");
   value("limits_push_over_word", "d270a", "limits", lim, lim, "push_over: true ", "push_over: maybe ", "limits.push_over");
+  // rigid-body pitch without the plunge (held vertically, free to pitch: no flight), in the referenced feather-stop case
+  add({"limits_rigid_body_pitch_alone", "d270a", "limits", lim, "featherstop_feather_1s.yaml", Edit::replace, "rigid_body_modes: []",
+       "rigid_body_modes: [pitch]", "featherstop.wing_pylon.rigid_body_modes", 2, {"expected [plunge] or [plunge, pitch]", "found [pitch]"}});
   // The folding gust's maneuver rows (d270a/gust.yaml): Table VI / VIII's load factors.
   value("gust_maneuver_load_factor_word", "d270a", "gust", "gust.yaml", "gust.yaml", "maneuver_load_factors: [1, 1.5, 2]",
         "maneuver_load_factors: [1, fast, 2]", "gust.maneuver_load_factors[1]");
