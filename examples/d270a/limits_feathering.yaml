@@ -23,8 +23,10 @@
 #   the collective at each rpm: the windmilling one (zero rotor torque; the collective a slow feathering passes
 #     through at that rpm; at 0 rpm zero aerodynamic torque at rest, the feathered pitch);
 #   the gust's wing chord: the root chord 157 in (aircraft.yaml), as gust.yaml;
-#   no rigid-body plunge of the aircraft (the free-free airframe modes are the elastic ones): no plunge relief,
-#     although the report included the fuselage's vertical motion (l. 3055; docs/THEORY.md, Feathering limits);
+#   no rigid-body plunge of the aircraft (the airframe modes are the report's elastic ones): no plunge relief,
+#     although the report included the fuselage's vertical motion (l. 3055); with it (the free-free elastic
+#     fuselage and wing_pylon.rigid_body_modes): elastic_fuselage/study_limits_plunge_relief.yaml (docs/THEORY.md,
+#     Feathering limits);
 #   load factor 2 for the maneuver trim (the increments are scaled linearly to the limit); the push-over limit
 #     (n < 1, push_over) from the same trim's load per g, the search run at angles below the 1-g one; the report
 #     gives only the pull-up side (l. 3057).
