@@ -80,7 +80,7 @@ done
 
 "$cli" report "$out" > "$out/report.log" 2>&1 || { failed=1; echo "section4: the HTML report failed: $out/report.log" >&2; }
 mv "$table.tmp" "$table"
-# Table IX from the studies' tables (OUT/table_ix.md, .csv).
+# Table IX from the studies' tables (OUT/table_ix.md, .csv; in the report's form OUT/table_ix_form.csv).
 python3 "$here/scripts/table_ix.py" "$out" > /dev/null || { failed=1; echo "section4: Table IX failed" >&2; }
 echo "section4: all items in $((SECONDS - start_all)) s; table $table, report $out/report.html" >&2
 exit "$failed"

@@ -5,9 +5,9 @@ section IV studies that scripts/run_section4.sh ran.
 Usage: scripts/table_ix.py SECTION4_OUT
   SECTION4_OUT  the folder scripts/run_section4.sh wrote (one folder per study, each with its study.json)
 
-Writes SECTION4_OUT/table_ix.csv and SECTION4_OUT/table_ix.md and prints the table: per design parameter of
-Table IX and characteristic affected (stability, response, flutter/divergence, limits), the study and the two
-cases compared (the parameter low -> high), the quantity and its relative change, whether the change is favourable,
+Writes SECTION4_OUT/table_ix.csv, SECTION4_OUT/table_ix_form.csv and SECTION4_OUT/table_ix.md and prints the
+table: per design parameter of Table IX and characteristic affected (stability, response, flutter/divergence,
+limits), the study and the two cases compared (the parameter low -> high), the quantity and its relative change, whether the change is favourable,
 the report's guideline and whether the computed influence agrees with it. A study that is missing from the folder,
 or a case without the quantity, gives the row "not computed" with the reason; nothing is guessed. A case whose
 status is not ok (a stability point that did not trim, say) but which has the quantity is compared, its status
@@ -57,6 +57,10 @@ SWEEP_LIMITS = ("wing-rotor spacing, \"two means ... wing sweep and mast length\
                 "limits is small since the blade is critical\" (IV.B.4, l. 3225)")
 INCIDENCE_LIMITS = ("pylon incidence: \"+-5 degrees of incidence reduces the response by about 25 percent. However this "
                     "approach to reducing response is limited by blade load considerations\" (IV.B.5, l. 3243)")
+HUB_RESPONSE = ("highly flexible ... blades ... can contribute to higher response levels during feathering (IV.C (2)); "
+                "the hingeless rotor's vibration levels \"similar\" but \"more sensitive to load factor\" (l. 3171)")
+HUB_FLUTTER = ("with the blades stopped \"blade flutter and divergence are more of a problem than with the D270A "
+               "proprotor\" (IV.B.2.b, l. 3163); Table IX does not list it")
 LIMIT_GUST = [f"limit_gust_f{f}_b{b}" for f in (0, 30, 60, 90) for b in (1, 2, 3)]
 LIMIT_N = [f"limit_n_f{f}_b{b}" for f in (0, 30, 60, 90) for b in (1, 2, 3)]
 # The feathering limits (ARAP06 at constant rpm; the smallest over 20-80 % hover rpm).
@@ -166,12 +170,74 @@ EVIDENCE = [
     *feathering("Wing forward sweep", "sweep0", "sweep12", SWEEP_LIMITS, "small"),
     *feathering("Pylon incidence (0 -> +5 deg)", "d270a", "inc5", INCIDENCE_LIMITS, "-"),
     *feathering("Pylon incidence (0 -> -5 deg)", "d270a", "inc-5", INCIDENCE_LIMITS, "-"),
+    # Hub type's response and flutter (IV.C (2): flexible blades "can contribute to higher response levels during
+    # feathering"; IV.B.2.b, l. 3163: with the blades stopped "blade flutter and divergence are more of a problem than
+    # with the D270A proprotor"): the hingeless deck against the D270A (studies/fig96_crew_station_hingeless.yaml,
+    # both on the elastic fuselage, 4-s feathering; studies/fig94_95_hingeless_folding.yaml, p-k at 60 deg fold).
+    dict(parameter="Proprotor blade stiffness and hub type", characteristic="response, crew station, 4-s feathering, n = 1",
+         study="study_fig96_crew_station_hingeless", low="hingeless_n1", high="d270a_n1", quantity="crew_acc_z",
+         sense="lower", report=HUB_RESPONSE, expected="+"),
+    dict(parameter="Proprotor blade stiffness and hub type",
+         characteristic="response, crew station, 4-s feathering, n = 1.5", study="study_fig96_crew_station_hingeless",
+         low="hingeless_n1.5", high="d270a_n1.5", quantity="crew_acc_z", sense="lower", report=HUB_RESPONSE,
+         expected="+"),
+    dict(parameter="Proprotor blade stiffness and hub type", characteristic="flutter, fold 60 deg (p-k)",
+         study="study_fig94_95_hingeless_folding", low="hingeless", high="d270a", quantity="v_pk_60", sense="higher",
+         report=HUB_FLUTTER, expected="+"),
+    dict(parameter="Wing stiffness (torsion)", characteristic="flutter, fold 60 deg (p-k)",
+         study="study_wing_torsion", low="gj=0.5x", high="gj=4x", quantity="pk_flutter_60", sense="higher",
+         report="\"The flutter velocity was not sensitive\" to the wing torsional stiffness (IV.B.3, l. 3211)",
+         expected="small"),
     dict(parameter="Feathering time", characteristic="response, 1 s -> 3 s",
          study="study_fig82_feathering_time", low="t2=1.2_end_time=2.2", high="t2=3.2_end_time=4.2",
          quantity="ca_acc_z", sense="lower",
          report="optimum feathering time 2.75 sqrt(D / 38.5) s = 3.1 s for the 50-ft D270A (IV.C (5), eq. 225)",
          expected="+"),
 ]
+
+
+# The report's Table IX rows (its parameter and "characteristics affected", l. 3546-3551) for each parameter here;
+# pylon incidence is IV.B.5's, not in Table IX.
+TABLE_IX_ROWS = {
+    "Disc loading": "Disc Loading: stability, response",
+    "Proprotor blade stiffness and hub type": "Proprotor Blade Stiffness and Hub Type: stability, flapping, gust and "
+                                              "maneuver limits, response",
+    "Wing stiffness (torsion)": "Wing Stiffness and Planform: stability, response",
+    "Wing stiffness (chord)": "Wing Stiffness and Planform: stability, response",
+    "Wing stiffness (beam)": "Wing Stiffness and Planform: stability, response",
+    "Wing thickness": "Wing Stiffness and Planform: stability, response",
+    "Wing forward sweep": "Wing Stiffness and Planform; Wing-Proprotor Spacing: stability, response",
+    "Wing-rotor spacing (mast length)": "Wing-Proprotor Spacing: stability, response, flapping",
+    "Feathering time": "Feathering Rate: response",
+}
+# The columns of the report's form: a row's characteristic begins with one of these words.
+COLUMNS = [("stability", ("stability",)), ("response", ("response",)),
+           ("flutter/divergence", ("flutter", "divergence")), ("limits", ("limits",))]
+
+
+def cell_entry(r, column):
+    """One row in a column of the report's form: the characteristic's qualifier (all of it where the column names
+    two characteristics), the change, the agreement."""
+    ch = r["characteristic"]
+    qualifier = ch.split(",", 1)[1].strip() if "," in ch and "/" not in column else ch
+    if r["agrees"] == "not computed":
+        return f"{qualifier}: not computed"
+    change = r["relative_change"]
+    text = change if "inf" in change else f"{float(change) * 100:+.0f} %"
+    return f"{qualifier}: {text}, agrees {r['agrees']}"
+
+
+def in_table_ix_form(rows):
+    """Rows per parameter (in the order of EVIDENCE) with the columns stability, response, flutter/divergence and
+    limits, each cell the parameter's rows of that characteristic ("-": none computed)."""
+    out = {}
+    for r in rows:
+        form = out.setdefault(r["parameter"], {
+            "parameter": r["parameter"], "table_ix_row": TABLE_IX_ROWS.get(r["parameter"], "not in Table IX (IV.B.5)"),
+            **{c: [] for c, _ in COLUMNS}})
+        column = next(c for c, words in COLUMNS if r["characteristic"].split(",")[0].split()[0] in words)
+        form[column].append(cell_entry(r, column))
+    return [{k: ("; ".join(v) or "-") if isinstance(v, list) else v for k, v in f.items()} for f in out.values()]
 
 
 def load_cases(folder):
@@ -265,6 +331,24 @@ def main():
         lines.append(f"| {r['parameter']} | {r['characteristic']} | {r['study']}: {r['cases']} | {r['quantity']} | "
                      f"{r['low']} | {r['high']} | {r['relative_change']} | {r['favourable']} | {r['report']} | "
                      f"{agrees} |")
+    form = in_table_ix_form(rows)
+    with open(os.path.join(root, "table_ix_form.csv.tmp"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(form[0].keys()))
+        w.writeheader()
+        w.writerows(form)
+    os.replace(os.path.join(root, "table_ix_form.csv.tmp"), os.path.join(root, "table_ix_form.csv"))
+    lines += ["", "## In the form of the report's Table IX", "",
+              "Per design parameter, its influence on each characteristic: the rows above (the parameter low -> high, "
+              "the relative change, whether it agrees with the report); \"-\": no study here computes it.", "",
+              "| parameter | report's Table IX row: characteristics affected | stability | response | "
+              "flutter/divergence | limits |", "|---|---|---|---|---|---|"]
+    for f in form:
+        lines.append(f"| {f['parameter']} | {f['table_ix_row']} | {f['stability']} | {f['response']} | "
+                     f"{f['flutter/divergence']} | {f['limits']} |")
+    lines += ["", "Not in the form's cells: hub type's stability (Figure 92's case examples/d270a/hingeless/stability.yaml "
+              "against Figure 73's stability_proprotor.yaml: two stability cases, not a study; compared in "
+              "docs/VALIDATION.md, the Figure 92 row) and the flapping that Table IX lists "
+              "for hub type and spacing (no study collects it)."]
     with open(os.path.join(root, "table_ix.md.tmp"), "w") as f:
         f.write("\n".join(lines) + "\n")
     os.replace(os.path.join(root, "table_ix.md.tmp"), os.path.join(root, "table_ix.md"))

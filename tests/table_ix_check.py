@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Checks scripts/table_ix.py on made-up study outputs: a favourable change, an unfavourable one, a change within
 the "small" threshold, a failed case, a zero quantity (no boundary) and a missing study each give the row the
-script's rules say (docs/VALIDATION.md, Section IV in one command).
+script's rules say, and the rows land in their parameter's row and characteristic's column of the report's form (docs/VALIDATION.md, Section IV in one command).
 Usage: table_ix_check.py SCRIPT WORK_DIR"""
 import csv
 import json
@@ -34,16 +34,29 @@ study("study_wing_torsion", {"gj=0.5x": ("ok", {"divergence_0": 0.0}), "gj=4x": 
 
 
 def table(folder):
+    """(study, cases, characteristic) -> row of table_ix.csv."""
     subprocess.run([sys.executable, script, folder], check=True, stdout=subprocess.DEVNULL)
     with open(os.path.join(folder, "table_ix.csv"), newline="") as f:
-        return {(r["study"], r["cases"]): r for r in csv.DictReader(f)}
+        return {(r["study"], r["cases"], r["characteristic"]): r for r in csv.DictReader(f)}
 
 
+def find(rows, study_name, cases, characteristic=None):
+    """The one row of the study and cases (and the characteristic, where a study gives more than one)."""
+    found = [r for (s, c, ch), r in rows.items()
+             if s == study_name and c == cases and characteristic in (None, ch)]
+    assert len(found) == 1, (study_name, cases, characteristic, found)
+    return found[0]
+
+
+# Hub type's crew-station response at n = 1: up 80 % from the hingeless rotor to the D270A (unfavourable; the
+# report: stiffer blades lower the response, "+").
+study("study_fig96_crew_station_hingeless", {"hingeless_n1": ("ok", {"crew_acc_z": 60.0}),
+                                             "d270a_n1": ("ok", {"crew_acc_z": 108.0})})
 rows = table(work)
 
 
-def expect(study_name, cases, agrees, favourable, change=None, note=None):
-    r = rows[(study_name, cases)]
+def expect(study_name, cases, agrees, favourable, change=None, note=None, characteristic=None):
+    r = find(rows, study_name, cases, characteristic)
     assert r["agrees"] == agrees, (study_name, cases, r)
     assert r["favourable"] == favourable, (study_name, cases, r)
     if change is not None:
@@ -56,7 +69,23 @@ expect("study_fig88_disc_loading_free", "dl12_free -> dl20_free", "yes", "yes", 
 expect("study_fig88_disc_loading_locked", "dl12_locked -> dl20_locked", "not computed", "", note="not a number")
 expect("study_fig89_disc_loading_feathering", "dl12_5s -> dl20_5s", "no", "no", 0.5)
 expect("study_fig89_disc_loading_feathering", "dl12_1s -> dl20_1s", "no", "small", -0.05)  # under SMALL = 10 %
-expect("study_wing_torsion", "gj=0.5x -> gj=4x", "not computed", "", note="is 0")
+expect("study_wing_torsion", "gj=0.5x -> gj=4x", "not computed", "", note="is 0", characteristic="divergence, fold 0")
+expect("study_wing_torsion", "gj=0.5x -> gj=4x", "not computed", "", note="not a number",
+       characteristic="flutter, fold 60 deg (p-k)")
+expect("study_fig96_crew_station_hingeless", "hingeless_n1 -> d270a_n1", "no", "no", 0.8)
+# The same rows in the form of the report's Table IX: one row per parameter, a column per characteristic.
+with open(os.path.join(work, "table_ix_form.csv"), newline="") as f:
+    form = {r["parameter"]: r for r in csv.DictReader(f)}
+dl = form["Disc loading"]
+assert dl["table_ix_row"] == "Disc Loading: stability, response", dl
+assert dl["stability"].startswith("gimbal free, mid rpm: +20 %, agrees yes; flapping locked, 100 rpm: not computed"), dl
+assert "1-s feathering: -5 %, agrees no" in dl["response"] and dl["flutter/divergence"] == "-", dl
+assert dl["limits"].count("not computed") == 4, dl  # gust and maneuver, folding and feathering: no study here
+gj = form["Wing stiffness (torsion)"]
+assert gj["flutter/divergence"] == "divergence, fold 0: not computed; flutter, fold 60 deg (p-k): not computed", gj
+hub = form["Proprotor blade stiffness and hub type"]
+assert hub["response"].startswith("crew station, 4-s feathering, n = 1: +80 %, agrees no"), hub
+assert form["Pylon incidence (0 -> +5 deg)"]["table_ix_row"] == "not in Table IX (IV.B.5)"
 # The limits rows: the smallest of the listed quantities (a limit over fold angles and blades); hub type hingeless
 # -> D270A lower (the report: higher limits with the hingeless, "-"), disc loading small (l. 3107).
 lim = os.path.join(work, "limits")
@@ -98,13 +127,13 @@ assert os.path.isfile(os.path.join(work, "table_ix.md"))
 partial = os.path.join(work, "partial")
 study("partial/study_fig88_disc_loading_locked", {"dl12_locked": ("ok", {"boundary_100": 300.0, "kind_100": "flutter"}),
                                                  "dl20_locked": ("not_converged", {"boundary_100": 330.0, "kind_100": "flutter"})})
-r = table(partial)[("study_fig88_disc_loading_locked", "dl12_locked -> dl20_locked")]
+r = find(table(partial), "study_fig88_disc_loading_locked", "dl12_locked -> dl20_locked")
 assert (r["relative_change"], r["agrees"]) == ("+0.100", "yes") and "not_converged" in r["note"], r
 # A boundary above the range at the low disc loading (kind `none`, boundary 0): the decrease is unfavourable.
 beyond = os.path.join(work, "beyond")
 study("beyond/study_fig88_disc_loading_free", {"dl12_free": ("ok", {"boundary_2": 0.0, "kind_2": "none"}),
                                                "dl20_free": ("ok", {"boundary_2": 556.0, "kind_2": "flutter"})})
-r = table(beyond)[("study_fig88_disc_loading_free", "dl12_free -> dl20_free")]
+r = find(table(beyond), "study_fig88_disc_loading_free", "dl12_free -> dl20_free")
 assert (r["low"], r["relative_change"], r["favourable"], r["agrees"]) == ("above range", "-inf", "no", "no"), r
 # A folder without the studies: every row "not computed", naming the missing study.json.
 empty = os.path.join(work, "empty")
