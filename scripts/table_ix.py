@@ -57,6 +57,9 @@ SWEEP_LIMITS = ("wing-rotor spacing, \"two means ... wing sweep and mast length\
                 "limits is small since the blade is critical\" (IV.B.4, l. 3225)")
 INCIDENCE_LIMITS = ("pylon incidence: \"+-5 degrees of incidence reduces the response by about 25 percent. However this "
                     "approach to reducing response is limited by blade load considerations\" (IV.B.5, l. 3243)")
+HUB_STABILITY = ("in the cruise rpm range the hingeless rotor's boundary is the gimbaled one's mode and \"slightly "
+                 "higher\" (IV.B.2.b, l. 3157: a small change); IV.C (2)'s \"susceptible to instability at low rotor "
+                 "speeds\" is not this row's (the D270A case has no low-rpm points)")
 HUB_RESPONSE = ("highly flexible ... blades ... can contribute to higher response levels during feathering (IV.C (2)); "
                 "the hingeless rotor's vibration levels \"similar\" but \"more sensitive to load factor\" (l. 3171)")
 HUB_FLUTTER = ("with the blades stopped \"blade flutter and divergence are more of a problem than with the D270A "
@@ -170,10 +173,14 @@ EVIDENCE = [
     *feathering("Wing forward sweep", "sweep0", "sweep12", SWEEP_LIMITS, "small"),
     *feathering("Pylon incidence (0 -> +5 deg)", "d270a", "inc5", INCIDENCE_LIMITS, "-"),
     *feathering("Pylon incidence (0 -> -5 deg)", "d270a", "inc-5", INCIDENCE_LIMITS, "-"),
-    # Hub type's response and flutter (IV.C (2): flexible blades "can contribute to higher response levels during
+    # Hub type's stability, response and flutter (studies/table9_hub_type_stability.yaml: Figure 92's case against
+    # Figure 73's at 225 rpm; IV.C (2): flexible blades "can contribute to higher response levels during
     # feathering"; IV.B.2.b, l. 3163: with the blades stopped "blade flutter and divergence are more of a problem than
     # with the D270A proprotor"): the hingeless deck against the D270A (studies/fig96_crew_station_hingeless.yaml,
     # both on the elastic fuselage, 4-s feathering; studies/fig94_95_hingeless_folding.yaml, p-k at 60 deg fold).
+    dict(parameter="Proprotor blade stiffness and hub type", characteristic="stability, proprotor mode, 225 rpm",
+         study="study_table9_hub_type_stability", low="hingeless", high="d270a", quantity="boundary_225",
+         kind="kind_225", sense="higher", report=HUB_STABILITY, expected="small"),
     dict(parameter="Proprotor blade stiffness and hub type", characteristic="response, crew station, 4-s feathering, n = 1",
          study="study_fig96_crew_station_hingeless", low="hingeless_n1", high="d270a_n1", quantity="crew_acc_z",
          sense="lower", report=HUB_RESPONSE, expected="+"),
@@ -223,7 +230,7 @@ def cell_entry(r, column):
     if r["agrees"] == "not computed":
         return f"{qualifier}: not computed"
     change = r["relative_change"]
-    text = change if "inf" in change else f"{float(change) * 100:+.0f} %"
+    text = f"{r['low']} -> {r['high']}" if "inf" in change else f"{float(change) * 100:+.0f} %"  # beyond a range
     return f"{qualifier}: {text}, agrees {r['agrees']}"
 
 
@@ -345,10 +352,8 @@ def main():
     for f in form:
         lines.append(f"| {f['parameter']} | {f['table_ix_row']} | {f['stability']} | {f['response']} | "
                      f"{f['flutter/divergence']} | {f['limits']} |")
-    lines += ["", "Not in the form's cells: hub type's stability (Figure 92's case examples/d270a/hingeless/stability.yaml "
-              "against Figure 73's stability_proprotor.yaml: two stability cases, not a study; compared in "
-              "docs/VALIDATION.md, the Figure 92 row) and the flapping that Table IX lists "
-              "for hub type and spacing (no study collects it)."]
+    lines += ["", "Not in the form's cells: the flapping that Table IX lists for hub type and spacing (no study "
+              "collects it)."]
     with open(os.path.join(root, "table_ix.md.tmp"), "w") as f:
         f.write("\n".join(lines) + "\n")
     os.replace(os.path.join(root, "table_ix.md.tmp"), os.path.join(root, "table_ix.md"))

@@ -135,6 +135,9 @@ study("beyond/study_fig88_disc_loading_free", {"dl12_free": ("ok", {"boundary_2"
                                                "dl20_free": ("ok", {"boundary_2": 556.0, "kind_2": "flutter"})})
 r = find(table(beyond), "study_fig88_disc_loading_free", "dl12_free -> dl20_free")
 assert (r["low"], r["relative_change"], r["favourable"], r["agrees"]) == ("above range", "-inf", "no", "no"), r
+with open(os.path.join(beyond, "table_ix_form.csv"), newline="") as f:  # the form names both ends, not a change
+    cell = next(r for r in csv.DictReader(f) if r["parameter"] == "Disc loading")["stability"]
+assert cell.startswith("gimbal free, mid rpm: above range -> 556, agrees no"), cell
 # A folder without the studies: every row "not computed", naming the missing study.json.
 empty = os.path.join(work, "empty")
 os.makedirs(empty)
