@@ -145,10 +145,16 @@ list(REMOVE_ITEM FEATHERFOLD_APP_SOURCES ${PROJECT_SOURCE_DIR}/app/main.cpp ${PR
 add_library(featherfold_commands OBJECT ${FEATHERFOLD_APP_SOURCES})
 target_link_libraries(featherfold_commands PUBLIC featherfold CLI11::CLI11 PRIVATE featherfold_warnings)
 set_target_properties(featherfold_commands PROPERTIES UNITY_BUILD ${FEATHERFOLD_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 12)
+# The command table and main.cpp parse options and hand them to the library (no numerics, no Eigen): at -O1 in the
+# optimized builds they compile in 0.6-0.7 of the -O3 time (docs/VALIDATION.md, Test command); the analyses are
+# the library's, compiled as configured.
+set(FEATHERFOLD_APP_OPT $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+target_compile_options(featherfold_commands PRIVATE ${FEATHERFOLD_APP_OPT})
 # main.cpp compiled once (CLI11 makes it one of the costlier files), linked by the command line and, in a build with
 # MPI, by its twin without MPI (tests/CMakeLists.txt).
 add_library(featherfold_cli_main OBJECT ${PROJECT_SOURCE_DIR}/app/main.cpp)
 target_link_libraries(featherfold_cli_main PUBLIC featherfold_commands featherfold CLI11::CLI11 PRIVATE featherfold_warnings)
+target_compile_options(featherfold_cli_main PRIVATE ${FEATHERFOLD_APP_OPT})
 add_executable(featherfold_cli)
 set_target_properties(featherfold_cli PROPERTIES OUTPUT_NAME featherfold)
 target_link_libraries(featherfold_cli PRIVATE featherfold_cli_main featherfold_commands featherfold CLI11::CLI11 featherfold_warnings)

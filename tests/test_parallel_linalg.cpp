@@ -1,5 +1,5 @@
-// The thread pool (order of results, exceptions, progress), the eigen-solver dispatch (LAPACK against Eigen) and
-// the flutter solvers' independence of the thread count.
+// The thread pool (order of results, exceptions, progress), the eigen-solver dispatch (LAPACK against Eigen), the
+// thin SVD and the flutter solvers' independence of the thread count.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -11,6 +11,7 @@
 
 #include "analysis/flutter/k_method.hpp"
 #include "analysis/flutter/pk_method.hpp"
+#include "core/decompositions.hpp"
 #include "core/eigen_solvers.hpp"
 #include "core/thread_pool.hpp"
 #include "flutter_test_models.hpp"
@@ -117,6 +118,60 @@ TEST(EigenSolvers, LapackAndEigenPencilsAgree) {
     EXPECT_LT(nearest, 1e-9 * std::max(1.0, std::abs(z)));
   }
   EXPECT_EQ(finite, 29);
+}
+
+// The thin SVD (dgesdd with LAPACK, BDCSVD without) on a tall, a wide and a rank-3 matrix: A = U S V' and U, V
+// orthonormal to round-off (1e-13 of the norm: 10^2 eps for orders of ten), s descending, and s^2 the eigenvalues
+// of A'A from the symmetric eigen-solver (an independent algorithm: tridiagonal QR; its error is eps s_max^2).
+TEST(ThinSvd, FactorsAndMatchesTheEigenvaluesOfTheNormalMatrix) {
+  const Eigen::MatrixXd tall = random_complex(9, 13).real().leftCols(6);
+  const Eigen::MatrixXd rank3 = tall.leftCols(3) * random_complex(3, 17).real().topRows(3).leftCols(3) *
+                                random_complex(9, 19).real().topRows(3).leftCols(5);
+  for (const Eigen::MatrixXd& a : {tall, Eigen::MatrixXd(tall.transpose()), rank3}) {
+    const ff::ThinSvd svd = ff::thin_svd(a);
+    ASSERT_TRUE(svd.ok);
+    const Eigen::Index k = std::min(a.rows(), a.cols());
+    ASSERT_EQ(svd.singular_values.size(), k);
+    ASSERT_EQ(svd.u.cols(), k);
+    ASSERT_EQ(svd.v.cols(), k);
+    const double tol = 1e-13 * a.norm();
+    EXPECT_LT((svd.u * svd.singular_values.asDiagonal() * svd.v.transpose() - a).norm(), tol);
+    EXPECT_LT((svd.u.transpose() * svd.u - Eigen::MatrixXd::Identity(k, k)).norm(), 1e-13);
+    EXPECT_LT((svd.v.transpose() * svd.v - Eigen::MatrixXd::Identity(k, k)).norm(), 1e-13);
+    for (Eigen::Index i = 1; i < k; ++i) EXPECT_LE(svd.singular_values(i), svd.singular_values(i - 1));
+    const Eigen::MatrixXd normal = a.cols() == k ? Eigen::MatrixXd(a.transpose() * a) : Eigen::MatrixXd(a * a.transpose());
+    const ff::SymmetricEigen eig = ff::symmetric_eigen(normal, false);  // ascending
+    ASSERT_TRUE(eig.ok);
+    const double s0 = svd.singular_values(0);
+    for (Eigen::Index i = 0; i < k; ++i)
+      EXPECT_NEAR(svd.singular_values(i) * svd.singular_values(i), eig.values(k - 1 - i), 1e-13 * s0 * s0);
+  }
+  const ff::ThinSvd r3 = ff::thin_svd(rank3);
+  EXPECT_LT(r3.singular_values(3), 1e-13 * r3.singular_values(0));  // rank 3 of 5 (round-off: a few eps)
+  EXPECT_GT(r3.singular_values(2), 1e-3 * r3.singular_values(0));
+}
+
+// The complex SVD (zgesvd with LAPACK, JacobiSVD without) with full U and V: both unitary, A = U S V^H to
+// round-off, s descending; each factor alone is the same factorization's (singular values equal to round-off).
+TEST(ComplexSvd, FullFactorsAreUnitaryAndReproduceTheMatrix) {
+  const Eigen::MatrixXcd a = random_complex(7, 23).leftCols(4);
+  const ff::ComplexSvd svd = ff::complex_svd(a, true, true);
+  ASSERT_TRUE(svd.ok);
+  ASSERT_EQ(svd.u.rows(), 7);
+  ASSERT_EQ(svd.u.cols(), 7);
+  ASSERT_EQ(svd.v.rows(), 4);
+  ASSERT_EQ(svd.v.cols(), 4);
+  EXPECT_LT((svd.u.adjoint() * svd.u - Eigen::MatrixXcd::Identity(7, 7)).norm(), 1e-13);
+  EXPECT_LT((svd.v.adjoint() * svd.v - Eigen::MatrixXcd::Identity(4, 4)).norm(), 1e-13);
+  const Eigen::MatrixXcd us = svd.u.leftCols(4) * svd.singular_values.cast<std::complex<double>>().asDiagonal();
+  EXPECT_LT((us * svd.v.adjoint() - a).norm(), 1e-13 * a.norm());
+  for (Eigen::Index i = 1; i < 4; ++i) EXPECT_LE(svd.singular_values(i), svd.singular_values(i - 1));
+  const ff::ComplexSvd only_v = ff::complex_svd(a, false, true), only_u = ff::complex_svd(a, true, false);
+  ASSERT_TRUE(only_v.ok && only_u.ok);
+  EXPECT_EQ(only_v.u.size(), 0);
+  EXPECT_EQ(only_u.v.size(), 0);
+  EXPECT_LT((only_v.singular_values - svd.singular_values).norm(), 1e-13 * a.norm());
+  EXPECT_LT((only_u.singular_values - svd.singular_values).norm(), 1e-13 * a.norm());
 }
 
 void expect_same(const ff::analysis::FlutterResult& a, const ff::analysis::FlutterResult& b) {

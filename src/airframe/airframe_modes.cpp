@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "core/decompositions.hpp"
+#include "core/eigen_solvers.hpp"
 #include "core/derived_store.hpp"
 #include "core/diagnostics.hpp"
 #include "core/interpolation.hpp"
@@ -593,6 +593,7 @@ AirframeModes compute_modes_at(const AirframeModel& m, const AirframeOptions& op
              (plunge.dot(phys_m * pitch) / out.model_mass) * plunge;
     // On the independent DOFs: T q = u (exact for a rigid motion, which every joint and link allows).
     const ThinSvd svd = thin_svd(sys.transformation);
+    if (!svd.ok) throw SolverError(fmt::format("{}: the SVD of the DOF transformation did not converge", where));
     auto independent = [&](const Eigen::VectorXd& u, const char* what) {
       Eigen::VectorXd w = svd.u.transpose() * u;
       for (Eigen::Index i = 0; i < w.size(); ++i)

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "core/decompositions.hpp"
 #include "core/derived_store.hpp"
 #include "core/diagnostics.hpp"
 #include "model/spanwise_table.hpp"
@@ -425,8 +426,9 @@ BuiltFolding build_tagged(const FoldingModel& m, double fold) {
     if (m.pylon.includes_blade_weights)
       for (int k = 0; k < nb; ++k)
         mp -= structure::rigid_body_mass(S.blade_mass, p_hub - p_pylon, Eigen::Matrix3d::Zero());
-    Eigen::SelfAdjointEigenSolver<Matrix6> es(mp);
-    if (es.eigenvalues().minCoeff() < -1e-9 * std::max(1.0, es.eigenvalues().maxCoeff()))
+    // the dynamic-size solver compiled once (core/decompositions), not a fixed-size one instantiated here
+    const SymmetricEigen es = symmetric_eigen(Eigen::MatrixXd(mp), false);
+    if (!es.ok || es.values.minCoeff() < -1e-9 * std::max(1.0, es.values.maxCoeff()))
       throw std::invalid_argument(
           "pylon: removing the blades' weight (includes_blade_weights) leaves a negative mass or inertia; the pylon "
           "data cannot include blades this heavy");

@@ -1,9 +1,8 @@
-// The decompositions' template code lives in this one file: each Eigen solver is instantiated once per
-// build instead of once in every file (or unity batch) that solves (compile times: docs/VALIDATION.md).
+// The symmetric eigen-solutions' template code lives in this one file: each Eigen solver is instantiated once
+// per build instead of once in every file (or unity batch) that solves (compile times: docs/VALIDATION.md).
 #include "core/decompositions.hpp"
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 
 namespace ff {
 namespace {
@@ -30,11 +29,6 @@ SymmetricEigen generalized_symmetric_eigen(const Eigen::MatrixXd& a, const Eigen
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(
       a, b, (vectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly) | Eigen::Ax_lBx);
   return result_of(es, vectors);
-}
-
-ThinSvd thin_svd(const Eigen::MatrixXd& a) {
-  const Eigen::BDCSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  return {svd.singularValues(), svd.matrixU(), svd.matrixV()};
 }
 
 }  // namespace ff

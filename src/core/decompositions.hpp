@@ -1,4 +1,4 @@
-// Dense symmetric eigen-solutions and the thin SVD, compiled once (core/decompositions.cpp) for every user.
+// Dense symmetric eigen-solutions, compiled once (core/decompositions.cpp) for every user.
 #pragma once
 
 #include <Eigen/Core>
@@ -20,12 +20,5 @@ struct SymmetricEigen {
 /// (Cholesky of B, then the standard problem).
 [[nodiscard]] SymmetricEigen generalized_symmetric_eigen(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                                          bool vectors = true);
-
-/// Thin singular value decomposition A = U diag(s) V' (s descending): Eigen's BDCSVD.
-struct ThinSvd {
-  Eigen::VectorXd singular_values;
-  Eigen::MatrixXd u, v;
-};
-[[nodiscard]] ThinSvd thin_svd(const Eigen::MatrixXd& a);
 
 }  // namespace ff

@@ -5,6 +5,10 @@
 #include <cstdlib>
 #include <mutex>
 
+#ifndef FEATHERFOLD_HAVE_LAPACK
+#include <Eigen/SVD>
+#endif
+
 #ifdef FEATHERFOLD_HAVE_LAPACK
 #include <complex>
 // LAPACK's complex types as std::complex (the layout Eigen stores), as lapack.h allows
@@ -174,6 +178,72 @@ bool generalized_eigenvalues(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
 #else
   return false;
 #endif
+}
+
+// Without LAPACK, Eigen's BDCSVD; with it, dgesdd, whose compiled code replaces Eigen's costliest template to
+// compile (BDCSVD: about 30 s of the -O3 build and 80 s of the sanitizer build, docs/VALIDATION.md).
+ThinSvd thin_svd(const Eigen::MatrixXd& a) {
+  ThinSvd r;
+  const Eigen::Index m = a.rows(), n = a.cols(), k = std::min(m, n);
+  if (k == 0) {
+    r.u.resize(m, 0);
+    r.v.resize(n, 0);
+    r.ok = true;
+    return r;
+  }
+#ifdef FEATHERFOLD_HAVE_LAPACK
+  blas_threads_once();
+  Eigen::MatrixXd work = a, vt(k, n);
+  r.singular_values.resize(k);
+  r.u.resize(m, k);
+  const lapack_int info = LAPACKE_dgesdd(LAPACK_COL_MAJOR, 'S', static_cast<lapack_int>(m), static_cast<lapack_int>(n),
+                                         work.data(), static_cast<lapack_int>(m), r.singular_values.data(), r.u.data(),
+                                         static_cast<lapack_int>(m), vt.data(), static_cast<lapack_int>(k));
+  r.ok = info == 0;
+  r.v = vt.transpose();
+#else
+  const Eigen::BDCSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  r.ok = svd.info() == Eigen::Success;
+  r.singular_values = svd.singularValues();
+  r.u = svd.matrixU();
+  r.v = svd.matrixV();
+#endif
+  return r;
+}
+
+ComplexSvd complex_svd(const Eigen::MatrixXcd& a, bool full_u, bool full_v) {
+  ComplexSvd r;
+  const Eigen::Index m = a.rows(), n = a.cols(), k = std::min(m, n);
+  if (k == 0) {
+    r.u = full_u ? Eigen::MatrixXcd::Identity(m, m) : Eigen::MatrixXcd();
+    r.v = full_v ? Eigen::MatrixXcd::Identity(n, n) : Eigen::MatrixXcd();
+    r.ok = true;
+    return r;
+  }
+#ifdef FEATHERFOLD_HAVE_LAPACK
+  blas_threads_once();
+  Eigen::MatrixXcd work = a, vh;
+  r.singular_values.resize(k);
+  if (full_u) r.u.resize(m, m);
+  if (full_v) vh.resize(n, n);
+  Eigen::VectorXd superb(std::max<Eigen::Index>(k - 1, 1));
+  std::complex<double> dummy;
+  const lapack_int info = LAPACKE_zgesvd(
+      LAPACK_COL_MAJOR, full_u ? 'A' : 'N', full_v ? 'A' : 'N', static_cast<lapack_int>(m), static_cast<lapack_int>(n),
+      work.data(), static_cast<lapack_int>(m), r.singular_values.data(), full_u ? r.u.data() : &dummy,
+      full_u ? static_cast<lapack_int>(m) : 1, full_v ? vh.data() : &dummy, full_v ? static_cast<lapack_int>(n) : 1,
+      superb.data());
+  r.ok = info == 0;
+  if (full_v) r.v = vh.adjoint();
+#else
+  const unsigned options = (full_u ? Eigen::ComputeFullU : 0u) | (full_v ? Eigen::ComputeFullV : 0u);
+  const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(a, options);
+  r.ok = svd.info() == Eigen::Success;
+  r.singular_values = svd.singularValues();
+  if (full_u) r.u = svd.matrixU();
+  if (full_v) r.v = svd.matrixV();
+#endif
+  return r;
 }
 
 }  // namespace ff

@@ -1,4 +1,5 @@
-// Dense eigen-solutions of the flutter and response analyses: Eigen for small matrices, LAPACK above a size.
+// Dense eigen-solutions of the flutter and response analyses (Eigen for small matrices, LAPACK above a size) and the
+// singular value decompositions (LAPACK where built with it).
 #pragma once
 
 #include <complex>
@@ -61,5 +62,26 @@ class RealEigenSolve {
 /// False when the QZ iteration did not converge.
 bool generalized_eigenvalues(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Eigen::VectorXcd& alphas,
                              Eigen::VectorXd& betas, EigenBackend backend = EigenBackend::automatic);
+
+/// Thin singular value decomposition A = U diag(s) V' (s descending, U and V with min(rows, cols) orthonormal
+/// columns): LAPACK's dgesdd where the library is built with LAPACK, otherwise Eigen's BDCSVD (the same
+/// divide-and-conquer method). `ok` is false when the iteration did not converge.
+struct ThinSvd {
+  Eigen::VectorXd singular_values;
+  Eigen::MatrixXd u, v;
+  bool ok = false;
+};
+[[nodiscard]] ThinSvd thin_svd(const Eigen::MatrixXd& a);
+
+/// Singular value decomposition of a complex matrix A = U diag(s) V^H (s descending) with the full square U
+/// and/or V asked for (an empty matrix otherwise): LAPACK's zgesvd where the library is built with LAPACK,
+/// otherwise Eigen's JacobiSVD. A singular vector is defined to a unit complex factor, which the backends choose
+/// differently. `ok` is false when the iteration did not converge.
+struct ComplexSvd {
+  Eigen::VectorXd singular_values;
+  Eigen::MatrixXcd u, v;
+  bool ok = false;
+};
+[[nodiscard]] ComplexSvd complex_svd(const Eigen::MatrixXcd& a, bool full_u, bool full_v);
 
 }  // namespace ff

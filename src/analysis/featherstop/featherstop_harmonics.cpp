@@ -3,10 +3,12 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "core/eigen_solvers.hpp"
 #include "core/interpolation.hpp"
 
 namespace ff::featherstop {
@@ -30,9 +32,13 @@ HarmonicFit fit_harmonics(const std::vector<double>& psi, const std::vector<doub
     }
     b(i) = x[static_cast<std::size_t>(i)];
   }
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
-  if (qr.rank() < k) throw std::invalid_argument("harmonic fit: the window's azimuths do not resolve the harmonics");
-  const Eigen::VectorXd c = qr.solve(b);
+  // Least squares by the thin SVD (compiled once, core/eigen_solvers); rank by Eigen's QR rule, a singular value
+  // below k eps of the largest.
+  const ThinSvd svd = thin_svd(A);
+  const double floor = static_cast<double>(k) * std::numeric_limits<double>::epsilon() * svd.singular_values(0);
+  if (!svd.ok || !(svd.singular_values(k - 1) > floor))
+    throw std::invalid_argument("harmonic fit: the window's azimuths do not resolve the harmonics");
+  const Eigen::VectorXd c = svd.v * (svd.u.transpose() * b).cwiseQuotient(svd.singular_values);
   HarmonicFit f;
   f.mean = c(0);
   for (int n = 1; n <= max_order; ++n) {

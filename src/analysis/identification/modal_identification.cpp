@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
-#include "core/decompositions.hpp"
 #include "core/diagnostics.hpp"
 #include "core/eigen_solvers.hpp"
 
@@ -67,6 +66,11 @@ IdentificationResult run(const IdentificationInputs& inputs, const Identificatio
     return res;
   }
   const ThinSvd svd = thin_svd(H0);
+  if (!svd.ok) {
+    res.summary.status = Status::failed;
+    res.summary.message = "identify: the SVD of the Hankel matrix did not converge";
+    return res;
+  }
   const Eigen::VectorXd& s = svd.singular_values;
   if (!(s(0) > 0.0)) {
     res.summary.status = Status::singular;

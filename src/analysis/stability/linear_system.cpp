@@ -728,13 +728,14 @@ FloquetResult floquet(const LinearModel& model, int steps) {
       Eigen::VectorXcd best_u;
       for (int hh = -hmax; hh <= hmax; ++hh) {
         const Eigen::MatrixXcd Ch = w.asDiagonal() * C[static_cast<std::size_t>(hh + hmax)] * basis;
-        Eigen::JacobiSVD<Eigen::MatrixXcd> svd(Ch, Eigen::ComputeFullV);
-        const double s0 = svd.singularValues()(0);
+        const ComplexSvd svd = complex_svd(Ch, false, true);
+        if (!svd.ok) throw SolverError("floquet: the SVD of a harmonic's coefficients did not converge");
+        const double s0 = svd.singular_values(0);
         total += s0 * s0;
         if (s0 > best * (1.0 + 1e-12)) {
           best = s0;
           best_h = hh;
-          best_u = svd.matrixV().col(0);
+          best_u = svd.v.col(0);
         }
       }
       const Eigen::VectorXcd coeff = basis * best_u;
@@ -759,8 +760,9 @@ FloquetResult floquet(const LinearModel& model, int steps) {
       // Deflate: keep the directions orthogonal to the one just taken.
       if (pick + 1 < cs) {
         Eigen::MatrixXcd P = Eigen::MatrixXcd::Identity(basis.cols(), basis.cols()) - best_u * best_u.adjoint();
-        Eigen::JacobiSVD<Eigen::MatrixXcd> svd(P, Eigen::ComputeFullU);
-        basis = basis * svd.matrixU().leftCols(basis.cols() - 1);
+        const ComplexSvd svd = complex_svd(P, true, false);
+        if (!svd.ok) throw SolverError("floquet: the SVD of a deflation projector did not converge");
+        basis = basis * svd.u.leftCols(basis.cols() - 1);
       }
     }
   }
