@@ -236,7 +236,9 @@ ComplexSvd complex_svd(const Eigen::MatrixXcd& a, bool full_u, bool full_v) {
   r.ok = info == 0;
   if (full_v) r.v = vh.adjoint();
 #else
-  const unsigned options = (full_u ? Eigen::ComputeFullU : 0u) | (full_v ? Eigen::ComputeFullV : 0u);
+  unsigned options = 0;
+  if (full_u) options |= Eigen::ComputeFullU;
+  if (full_v) options |= Eigen::ComputeFullV;
   const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(a, options);
   r.ok = svd.info() == Eigen::Success;
   r.singular_values = svd.singularValues();
