@@ -163,6 +163,56 @@ TEST(FeatherStopSampling, LoadsAtTheirOwnRateEqualTheLoadsOfTheFullRun) {
   EXPECT_THROW((void)simulate(m, bad), std::invalid_argument);
 }
 
+TEST(FeatherStopSampling, LoadsBetweenEvaluationsAreTheCubicThroughTheFourNearest) {
+  FeatherStopModel m = test_models::semispan_like(false, false);
+  m.rotor.controls.delta3 = 0.0;  // the configuration of the test above (no divergence within 0.1 s)
+  m.rotor.controls.lateral_cyclic = 0.0;
+  m.rotor.gimbal.restraint = rotor::HubRestraint(5.0e4, 5.0e4);
+  m.flight.gravity = 0.0;
+  m.flight.wing_angle_of_attack = 0.0;
+  RunOptions all;
+  all.end_time = 0.05;
+  all.sample_rate = 400.0;
+  RunOptions half = all;
+  half.loads_evaluation_rate = 200.0;  // every other load sample evaluated
+  const FeatherStopResult a = simulate(m, all), b = simulate(m, half);
+  ASSERT_EQ(a.summary.status, ff::Status::ok) << a.summary.message;
+  ASSERT_EQ(b.summary.status, ff::Status::ok) << b.summary.message;
+  ASSERT_EQ(b.time.size(), a.time.size());
+  const std::size_t n = a.time.size();
+  ASSERT_EQ(n % 2, 1u);  // 21 samples: the last (evaluated) is even
+  // The integration does not see the evaluations, so states and evaluated loads are a's bit for bit; a
+  // sample between is the Lagrange cubic through the evaluated samples two on each side (three and one at
+  // the run's ends), to the round-off of its weights (1e-12 of the channel's peak).
+  for (std::size_t c = 0; c < a.channels.size(); ++c) {
+    const auto& va = a.channels[c].values;
+    const auto& vb = b.channels[c].values;
+    ASSERT_EQ(vb.size(), n) << a.channels[c].name;
+    double peak = 0.0;
+    for (double v : va) peak = std::max(peak, std::abs(v));
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!a.channels[c].load || i % 2 == 0) {
+        EXPECT_EQ(vb[i], va[i]) << a.channels[c].name << " " << i;
+        continue;
+      }
+      std::size_t lo = i >= 3 ? i - 3 : 0;
+      if (lo + 6 > n - 1) lo = n - 1 - 6;
+      double v = 0.0;
+      for (std::size_t p = lo; p <= lo + 6; p += 2) {
+        double w = 1.0;
+        for (std::size_t q = lo; q <= lo + 6; q += 2)
+          if (q != p) w *= (b.time[i] - b.time[q]) / (b.time[p] - b.time[q]);
+        v += w * va[p];
+      }
+      EXPECT_NEAR(vb[i], v, 1e-12 * peak) << a.channels[c].name << " " << i;
+    }
+  }
+  RunOptions most = all;
+  most.loads_evaluation_rate = 300.0;  // at least 300 per second of 400: every sample evaluated
+  const FeatherStopResult c = simulate(m, most);
+  for (std::size_t ch = 0; ch < a.channels.size(); ++ch) EXPECT_EQ(c.channels[ch].values, a.channels[ch].values);
+}
+
 TEST(FeatherStopExcitation, RotorAtRestMeetsAGustWithoutACaseStepLimit) {
   // The rotor held at 0 rpm (no blade airloads: the gust acts on the wing strips); the 1-cosine gust
   // lasts L_g / U = 0.1 s. The step limit from the gust's own duration resolves it without run.max_step.

@@ -78,6 +78,8 @@ featherstop:
   run:
     end_time: 1.0
     sample_rate: 2000
+    loads_evaluation_rate: 1000   # loads evaluated every other sample, cubic between (within 4e-4 of a
+                                  # channel's peak; the run's own error 1.8e-3: docs/VALIDATION.md, Benchmarks)
     integrator: cvode_bdf
     relative_tolerance: 1.0e-5
     absolute_tolerance: 1.0e-7

@@ -43,6 +43,12 @@ struct RunOptions {
   /// power, energies: each costs one evaluation of the equations) [1/s]; 0: sample_rate. sample_rate
   /// must be a whole multiple of it; below sample_rate the loads go to their own table.
   double loads_sample_rate = 0;
+  /// Least evaluations per second of the load channels [1/s]; 0: every load sample evaluated. Else every
+  /// n-th load sample, n the largest whole number with the loads' rate / n >= this (1: all); the samples
+  /// between are the cubic through the four nearest evaluations (two each side; none across a collective
+  /// corner, excitation event or gimbal lock: the samples within two evaluation intervals of one, and a
+  /// run's last, are evaluated).
+  double loads_evaluation_rate = 0;
   Integrator integrator = Integrator::cvode_bdf;
   double relative_tolerance = 1e-6;
   double absolute_tolerance = 1e-8;  ///< on every state (SI)

@@ -725,6 +725,7 @@ struct Reader {
     O.end_time = r.number("end_time", dim::time, Check::positive());
     O.sample_rate = r.number_or("sample_rate", dim::frequency, 1000.0, Check::positive());
     O.loads_sample_rate = r.number_or("loads_sample_rate", dim::frequency, 0.0, Check::non_negative());
+    O.loads_evaluation_rate = r.number_or("loads_evaluation_rate", dim::frequency, 0.0, Check::non_negative());
     // every sample is kept in memory: end_time x sample_rate bounded (1e308 s would overflow the count)
     if (const double n = O.end_time * O.sample_rate; !(n <= kMaxSamples))
       r.problem("end_time", fmt::format("end_time x sample_rate at most {:.0e} samples", kMaxSamples), fmt::format("{:.3g} samples", n));

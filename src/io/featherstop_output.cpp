@@ -137,6 +137,7 @@ nlohmann::json featherstop_summary(const FeatherStopModel& m, const RunOptions& 
                   {"start", o.initial == InitialCondition::trimmed ? "trimmed" : "undeflected"}};
   if (o.loads_sample_rate > 0.0 && o.loads_sample_rate != o.sample_rate)
     j["options"]["loads_sample_rate"] = o.loads_sample_rate;
+  if (o.loads_evaluation_rate > 0.0) j["options"]["loads_evaluation_rate"] = o.loads_evaluation_rate;
 
   j["coordinate_names"] = r.coordinate_names;
   json fin;

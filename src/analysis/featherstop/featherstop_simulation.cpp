@@ -48,6 +48,8 @@ void check_options(const RunOptions& o) {
       bad("loads_sample_rate", "sample_rate (" + std::to_string(o.sample_rate) + ") divided by a whole number",
           o.loads_sample_rate);
   }
+  if (o.loads_evaluation_rate < 0.0 || !std::isfinite(o.loads_evaluation_rate))
+    bad("loads_evaluation_rate", ">= 0 (0: at every load sample)", o.loads_evaluation_rate);
   if (!(o.runaway_angle > 0.0)) bad("runaway_angle", "> 0", o.runaway_angle);
   if (o.trim.max_iterations < 1) bad("trim.max_iterations", ">= 1", o.trim.max_iterations);
   if (!(o.trim.tolerance > 0.0)) bad("trim.tolerance", "> 0", o.trim.tolerance);
@@ -395,19 +397,30 @@ class Recorder {
     r_.time.reserve(n);
     if (load_samples < samples) r_.load_time.reserve(nl);
     for (Channel& ch : r_.channels) ch.values.reserve(ch.load ? nl : n);
+    load_evaluated_.reserve(nl);
+    load_segment_.reserve(nl);
+    load_t_.reserve(nl);
   }
 
   /// Appends one sample of the states (from the integrator's dense output; no evaluation of the
-  /// equations) and, with `loads`, of the load channels (one evaluation with outputs); returns false if
-  /// an output is not finite.
+  /// equations) and, with `loads`, of the load channels: with `evaluated`, from one evaluation with
+  /// outputs, else placeholders that interpolate_loads() fills (segment: the smooth piece of the run the
+  /// sample is on, between collective corners, excitation events and a gimbal lock); returns false if an
+  /// output is not finite.
   bool record(double t, const VectorXd& x, bool locked, DynamicsOutputs& o, DynamicsWorkspace& ws, bool loads,
-              bool own_load_time) {
+              bool own_load_time, bool evaluated = true, int segment = 0) {
     const auto& L = dyn_.layout();
     const auto& m = dyn_.model();
     xd_.resize(L.state_size);
     bool ok = true;
-    if (loads) ok = dyn_.rhs(t, x.data(), locked, xd_.data(), ws, &o);
+    if (loads && evaluated) ok = dyn_.rhs(t, x.data(), locked, xd_.data(), ws, &o);
     else dyn_.state_outputs(t, x.data(), o, ws);
+    if (loads) {
+      load_evaluated_.push_back(evaluated ? 1 : 0);
+      load_segment_.push_back(segment);
+      load_t_.push_back(t);
+      if (!evaluated) ++placeholders_;
+    }
     r_.time.push_back(t);
     if (loads && own_load_time) r_.load_time.push_back(t);
     std::size_t c = 0;
@@ -445,7 +458,7 @@ class Recorder {
         d[0] += p.phi_x[ii] * x(i);
         d[1] += p.phi_y[ii] * x(i);
         d[2] += p.phi_z[ii] * x(i);
-        if (!loads) continue;
+        if (!loads || !evaluated) continue;
         a[0] += p.phi_x[ii] * o.q_ddot(i);
         a[1] += p.phi_y[ii] * o.q_ddot(i);
         a[2] += p.phi_z[ii] * o.q_ddot(i);
@@ -474,6 +487,64 @@ class Recorder {
     put(x(L.work));
     put_tips(x, put);
     return ok;
+  }
+
+  /// The last load sample's channels evaluated if they are placeholders (a run's end, the sample before a
+  /// gimbal lock): t, x, locked are that sample's; one evaluation into a scratch table, its loads copied.
+  bool evaluate_last(double t, const VectorXd& x, bool locked, DynamicsOutputs& o, DynamicsWorkspace& ws) {
+    if (load_evaluated_.empty() || load_evaluated_.back() != 0) return true;
+    if (load_t_.back() != t) throw std::logic_error("featherstop: evaluate_last off the last load sample");
+    FeatherStopResult scratch;
+    Recorder one(dyn_, scratch);
+    const bool ok = one.record(t, x, locked, o, ws, true, false);
+    for (std::size_t c = 0; c < r_.channels.size(); ++c)
+      if (r_.channels[c].load) r_.channels[c].values.back() = scratch.channels[c].values.back();
+    load_evaluated_.back() = 1;
+    --placeholders_;
+    return ok;
+  }
+
+  /// Fills each placeholder load sample with the cubic (Lagrange) through the four nearest evaluated load
+  /// samples of its segment, two on each side where they are there (else three and one); the evaluation
+  /// rate keeps this error below the integrator's own (docs/VALIDATION.md, Benchmarks).
+  void interpolate_loads() {
+    if (placeholders_ == 0) return;
+    const std::size_t n = load_evaluated_.size();
+    std::vector<std::size_t> ev;  // the evaluated load samples, ascending
+    for (std::size_t i = 0; i < n; ++i)
+      if (load_evaluated_[i] != 0) ev.push_back(i);
+    std::vector<Channel*> loads;
+    for (Channel& ch : r_.channels)
+      if (ch.load) loads.push_back(&ch);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (load_evaluated_[i] != 0) continue;
+      const int seg = load_segment_[i];
+      // ev[p] is the first evaluation after i; take up to two on each side within the segment, then fill to four.
+      const auto p = static_cast<std::size_t>(std::upper_bound(ev.begin(), ev.end(), i) - ev.begin());
+      std::size_t lo = p, hi = p;  // the stencil ev[lo .. hi)
+      auto in_seg = [&](std::size_t q) { return load_segment_[ev[q]] == seg; };
+      while (lo > 0 && p - lo < 2 && in_seg(lo - 1)) --lo;
+      while (hi < ev.size() && hi - p < 2 && in_seg(hi)) ++hi;
+      while (hi - lo < 4 && lo > 0 && in_seg(lo - 1)) --lo;
+      while (hi - lo < 4 && hi < ev.size() && in_seg(hi)) ++hi;
+      if (lo == p || hi == p)
+        throw std::logic_error("featherstop: a load sample without an evaluation on each side in its segment");
+      double w[4] = {0, 0, 0, 0};
+      const std::size_t np = hi - lo;
+      for (std::size_t a = 0; a < np; ++a) {
+        double l = 1.0;
+        const double ta = load_t_[ev[lo + a]];
+        for (std::size_t b = 0; b < np; ++b)
+          if (b != a) l *= (load_t_[i] - load_t_[ev[lo + b]]) / (ta - load_t_[ev[lo + b]]);
+        w[a] = l;
+      }
+      for (Channel* ch : loads) {
+        double v = 0.0;
+        for (std::size_t a = 0; a < np; ++a) v += w[a] * ch->values[ev[lo + a]];
+        ch->values[i] = v;
+      }
+    }
+    placeholders_ = 0;
   }
 
  private:
@@ -537,6 +608,11 @@ class Recorder {
   FeatherStopResult& r_;
   VectorXd xd_;
   std::vector<double> tip_flap_, tip_lag_;  // each blade mode's phi_eta, phi_xi at r = R
+  // Per load sample: evaluated (1) or a placeholder (0), its segment and time.
+  std::vector<char> load_evaluated_;
+  std::vector<int> load_segment_;
+  std::vector<double> load_t_;
+  long placeholders_ = 0;
 };
 
 // RunOptions::initial_state on the start x (coordinates and their rates by name).
@@ -683,6 +759,27 @@ FeatherStopResult integrate(const FeatherStopDynamics& dyn, DynamicsWorkspace& w
   }
   std::size_t next_corner = 0;
   if (!corners.empty()) integ.stop_time(corners.front());  // never step across a corner
+  // Load evaluations every `eval_stride`-th load sample (loads_evaluation_rate), the others interpolated
+  // (Recorder::interpolate_loads) within a segment (the run between corners and a gimbal lock); the load
+  // samples within two evaluation intervals of a corner or a lock are evaluated, so that the cubic has
+  // its four points on the sample's side.
+  const double loads_rate = options.sample_rate / static_cast<double>(load_stride);
+  const long eval_stride = options.loads_evaluation_rate > 0.0
+                               ? std::max(1L, static_cast<long>(std::floor(loads_rate / options.loads_evaluation_rate + 1e-9)))
+                               : 1L;
+  const double near_event = (2.0 * static_cast<double>(eval_stride) + 0.5) / loads_rate;
+  int segment = 0;
+  long evaluate_until = -1;  // samples up to this one evaluated (after a gimbal lock)
+  auto evaluated = [&](long k) {
+    if (eval_stride == 1 || (k / load_stride) % eval_stride == 0 || k >= samples || k <= evaluate_until) return true;
+    const double tk = static_cast<double>(k) / options.sample_rate;
+    for (double tc : corners)
+      if (std::abs(tk - tc) <= near_event) return true;
+    return false;
+  };
+  double last_t = 0.0;  // the last load sample (its loads evaluated at a lock or the end if placeholders)
+  VectorXd last_x = x;
+  bool last_locked = ctx.locked;
   double t = 0.0;
   bool stop = false;
   for (long k = 1; k <= samples && !stop; ++k) {
@@ -696,6 +793,7 @@ FeatherStopResult integrate(const FeatherStopDynamics& dyn, DynamicsWorkspace& w
           tout >= corners[next_corner] - corner_eps) {
         // At a corner: momentum-conserving rate jump; its work (the kinetic energy change) is booked.
         const double tc = corners[next_corner++];
+        ++segment;
         const double before = coll.rate(tc - 1e-9 * std::max(1.0, tc)), after = coll.rate(tc);
         VectorXd xe = integ.state_at(tc);
         const double t0 = dyn.kinetic_energy(tc, xe, before, ctx.locked, ws);
@@ -711,6 +809,10 @@ FeatherStopResult integrate(const FeatherStopDynamics& dyn, DynamicsWorkspace& w
       }
       const int flag = integ.advance(tout, t);
       if (flag == 2) {  // gimbal lockout event: clamp where it is, rates to zero
+        // The loads before the lock come from evaluations before it: the last sample's evaluated.
+        (void)rec.evaluate_last(last_t, last_x, last_locked, outs, ws);
+        ++segment;
+        evaluate_until = k + 2 * eval_stride * load_stride;
         VectorXd xe = integ.state();
         VectorXd xd(L.state_size);
         DynamicsOutputs before, after;
@@ -748,7 +850,14 @@ FeatherStopResult integrate(const FeatherStopDynamics& dyn, DynamicsWorkspace& w
     if (stop) break;
     ctx.rhs_failed = false;
     x = integ.state();
-    const bool finite_outputs = rec.record(t, x, ctx.locked, outs, ws, k % load_stride == 0, own_load_time);
+    const bool load_sample = k % load_stride == 0;
+    const bool finite_outputs =
+        rec.record(t, x, ctx.locked, outs, ws, load_sample, own_load_time, !load_sample || evaluated(k), segment);
+    if (load_sample) {
+      last_t = t;
+      last_x = x;
+      last_locked = ctx.locked;
+    }
     if (auto guard = dyn.runaway(x, outs, t, options.runaway_angle); !guard.ok()) {
       result.summary.status = guard.status;
       result.summary.message = std::move(guard.message);
@@ -766,6 +875,12 @@ FeatherStopResult integrate(const FeatherStopDynamics& dyn, DynamicsWorkspace& w
       break;
     }
   }
+  // A run that stopped early ends on an evaluated sample too, then the placeholders are filled.
+  if (!rec.evaluate_last(last_t, last_x, last_locked, outs, ws) && result.summary.status == Status::ok) {
+    result.summary.status = Status::not_finite;
+    result.summary.message = "an output is not finite at t = " + std::to_string(last_t) + " s";
+  }
+  rec.interpolate_loads();
   integ.statistics(result.statistics);
   result.summary.counters.steps = result.statistics.steps;
   result.summary.counters.evaluations = result.statistics.rhs_evaluations;
