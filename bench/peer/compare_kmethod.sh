@@ -17,4 +17,5 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 cmake --build "$build" --target featherfold_kmethod_sweep -j"$(nproc)" >/dev/null
-python3 "$here/bench/peer/compare_kmethod.py" "$build" "$@"
+# the Debian interpreter, whose NumPy and SciPy the lines above install (not another python3 on PATH)
+/usr/bin/python3 "$here/bench/peer/compare_kmethod.py" "$build" "$@"

@@ -36,6 +36,16 @@ double twist_at(const featherstop::Rotor& r, double radius) {
   return s.back().twist;
 }
 
+// A selection's states from its coordinates: the displacements, their rates, then the inflow where it is modelled.
+void add_states(StateSelection& s, const featherstop::CoordinateLayout& L) {
+  for (int c : s.coordinates) s.states.push_back(c);
+  for (int c : s.coordinates) s.states.push_back(L.n + c);
+  if (L.inflow >= 0) {
+    s.inflow = static_cast<int>(s.states.size());
+    s.states.push_back(L.inflow);
+  }
+}
+
 struct InnerTrim {
   VectorXd x;
   double torque = 0, residual = 0, initial_residual = 0;
@@ -59,12 +69,7 @@ StateSelection trim_states(const FeatherStopDynamics& dyn, bool locked) {
   for (int c : all.coordinates)
     if (!rigid(c)) s.coordinates.push_back(c);
   const auto& L = dyn.layout();
-  for (int c : s.coordinates) s.states.push_back(c);
-  for (int c : s.coordinates) s.states.push_back(L.n + c);
-  if (L.inflow >= 0) {
-    s.inflow = static_cast<int>(s.states.size());
-    s.states.push_back(L.inflow);
-  }
+  add_states(s, L);
   return s;
 }
 
@@ -387,12 +392,7 @@ StateSelection select_states(const FeatherStopDynamics& dyn, bool gimbal_locked)
     if (gimbal_locked && (i == L.a_prime || i == L.b_prime)) continue;
     s.coordinates.push_back(i);
   }
-  for (int c : s.coordinates) s.states.push_back(c);
-  for (int c : s.coordinates) s.states.push_back(L.n + c);
-  if (L.inflow >= 0) {
-    s.inflow = static_cast<int>(s.states.size());
-    s.states.push_back(L.inflow);
-  }
+  add_states(s, L);
   return s;
 }
 
