@@ -412,12 +412,16 @@ TEST(FeatheringLimits, OneSystemPerAnalysisAndEachRunIsTheRebuiltOnes) {
   ro.initial = InitialCondition::trimmed;
   FeatherStopModel with_station = m;
   with_station.rotor.load_station_radius = 1.0;
+  // the gust run's operating point on a workspace: rotor speed, collective, gust and tilt
+  auto set_gust_run = [&](DynamicsWorkspace& w) {
+    w.set_rotor_speed(omega);
+    w.set_collective(collective);
+    w.set_gust(g);
+    w.set_tilt(dalpha);
+  };
   const FeatherStopDynamics system(operating_model(with_station, 0.0, 50.0));
   DynamicsWorkspace ws(system);
-  ws.set_rotor_speed(omega);
-  ws.set_collective(collective);
-  ws.set_gust(g);
-  ws.set_tilt(dalpha);
+  set_gust_run(ws);
   const FeatherStopResult reused = simulate(system, ws, ro, false);
   FeatherStopModel own = operating_model(with_station, omega, 50.0);
   own.rotor.controls.collective = rotor::CollectiveSchedule::constant(collective);
@@ -466,10 +470,7 @@ TEST(FeatheringLimits, OneSystemPerAnalysisAndEachRunIsTheRebuiltOnes) {
   free_station.rotor.load_station_radius = 1.0;
   const FeatherStopDynamics free_system(operating_model(free_station, 0.0, 50.0));
   DynamicsWorkspace fws(free_system);
-  fws.set_rotor_speed(omega);
-  fws.set_collective(collective);
-  fws.set_gust(g);
-  fws.set_tilt(dalpha);
+  set_gust_run(fws);
   fws.set_frame_acceleration(0.7 * kStandardGravity);
   EXPECT_EQ(fws.gravity(), 0.7 * kStandardGravity);
   const FeatherStopResult free_reused = simulate(free_system, fws, ro, false);
