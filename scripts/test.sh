@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Sets up, builds with warnings as errors, runs the whole test suite (unit, verification and validation tests,
-# every example in full against its stored answers), then builds again under AddressSanitizer +
-# UndefinedBehaviorSanitizer (-O1, no debug information, no benchmarks, no Python package) and runs the unit
-# tests and a short run of each example there (CTest labels `unit` and `example_quick`; skip that pass with
-# FEATHERFOLD_SKIP_SANITIZERS=1). Prints the time of each phase on stderr.
+# Sets up, builds with warnings as errors and runs the whole test suite in two builds. The optimized build
+# (-O3) runs every example in full against its stored answers, the command-line, study, bad-input, report and
+# Python package tests and the optimized-code tests (tests/optimized/: no heap allocation per right-hand side).
+# The sanitizer build (AddressSanitizer + UndefinedBehaviorSanitizer, -O1, no debug information, no benchmarks,
+# no Python package) compiles and runs every GoogleTest case (unit, verification and validation tests) and a
+# short run of each example (CTest labels `unit` and `example_quick`); the GoogleTest cases run there only, not
+# twice. FEATHERFOLD_SKIP_SANITIZERS=1 skips the sanitizer build and runs the GoogleTest cases in the optimized
+# build instead. Prints the time of each phase on stderr.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 jobs=$(nproc)
@@ -12,7 +15,10 @@ export FEATHERFOLD_EXTRA_PACKAGES="chromium fonts-dejavu-core"
 phase() { echo "test.sh: $1 done at $((SECONDS / 60)) min $((SECONDS % 60)) s" >&2; }
 sanitizers=1
 [ "${FEATHERFOLD_SKIP_SANITIZERS:-0}" != "1" ] || sanitizers=0
-"$here/scripts/setup.sh" "$here/build" -DFEATHERFOLD_WERROR=ON -DBUILD_TESTING=ON -DFEATHERFOLD_BUILD_BENCHMARKS=ON
+unit_tests=OFF
+[ "$sanitizers" = 1 ] || unit_tests=ON
+"$here/scripts/setup.sh" "$here/build" -DFEATHERFOLD_WERROR=ON -DBUILD_TESTING=ON -DFEATHERFOLD_BUILD_BENCHMARKS=ON \
+  -DFEATHERFOLD_UNIT_TESTS="$unit_tests"
 phase "set-up and build"
 asan_log="$here/build-asan.log"
 if [ "$sanitizers" = 1 ]; then

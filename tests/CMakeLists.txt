@@ -3,6 +3,10 @@
 # bundled example run in full through the command line, checked against the report comparisons of
 # docs/VALIDATION.md and the stored regression answers), `example_quick` (a short run of every cheap
 # command of each example; the sanitizer pass runs `unit` and `example_quick`).
+# FEATHERFOLD_UNIT_TESTS=OFF leaves the GoogleTest executable out of a build: scripts/test.sh compiles and runs the
+# cases once, in its sanitizer build, and the optimized build only what needs optimized code (below).
+option(FEATHERFOLD_UNIT_TESTS "Build and register the GoogleTest cases (featherfold_tests)" ON)
+if(FEATHERFOLD_UNIT_TESTS)
 file(GLOB FEATHERFOLD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(featherfold_tests ${FEATHERFOLD_TEST_SOURCES})
 target_link_libraries(featherfold_tests PRIVATE featherfold GTest::gtest GTest::gtest_main featherfold_warnings)
@@ -11,11 +15,10 @@ target_compile_definitions(featherfold_tests PRIVATE
   FEATHERFOLD_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 # Unity batches of 8 test files (FEATHERFOLD_UNITY_BUILD): gtest, Eigen and fmt code compiled once per batch. Each
 # file keeps its names to itself inside `namespace { namespace FEATHERFOLD_TEST_FILE {`, a name unique per file in a
-# unity batch (UNITY_BUILD_UNIQUE_ID) and a plain name otherwise. The allocation counter interposes malloc: alone.
+# unity batch (UNITY_BUILD_UNIQUE_ID) and a plain name otherwise.
 if(FEATHERFOLD_UNITY_BUILD)
   set_target_properties(featherfold_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8
                         UNITY_BUILD_UNIQUE_ID FEATHERFOLD_TEST_FILE)
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_allocation_counter.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 else()
   target_compile_definitions(featherfold_tests PRIVATE FEATHERFOLD_TEST_FILE=this_test_file)
 endif()
@@ -31,6 +34,17 @@ else()
     set_tests_properties(unit_shard.${shard} PROPERTIES LABELS unit
                          ENVIRONMENT "GTEST_TOTAL_SHARDS=8;GTEST_SHARD_INDEX=${shard}")
   endforeach()
+endif()
+endif()
+
+# Tests that need optimized code, in every build without sanitizers (tests/optimized/): no heap allocation per
+# feather-stop right-hand side, counted by the executable's own malloc (the sanitizers replace malloc).
+if(NOT FEATHERFOLD_SANITIZE)
+  add_executable(featherfold_optimized_tests optimized/test_featherstop_allocations.cpp optimized/allocation_counter.cpp)
+  target_include_directories(featherfold_optimized_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(featherfold_optimized_tests PRIVATE featherfold GTest::gtest GTest::gtest_main featherfold_warnings)
+  include(GoogleTest)
+  gtest_discover_tests(featherfold_optimized_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endif()
 
 # Regression answers of the examples: compares an output folder with the stored answers (per-channel

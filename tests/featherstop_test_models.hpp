@@ -5,8 +5,11 @@
 #include <cmath>
 #include <memory>
 
+#include <Eigen/Dense>
+
 #include "aero/airfoil_set.hpp"
 #include "aero/airfoil_table.hpp"
+#include "analysis/featherstop/featherstop_dynamics.hpp"
 #include "data/featherstop_model.hpp"
 #include "core/units.hpp"
 
@@ -100,6 +103,20 @@ inline FeatherStopModel semispan_like(bool free_speed = false, bool wing_aero = 
   m.flight.gravity = 9.81;
   m.flight.wing_angle_of_attack = 2.0 * kDegToRad;
   return m;
+}
+
+/// A state away from equilibrium: every coordinate and rate nonzero (so no term is at a special value).
+inline Eigen::VectorXd busy_state(const FeatherStopDynamics& d) {
+  const auto& L = d.layout();
+  Eigen::VectorXd x = d.undeflected_state();
+  for (int i = 0; i < L.n; ++i) {
+    if (i == L.psi) continue;
+    x(i) = 0.01 * std::sin(1.0 + i);
+    x(L.n + i) += 0.2 * std::cos(2.0 + i);
+  }
+  if (L.psi >= 0) x(L.psi) = 0.7;
+  if (L.inflow >= 0) x(L.inflow) = 3.0;
+  return x;
 }
 
 }  // namespace ff::featherstop::testing

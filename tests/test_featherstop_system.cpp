@@ -1,5 +1,5 @@
 // The feather-stop system: the exact Jacobian (forward-mode duals) against central differences of the
-// right-hand side, its use by linearize(), no allocation per right-hand side, the loads sampled at their
+// right-hand side, its use by linearize(), the loads sampled at their
 // own rate, and the step limit from the excitation's time scale (a rotor at rest meeting a gust).
 #include <gtest/gtest.h>
 
@@ -10,7 +10,6 @@
 #include "analysis/featherstop/featherstop_excitation.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "featherstop_test_models.hpp"
-#include "test_allocation_counter.hpp"
 
 // File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
 namespace {
@@ -19,22 +18,9 @@ namespace FEATHERFOLD_TEST_FILE {
 using namespace ff;
 using namespace ff::featherstop;
 namespace test_models = ff::featherstop::testing;
+using test_models::busy_state;
 
 namespace {
-
-// A state away from equilibrium: every coordinate and rate nonzero (so no term is at a special value).
-Eigen::VectorXd busy_state(const FeatherStopDynamics& d) {
-  const auto& L = d.layout();
-  Eigen::VectorXd x = d.undeflected_state();
-  for (int i = 0; i < L.n; ++i) {
-    if (i == L.psi) continue;
-    x(i) = 0.01 * std::sin(1.0 + i);
-    x(L.n + i) += 0.2 * std::cos(2.0 + i);
-  }
-  if (L.psi >= 0) x(L.psi) = 0.7;
-  if (L.inflow >= 0) x(L.inflow) = 3.0;
-  return x;
-}
 
 // Central differences with step h_c = 1e-6 max(1, |x_c|): truncation h^2/6 |f'''| plus rounding
 // eps |f| / h, about 1e-10 of the entries' scale here. The check allows 1e-6 of the column's largest
@@ -99,28 +85,6 @@ TEST(FeatherStopJacobian, LinearizeIsTheJacobianOnTheRetainedStates) {
   EXPECT_EQ((lin.A.topLeftCorner(2 * L.n, 2 * L.n) - J.topLeftCorner(2 * L.n, 2 * L.n)).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(lin.A(2 * L.n, 2 * L.n), J(L.inflow, L.inflow));
   EXPECT_EQ(lin.state_names.back(), "induced_velocity");
-}
-
-TEST(FeatherStopWorkspace, RightHandSideAndJacobianAllocateNothingPerCall) {
-  if (!test_alloc::counting_available()) GTEST_SKIP() << "allocation counting is off under sanitizers";
-  const FeatherStopDynamics d(test_models::semispan_like(true, true));
-  DynamicsWorkspace ws(d);
-  const Eigen::VectorXd x = busy_state(d);
-  const int N = d.layout().state_size;
-  Eigen::VectorXd xd(N);
-  Eigen::MatrixXd J(N, N);
-  ASSERT_TRUE(d.rhs(0.45, x.data(), false, xd.data(), ws));  // first calls may size internal buffers
-  ASSERT_TRUE(d.jacobian(0.45, x.data(), false, J.data(), ws));
-  const long before = test_alloc::count();
-  for (int i = 0; i < 20; ++i) {
-    (void)d.rhs(0.45 + 1e-3 * i, x.data(), false, xd.data(), ws);
-    (void)d.rhs(0.45 + 1e-3 * i, x.data(), true, xd.data(), ws);
-  }
-  const long after_rhs = test_alloc::count();
-  (void)d.jacobian(0.5, x.data(), false, J.data(), ws);
-  const long after_jacobian = test_alloc::count();
-  EXPECT_EQ(after_rhs - before, 0) << "heap allocations in 40 right-hand sides";
-  EXPECT_EQ(after_jacobian - after_rhs, 0) << "heap allocations in one Jacobian";
 }
 
 TEST(FeatherStopSampling, LoadsAtTheirOwnRateEqualTheLoadsOfTheFullRun) {

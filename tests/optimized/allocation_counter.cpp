@@ -1,6 +1,6 @@
-// The allocation counter of test_allocation_counter.hpp: the executable's malloc family interposes
+// The allocation counter of allocation_counter.hpp: the executable's malloc family interposes
 // glibc's and forwards to its __libc_ entry points.
-#include "test_allocation_counter.hpp"
+#include "allocation_counter.hpp"
 
 #include <atomic>
 #include <cstddef>
