@@ -29,7 +29,9 @@ def cases(skip_featherstop):
 
 
 def run(binary, words, case, out, jobs):
-    args = [binary] + words + [case, "--out", out] + (["--jobs", str(jobs)] if jobs else [])
+    # featherstop runs one case (no --jobs): its -jN rows repeat the one-thread run
+    takes_jobs = words[0] != "featherstop"
+    args = [binary] + words + [case, "--out", out] + (["--jobs", str(jobs)] if jobs and takes_jobs else [])
     r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     w0 = time.perf_counter()
     subprocess.run(args, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)

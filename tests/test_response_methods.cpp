@@ -2,7 +2,10 @@
 // of-freedom oscillator and a coupled two-mode system, for a step and a 1-cosine force.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
+#include <random>
 #include <string>
 
 #include <fmt/format.h>
@@ -243,6 +246,87 @@ TEST(ResponseMethods, NearlyRepeatedRootsAndSeparateInputsSurviveThePoleZeroTest
   ::testing::Test::RecordProperty("repeated_err_sum", fmt::format("{:.4g}", err_sum / peak_sum));
   EXPECT_LT(err_q, newmark_bound(w(2), grid.dt, t_end, amp));
   EXPECT_LT(err_sum, newmark_bound(w(2), grid.dt, t_end, amp));
+}
+
+// The pole-zero test decided from the partial fractions (zeros_within_reach) against the zeros of the Rosenbrock
+// pencil (transfer_zeros, LAPACK's QZ) on 400 random channels of 12 terms (10 second-order, 2 first-order), half
+// of them with one term's residue chosen so that a zero lies at a set distance from its pole: 0.3, 0.9, 1.1 and
+// 3 reaches (reach = 1 % of the pole's distance to its nearest neighbour, as build_transfer_function uses).
+// Every decided entry must agree with the QZ zeros; the planted zeros at 0.3 and 3 reaches must be decided.
+TEST(ResponseMethods, PoleZeroTestFromPartialFractionsAgreesWithThePencilZeros) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  using cd = std::complex<double>;
+  int decided = 0, entries = 0, planted_decided = 0, planted_strict = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<ModalTerm> terms;
+    for (int t = 0; t < 12; ++t) {
+      ModalTerm m;
+      m.n0 = Eigen::MatrixXd::Constant(1, 1, u(rng));
+      m.n1 = Eigen::MatrixXd::Zero(1, 1);
+      if (t < 10) {
+        const double w = 5.0 + 3.0 * t + u(rng), zeta = 0.02 + 0.05 * std::abs(u(rng));
+        m.pole = cd(-zeta * w, w * std::sqrt(1.0 - zeta * zeta));
+        m.d0 = std::norm(m.pole);
+        m.d1 = -2.0 * m.pole.real();
+        m.n1(0, 0) = u(rng);
+        m.n0 *= m.d0;
+      } else {
+        m.first_order = true;
+        m.pole = cd(-(1.0 + 4.0 * (t - 10)) * (1.5 + u(rng)), 0.0);
+      }
+      terms.push_back(m);
+    }
+    std::vector<double> reach(terms.size());
+    for (std::size_t t = 0; t < terms.size(); ++t) {
+      double d = std::abs(terms[t].pole);
+      if (!terms[t].first_order) d = std::min(d, 2.0 * terms[t].pole.imag());
+      for (std::size_t q = 0; q < terms.size(); ++q)
+        if (q != t) d = std::min({d, std::abs(terms[t].pole - terms[q].pole), std::abs(terms[t].pole - std::conj(terms[q].pole))});
+      reach[t] = 0.01 * d;
+    }
+    // plant a zero at z = p + dist e^{i theta} next to a second-order term's pole: solve the term's real n0, n1 so
+    // that its fraction cancels the other terms' value at z
+    const std::size_t target = static_cast<std::size_t>(trial % 10);
+    const double planted[4] = {0.3, 0.9, 1.1, 3.0};
+    const double dist = planted[(trial / 10) % 4];
+    const bool plant = trial % 2 == 0;
+    if (plant) {
+      const cd p = terms[target].pole;
+      const cd z = p + dist * reach[target] * std::exp(cd(0.0, 2.0 * kPi * (0.5 + 0.5 * u(rng))));
+      cd rest = 0.0;
+      for (std::size_t q = 0; q < terms.size(); ++q) {
+        if (q == target) continue;
+        const auto& m = terms[q];
+        rest += m.first_order ? m.n0(0, 0) / (z - m.pole) : (m.n0(0, 0) + m.n1(0, 0) * z) / (z * z + m.d1 * z + m.d0);
+      }
+      // (n0 + n1 z) / den(z) = -rest: two real equations in n0, n1
+      const cd rhs = -rest * (z * z + terms[target].d1 * z + terms[target].d0);
+      // n0 + n1 z = rhs: imaginary part n1 Im z = Im rhs
+      terms[target].n1(0, 0) = rhs.imag() / z.imag();
+      terms[target].n0(0, 0) = rhs.real() - terms[target].n1(0, 0) * z.real();
+    }
+    const auto near = zeros_within_reach(terms, 0, 0, reach);
+    const auto zeros = transfer_zeros(terms, 0, 0);
+    for (std::size_t t = 0; t < terms.size(); ++t) {
+      const bool qz = std::any_of(zeros.begin(), zeros.end(), [&](const cd& z) { return std::abs(z - terms[t].pole) <= reach[t]; });
+      ++entries;
+      if (near[t] >= 0) {
+        ++decided;
+        EXPECT_EQ(near[t] == 1, qz) << "trial " << trial << ", term " << t;
+      }
+    }
+    if (plant && (dist < 0.5 || dist > 2.0)) {
+      ++planted_strict;
+      if (near[target] >= 0) {
+        ++planted_decided;
+        EXPECT_EQ(near[target], dist < 1.0 ? 1 : 0) << "trial " << trial;
+      }
+    }
+  }
+  ::testing::Test::RecordProperty("pole_zero_decided_fraction", fmt::format("{:.4f}", double(decided) / entries));
+  EXPECT_EQ(planted_decided, planted_strict);
+  EXPECT_GT(decided, 0.95 * entries);
 }
 
 TEST(ResponseMethods, FruehMillerDampingEq213) {

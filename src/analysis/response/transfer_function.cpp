@@ -80,6 +80,77 @@ Eigen2 eigen_with_left(const Eigen::MatrixXd& a, const char* what) {
 }
 
 // Term from a state-space root: residue r = (C phi_q)(psi^T B), pair (r/(s-p) + conj) or first order.
+// The pole-zero test without the zeros, where it can be decided exactly. H(s) of one channel and input, in
+// partial fractions r_q / (s - q) (a second-order term splits into its pole p and conjugate with residues
+// a = (n0 + n1 p) / (p - conj p) and conj a), is near a pole p_t: G(s) = (s - p_t) H(s) = R + (s - p_t) H_rest(s),
+// with R the residue at p_t. On the circle |s - p_t| = r (r the reach, below the distance d_q to every other
+// pole) G differs from its linear part f(s) = R + (s - p_t) H_rest(p_t) by at most r^2 B, with
+// B = sum |r_q| / ((d_q - r) d_q). Where | r |H_rest(p_t)| - |R| | exceeds that bound, G has as many zeros in the
+// disc as f (Rouche): one when |R| < r |H_rest(p_t)|, none otherwise. Returns per term 1 (a zero within reach),
+// 0 (none) or -1 (not decided: the zeros are computed). The terms must be in conjugate form (partial_fraction_form).
+struct PartialFraction {
+  cd pole, residue;
+  Eigen::Index term;
+};
+
+bool partial_fraction_form(const std::vector<ModalTerm>& terms) {
+  for (const auto& t : terms) {
+    if (t.first_order) {
+      if (t.pole.imag() != 0.0) return false;
+      continue;
+    }
+    const double m2 = std::norm(t.pole);
+    // a second-order term whose denominator has the conjugate roots p, conj p (overdamped terms do not)
+    if (!(t.pole.imag() > 0.0) || std::abs(m2 - t.d0) > 1e-12 * m2 ||
+        std::abs(-2.0 * t.pole.real() - t.d1) > 1e-12 * std::sqrt(m2))
+      return false;
+  }
+  return true;
+}
+
+std::vector<int> decide_zeros_within_reach(const std::vector<ModalTerm>& terms, int c, int j,
+                                           const std::vector<double>& reach, std::vector<PartialFraction>& pf) {
+  pf.clear();
+  for (std::size_t t = 0; t < terms.size(); ++t) {
+    const auto& term = terms[t];
+    const auto ti = static_cast<Eigen::Index>(t);
+    if (term.first_order) {
+      pf.push_back({term.pole, cd(term.n0(c, j), 0.0), ti});
+    } else {
+      const cd p = term.pole;
+      const cd a = (term.n0(c, j) + term.n1(c, j) * p) / (p - std::conj(p));
+      pf.push_back({p, a, ti});
+      pf.push_back({std::conj(p), std::conj(a), -1});
+    }
+  }
+  std::vector<int> out(terms.size(), -1);
+  for (std::size_t k = 0; k < pf.size(); ++k) {
+    if (pf[k].term < 0) continue;
+    const auto t = static_cast<std::size_t>(pf[k].term);
+    const cd p = pf[k].pole;
+    const double r = reach[t];
+    cd rest = 0.0;
+    double bound = 0.0;
+    bool separated = true;
+    for (std::size_t q = 0; q < pf.size(); ++q) {
+      if (q == k) continue;
+      const double d = std::abs(p - pf[q].pole);
+      if (!(d > r)) {
+        separated = false;
+        break;
+      }
+      rest += pf[q].residue / (p - pf[q].pole);
+      bound += std::abs(pf[q].residue) / ((d - r) * d);
+    }
+    if (!separated || !(r > 0.0)) continue;
+    const double big_r = std::abs(pf[k].residue), lin = r * std::abs(rest);
+    const double margin = lin - big_r;
+    // the bound with room for the round-off of the sums
+    if (std::abs(margin) > 1.01 * r * r * bound + 1e-12 * (big_r + lin)) out[t] = margin > 0.0 ? 1 : 0;
+  }
+  return out;
+}
+
 ModalTerm state_root_term(const Eigen2& e, Eigen::Index at, const Eigen::MatrixXd& ch, const Eigen::MatrixXd& b,
                           Eigen::Index n) {
   const cd p = e.values(at);
@@ -336,6 +407,12 @@ TransferFunction build_transfer_function(const ResponseSystem& s, const Eigen::M
       }
       spacing[static_cast<std::size_t>(t)] = d;
     }
+    std::vector<double> reach(static_cast<std::size_t>(nt));
+    for (std::size_t t = 0; t < reach.size(); ++t) reach[t] = o.pole_zero_tolerance * spacing[t];
+    // Decided term by term from the partial fractions where that is exact (zeros_within_reach), else from
+    // the zeros of the Rosenbrock pencil, one QZ per channel and input.
+    const bool local = partial_fraction_form(tf.terms);
+    std::vector<PartialFraction> pf;
     for (int c = 0; c < tf.channels; ++c) {
       Eigen::Array<bool, Eigen::Dynamic, 1> keep = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(nt, false);
       for (int j = 0; j < tf.inputs && !keep.all(); ++j) {
@@ -344,12 +421,21 @@ TransferFunction build_transfer_function(const ResponseSystem& s, const Eigen::M
           scale = std::max({scale, std::abs(t.n0(c, j)) / std::max(t.d0, 1e-300),
                             std::abs(t.n1(c, j)) / std::sqrt(std::max(t.d0, 1e-300))});
         if (!(scale > 0.0)) continue;  // the channel does not respond to this input at all
-        const auto zeros = transfer_zeros(tf.terms, c, j);
+        std::vector<int> near(static_cast<std::size_t>(nt), -1);
+        if (local) near = decide_zeros_within_reach(tf.terms, c, j, reach, pf);
+        bool open = false;
+        for (Eigen::Index t = 0; t < nt; ++t) open = open || (!keep(t) && near[static_cast<std::size_t>(t)] < 0);
+        std::vector<cd> zeros;
+        if (open) zeros = transfer_zeros(tf.terms, c, j);
         for (Eigen::Index t = 0; t < nt; ++t) {
           if (keep(t)) continue;
-          const cd p = tf.terms[static_cast<std::size_t>(t)].pole;
-          const double reach = o.pole_zero_tolerance * spacing[static_cast<std::size_t>(t)];
-          keep(t) = std::none_of(zeros.begin(), zeros.end(), [&](const cd& z) { return std::abs(z - p) <= reach; });
+          const auto ts = static_cast<std::size_t>(t);
+          if (near[ts] >= 0) {
+            keep(t) = near[ts] == 0;
+            continue;
+          }
+          const cd p = tf.terms[ts].pole;
+          keep(t) = std::none_of(zeros.begin(), zeros.end(), [&](const cd& z) { return std::abs(z - p) <= reach[ts]; });
         }
       }
       for (Eigen::Index t = 0; t < nt; ++t)
@@ -360,6 +446,15 @@ TransferFunction build_transfer_function(const ResponseSystem& s, const Eigen::M
     }
   }
   return tf;
+}
+
+std::vector<int> zeros_within_reach(const std::vector<ModalTerm>& terms, int channel, int input,
+                                    const std::vector<double>& reach) {
+  if (reach.size() != terms.size())
+    throw std::invalid_argument(fmt::format("pole-zero test: {} reaches for {} terms", reach.size(), terms.size()));
+  if (!partial_fraction_form(terms)) return std::vector<int>(terms.size(), -1);
+  std::vector<PartialFraction> pf;
+  return decide_zeros_within_reach(terms, channel, input, reach, pf);
 }
 
 std::vector<std::complex<double>> transfer_zeros(const std::vector<ModalTerm>& terms, int channel, int input) {

@@ -54,6 +54,14 @@ struct TransferFunction {
 /// Finite zeros of sum_t (n1 s + n0)/(s^2 + d1 s + d0) (one channel, one input), from the Rosenbrock pencil.
 [[nodiscard]] std::vector<std::complex<double>> transfer_zeros(const std::vector<ModalTerm>& terms, int channel, int input);
 
+/// The pole-zero test of one channel and input without computing the zeros, where it is decided exactly: per
+/// term 1 when a zero of the transfer function lies within reach[t] of the term's pole, 0 when none does, -1
+/// when the bound cannot tell (the zeros are then computed by transfer_zeros). Needs every term in the form the
+/// builders give (first-order poles real, second-order poles p in the upper half plane with d0 = |p|^2 and
+/// d1 = -2 Re p); otherwise every entry is -1.
+[[nodiscard]] std::vector<int> zeros_within_reach(const std::vector<ModalTerm>& terms, int channel, int input,
+                                                  const std::vector<double>& reach);
+
 /// Eq. 210 (Newmark's average-acceleration rule, see docs) for z'' + d1 z' + d0 z = u from rest, per term and
 /// input, then y = n0 z + n1 z'. First-order terms by the trapezoidal rule. inputs: n_in x steps samples.
 [[nodiscard]] Eigen::MatrixXd march_transfer_function(const TransferFunction& tf, const Eigen::MatrixXd& inputs, double dt);
