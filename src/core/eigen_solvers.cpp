@@ -1,9 +1,12 @@
 // Eigen-solver dispatch: Eigen's solvers for small orders, LAPACK's zgeev, dgeev and dggev for larger ones.
 #include "core/eigen_solvers.hpp"
 
+#include "core/decompositions.hpp"
+
 #include <algorithm>
 #include <cstdlib>
 #include <mutex>
+#include <vector>
 
 #ifndef FEATHERFOLD_HAVE_LAPACK
 #include <Eigen/SVD>
@@ -182,6 +185,40 @@ bool generalized_eigenvalues(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
 
 // Without LAPACK, Eigen's BDCSVD; with it, dgesdd, whose compiled code replaces Eigen's costliest template to
 // compile (BDCSVD: about 30 s of the -O3 build and 80 s of the sanitizer build, docs/VALIDATION.md).
+SymmetricEigen symmetric_eigen_largest(const Eigen::MatrixXd& a, Eigen::Index count) {
+  const Eigen::Index n = a.rows();
+  count = std::clamp<Eigen::Index>(count, 0, n);
+  SymmetricEigen r;
+  if (count == 0) {
+    r.values.resize(0);
+    r.vectors.resize(n, 0);
+    r.ok = true;
+    return r;
+  }
+#ifdef FEATHERFOLD_HAVE_LAPACK
+  blas_threads_once();
+  Eigen::MatrixXd work = a;
+  Eigen::VectorXd w(n);
+  r.vectors.resize(n, count);
+  std::vector<lapack_int> support(2 * static_cast<std::size_t>(count));
+  lapack_int found = 0;
+  const auto ln = static_cast<lapack_int>(n);
+  const lapack_int info = LAPACKE_dsyevr(LAPACK_COL_MAJOR, 'V', 'I', 'L', ln, work.data(), ln, 0.0, 0.0,
+                                         static_cast<lapack_int>(n - count + 1), ln, 0.0, &found, w.data(),
+                                         r.vectors.data(), ln, support.data());
+  r.ok = info == 0 && found == static_cast<lapack_int>(count);
+  r.values = w.head(count);
+#else
+  const SymmetricEigen all = symmetric_eigen(a, true);
+  r.ok = all.ok;
+  if (r.ok) {
+    r.values = all.values.tail(count);
+    r.vectors = all.vectors.rightCols(count);
+  }
+#endif
+  return r;
+}
+
 ThinSvd thin_svd(const Eigen::MatrixXd& a) {
   ThinSvd r;
   const Eigen::Index m = a.rows(), n = a.cols(), k = std::min(m, n);
