@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <random>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "analysis/flutter/k_method.hpp"
@@ -14,6 +15,7 @@
 #include "core/decompositions.hpp"
 #include "core/eigen_solvers.hpp"
 #include "core/thread_pool.hpp"
+#include "core/units.hpp"
 #include "flutter_test_models.hpp"
 
 // File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
@@ -149,6 +151,30 @@ TEST(ThinSvd, FactorsAndMatchesTheEigenvaluesOfTheNormalMatrix) {
   const ff::ThinSvd r3 = ff::thin_svd(rank3);
   EXPECT_LT(r3.singular_values(3), 1e-13 * r3.singular_values(0));  // rank 3 of 5 (round-off: a few eps)
   EXPECT_GT(r3.singular_values(2), 1e-3 * r3.singular_values(0));
+}
+
+// The wanted eigenpairs only (dsyevr with LAPACK): the second-difference matrix tridiag(-1, 2, -1) of order n has the
+// eigenvalues 2 - 2 cos(j pi / (n + 1)) and the sine vectors sin(i j pi / (n + 1)); its 6 largest of n = 120 and the
+// whole spectrum of a 7 x 7 one, each pair A v = lambda v and orthonormal to round-off (tolerance 1e-13 of |A|).
+TEST(SymmetricEigenLargest, TheWantedPairsOfTheSecondDifferenceMatrix) {
+  for (const auto& [n, count] : {std::pair<Eigen::Index, Eigen::Index>{120, 6}, {7, 7}, {5, 0}}) {
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      a(i, i) = 2.0;
+      if (i + 1 < n) a(i, i + 1) = a(i + 1, i) = -1.0;
+    }
+    const ff::SymmetricEigen e = ff::symmetric_eigen_largest(a, count);
+    ASSERT_TRUE(e.ok);
+    ASSERT_EQ(e.values.size(), count);
+    ASSERT_EQ(e.vectors.cols(), count);
+    for (Eigen::Index k = 0; k < count; ++k) {
+      const Eigen::Index j = n - count + 1 + k;  // ascending: the largest last
+      const double exact = 2.0 - 2.0 * std::cos(static_cast<double>(j) * ff::kPi / static_cast<double>(n + 1));
+      EXPECT_NEAR(e.values(k), exact, 1e-13 * 4.0) << "n " << n << ", eigenvalue " << j;
+      EXPECT_LT((a * e.vectors.col(k) - e.values(k) * e.vectors.col(k)).norm(), 1e-13 * 4.0);
+    }
+    EXPECT_LT((e.vectors.transpose() * e.vectors - Eigen::MatrixXd::Identity(count, count)).norm(), 1e-13);
+  }
 }
 
 // The complex SVD (zgesvd with LAPACK, JacobiSVD without) with full U and V: both unitary, A = U S V^H to

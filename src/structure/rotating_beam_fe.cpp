@@ -249,9 +249,8 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
   const SymmetricEigen solver = symmetric_eigen_largest(A, options.mode_count);
   if (!solver.ok || !solver.values.allFinite())
     throw SolverError("finite-element blade modes: shift-inverted eigenvalue solution did not converge");
-  // A zero eigenvalue (a free hinge at rest, a lag hinge without offset) is the cancellation of assembled
-  // stiffness entries, so it is only known to ~ eps * max|lambda|: values that small, of either sign, are
-  // round-off (their digits depend on the eigen-solver) and reported as 0.
+  // A zero eigenvalue (free hinge at rest) is the cancellation of assembled stiffness entries, so it is
+  // only known to ~ eps * max|lambda|; negatives that small are round-off and reported as 0.
   const double roundoff = 10.0 * std::numeric_limits<double>::epsilon() * scale +
                           1e3 * std::numeric_limits<double>::epsilon() * sigma;
 
@@ -273,7 +272,7 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
 
     BladeMode mode;
     const double lam = 1.0 / solver.values(col) - sigma;
-    mode.frequency = std::abs(lam) <= roundoff ? 0.0 : (lam > 0 ? std::sqrt(lam) : -std::sqrt(-lam));
+    mode.frequency = lam >= 0 ? std::sqrt(lam) : (-lam <= roundoff ? 0.0 : -std::sqrt(-lam));
 
     // Kinetic-energy share of each motion (diagonal blocks of M; the cg coupling is not attributed).
     VectorXd xw = VectorXd::Zero(ndof), xv = VectorXd::Zero(ndof), xp = VectorXd::Zero(ndof);
