@@ -17,6 +17,7 @@ namespace ff::app {
 Command limits_command() {
   Command c;
   c.name = "limits";
+  c.takes_jobs = true;
   c.help = "Gust and maneuver limits during blade feathering (the report's IV.A.6, ARAP06 at constant rpm): at each "
            "rotor speed of the case's `limits:` section, the windmilling collective, feather-stop runs without and "
            "with a 1-cosine vertical gust (two sizes: the linearity check) and a maneuver trim (wing and shaft angle "
@@ -34,8 +35,8 @@ Command limits_command() {
         featherstop::assemble(in.featherstop);  // strips, modal bases (io only reads)
         return in;
       },
-      [](const limits::FeatheringLimitsCase& in, const Invocation&) {
-        return limits::run(in.featherstop.model, in.featherstop.options, in.request, &std::cerr);
+      [](const limits::FeatheringLimitsCase& in, const Invocation& inv) {
+        return limits::run(in.featherstop.model, in.featherstop.options, in.request, &std::cerr, inv.common->jobs);
       },
       [](const limits::FeatheringLimitsCase& in, const limits::FeatheringLimitsResult& result, const Invocation& inv) {
         nlohmann::json extra;

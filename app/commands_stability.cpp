@@ -26,12 +26,12 @@ namespace ff::app {
 
 namespace {
 
-int run_stability(const std::string& case_path, const std::filesystem::path& out) {
+int run_stability(const std::string& case_path, const std::filesystem::path& out, int jobs) {
   auto c = io::load_stability_case(case_path);
   stability::assemble(c);  // the feather-stop model and the derivative aerodynamics (io only reads)
   auto options = c.options;
   options.progress = [](const std::string& m) { std::cerr << "\r" << m << "\x1b[K" << std::flush; };
-  const auto result = stability::run_case(c, options);
+  const auto result = stability::run_case(c, options, jobs);
   std::cerr << "\n";
   nlohmann::json extra;
   extra["case_file"] = case_path;
@@ -83,6 +83,7 @@ Command stability_command() {
   Command c;
   c.name = "stability";
   c.takes_report = true;
+  c.takes_jobs = true;
   c.help = "Proprotor / pylon stability (whirl flutter, report III.B.1, IV.A.4.a): at each rotor speed and airspeed "
            "of the case's `stability:` section, trims the rotor (windmilling: collective for zero torque), "
            "linearises the feather-stop equations about the equilibrium, and computes the modes in multiblade "
@@ -93,7 +94,7 @@ Command stability_command() {
   c.footer = "Case file: a feather-stop case plus `stability:` (docs/CASE_FILES.md, Stability).";
   c.default_out = case_out("stability");
   c.default_out_help = "out/<case>/stability";
-  c.execute = [](const Invocation& inv) { return run_stability(inv.input, inv.out); };
+  c.execute = [](const Invocation& inv) { return run_stability(inv.input, inv.out, inv.common->jobs); };
   return c;
 }
 

@@ -18,4 +18,12 @@ namespace ff {
 void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t)>& body,
                   const std::function<void(std::size_t)>& done = {});
 
+/// The threads parallel_for runs `count` iterations on: min(jobs, count), at least 1.
+[[nodiscard]] std::size_t worker_count(std::size_t count, int jobs);
+
+/// parallel_for whose body(i, worker) is also told which of the worker_count(count, jobs) threads runs it
+/// (0: the calling thread, which runs them all when there is one): the index of a per-thread workspace.
+void parallel_for_workers(std::size_t count, int jobs, const std::function<void(std::size_t, std::size_t)>& body,
+                          const std::function<void(std::size_t)>& done = {});
+
 }  // namespace ff

@@ -5,9 +5,12 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -16,6 +19,7 @@
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "analysis/stability/linear_system.hpp"  // trim_equilibrium: the windmilling collective
 #include "core/diagnostics.hpp"
+#include "core/thread_pool.hpp"
 #include "core/units.hpp"
 
 namespace ff::limits {
@@ -125,7 +129,7 @@ double limit_scale(const StationHistory& B, const StationHistory& D, std::size_t
 }
 
 FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunOptions& options,
-                           const FeatheringLimitsRequest& q, std::ostream* progress) {
+                           const FeatheringLimitsRequest& q, std::ostream* progress, int jobs) {
   if (!(q.gust_amplitude > 0.0) || !(q.gust_length > 0.0) || !(q.airspeed > 0.0))
     throw std::invalid_argument("limits: gust amplitude, gust length and airspeed must be > 0");
   if (!(q.hover_rotor_speed > 0.0)) throw std::invalid_argument("limits: the hover rotor speed must be > 0");
@@ -137,21 +141,31 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
   const int nb = base.rotor.blade_count;
   const double gust_time = q.gust_length / q.airspeed;  // the 1-cosine gust lasts L_g / U
   const double gust_end = q.settle_time + gust_time + q.ring_time;
+  std::mutex progress_lock;  // whole lines from the threads
   auto say = [&](const std::string& s) {
-    if (progress) *progress << "limits: " << s << "\n" << std::flush;
+    if (!progress) return;
+    const std::lock_guard<std::mutex> guard(progress_lock);
+    *progress << "limits: " + s + "\n" << std::flush;
   };
   result.wing_angle_of_attack = base.flight.wing_angle_of_attack;
   result.plunge_weight = featherstop::plunge_mass(base) * kStandardGravity;
   // One feather-stop system for the whole analysis (built at the first rotor speed that gets that far; a model that
   // fails its check fails every point the same way): every rotor speed, windmilling collective, gust and maneuver
   // angle below is a parameter of its workspaces (the trim's, and `ws` for the runs), as in a system built from
-  // operating_model at that rpm with the gust or tilted() angles: no model copy or rebuilt system per run.
+  // operating_model at that rpm with the gust or tilted() angles: no model copy or rebuilt system per run. The
+  // rotor speeds share nothing else, so once it is built they run on threads, each with workspaces of its own.
   FeatherStopModel model = base;
   model.rotor.load_station_radius = q.load_station_radius;
-  std::optional<stability::OperatingSystem> system;
-  std::optional<featherstop::DynamicsWorkspace> ws;
-  for (const double omega : q.rotor_speeds) {
-    LimitsPoint p;
+  struct Worker {
+    std::unique_ptr<stability::OperatingSystem> system;  // the trim's workspace
+    std::optional<featherstop::DynamicsWorkspace> ws;    // the runs'
+  };
+  const std::size_t nr = q.rotor_speeds.size();
+  std::vector<Worker> workers(worker_count(nr, jobs));
+  std::vector<LimitsPoint> points(nr);
+  auto point_at = [&](std::size_t index, Worker& w) {
+    const double omega = q.rotor_speeds[index];
+    LimitsPoint& p = points[index];
     p.rotor_speed = omega;
     p.rpm_percent = 100.0 * omega / q.hover_rotor_speed;
     p.gust_allowable = q.gust_allowable.at(p.rpm_percent);
@@ -165,10 +179,12 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
     try {
       // Constant rpm at the windmilling collective (zero rotor torque: the collective a slow feathering passes
       // through at this rpm; at 0 rpm zero aerodynamic torque at rest, the feathered collective).
-      if (!system) {
-        system.emplace(model, omega, q.airspeed);
-        ws.emplace(system->dynamics());
+      if (!w.system) {
+        w.system = std::make_unique<stability::OperatingSystem>(model, omega, q.airspeed);
+        w.ws.emplace(w.system->dynamics());
       }
+      stability::OperatingSystem* const system = w.system.get();
+      featherstop::DynamicsWorkspace* const ws = &*w.ws;
       const FeatherStopModel& op = system->model();  // the rotor speed, collective, gust and tilt: ws's parameters
       stability::TrimSettings ts = q.trim;
       ts.windmilling = true;
@@ -487,6 +503,29 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
       absorb(p.summary, Summary{Status::failed, e.what(), {}});
       say(fmt::format("{}: {}", where, describe(p.summary)));
     }
+  };
+  // Built ahead at the first rotor speed, as its point would build it; if that fails, the points in order on this
+  // thread until one builds it (each records why it could not). Then the rest on up to `jobs` threads, worker 0
+  // on this system, the others on workspaces of their own over it.
+  if (nr > 0) {
+    try {
+      workers[0].system = std::make_unique<stability::OperatingSystem>(model, q.rotor_speeds.front(), q.airspeed);
+      workers[0].ws.emplace(workers[0].system->dynamics());
+    } catch (const std::exception&) {
+      workers[0] = Worker{};
+    }
+  }
+  std::size_t first = 0;
+  while (first < nr && !workers[0].system) point_at(first++, workers[0]);
+  parallel_for_workers(nr - first, jobs, [&](std::size_t k, std::size_t w) {
+    Worker& mine = workers[w];
+    if (!mine.system) {
+      mine.system = workers[0].system->worker();  // only reads the built system's const parts
+      mine.ws.emplace(mine.system->dynamics());
+    }
+    point_at(first + k, mine);
+  });
+  for (auto& p : points) {
     absorb(result.summary, p.summary);
     result.points.push_back(std::move(p));
   }

@@ -41,9 +41,11 @@ using featherstop::tilted;
 /// limits. A point that fails keeps its row (its Summary says why). `progress`: one line per run (may be null).
 /// One feather-stop system for the whole request (stability::OperatingSystem): the rotor speed, windmilling
 /// collective, gust and maneuver angle of every run are parameters of its workspaces (featherstop::simulate on a
-/// system), so N rotor speeds with their gust and maneuver runs build one FeatherStopDynamics.
+/// system), so N rotor speeds with their gust and maneuver runs build one FeatherStopDynamics. The rotor speeds on up
+/// to `jobs` threads, each with workspaces of its own over that system: the result does not depend on `jobs`;
+/// progress lines from the threads stay whole.
 [[nodiscard]] FeatheringLimitsResult run(const featherstop::FeatherStopModel& base,
                                          const featherstop::RunOptions& options, const FeatheringLimitsRequest& request,
-                                         std::ostream* progress = nullptr);
+                                         std::ostream* progress = nullptr, int jobs = 1);
 
 }  // namespace ff::limits

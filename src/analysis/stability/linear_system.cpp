@@ -163,9 +163,20 @@ InnerTrim solve_coordinates(TrimSystem& sys, double c, const TrimSettings& s, co
 OperatingSystem::OperatingSystem(const FeatherStopModel& base, double rotor_speed, double airspeed)
     : flapping_(base.rotor.flapping),
       lockout_(base.rotor.gimbal.lockout),
-      dyn_(operating_model(base, rotor_speed, airspeed)),
-      ws_(dyn_),
-      base_collective_(dyn_.model().rotor.controls.collective.value(0.0)) {}
+      dyn_(std::make_shared<const featherstop::FeatherStopDynamics>(operating_model(base, rotor_speed, airspeed))),
+      ws_(*dyn_),
+      base_collective_(dyn_->model().rotor.controls.collective.value(0.0)) {}
+
+OperatingSystem::OperatingSystem(const OperatingSystem& shared, Sharing)
+    : flapping_(shared.flapping_),
+      lockout_(shared.lockout_),
+      dyn_(shared.dyn_),
+      ws_(*dyn_),
+      base_collective_(shared.base_collective_) {}
+
+std::unique_ptr<OperatingSystem> OperatingSystem::worker() const {
+  return std::unique_ptr<OperatingSystem>(new OperatingSystem(*this, Sharing{}));
+}
 
 bool OperatingSystem::gimbal_locked(double rotor_speed) const {
   return featherstop::gimbal_locked_at(flapping_, lockout_, rotor_speed);

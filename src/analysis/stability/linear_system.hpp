@@ -3,6 +3,7 @@
 #pragma once
 
 #include <limits>
+#include <memory>
 
 // The feather-stop coordinates of the rotor are rotating-frame ones: the gimbal a', b' and the cyclic
 // blade modes (eqs. 41-43, 56-62) weight blade k by cos/sin of its position 2 pi (k-1)/N on the hub,
@@ -40,7 +41,8 @@ using featherstop::operating_model;
 /// workspace. An operating point (rotor speed, airspeed), the trim's collective, the trim's interference off
 /// and the rotor derivatives' blade strips off are parameters of that workspace
 /// (featherstop::DynamicsWorkspace::set_*), each as in a system built from a model with that value: no model
-/// copy or rebuilt system per point, per trim residual or per linearisation.
+/// copy or rebuilt system per point, per trim residual or per linearisation. Threads share the const system,
+/// each on an OperatingSystem of its own (worker()).
 class OperatingSystem {
  public:
   /// base: the case's model (any rotor speed mode and schedules); the system is built from
@@ -48,8 +50,10 @@ class OperatingSystem {
   OperatingSystem(const featherstop::FeatherStopModel& base, double rotor_speed, double airspeed);
   OperatingSystem(const OperatingSystem&) = delete;  // the workspace points at the system
   OperatingSystem& operator=(const OperatingSystem&) = delete;
-  [[nodiscard]] const featherstop::FeatherStopDynamics& dynamics() const { return dyn_; }
-  [[nodiscard]] const featherstop::FeatherStopModel& model() const { return dyn_.model(); }
+  /// The same const system with a fresh workspace of its own (another thread's): not built again.
+  [[nodiscard]] std::unique_ptr<OperatingSystem> worker() const;
+  [[nodiscard]] const featherstop::FeatherStopDynamics& dynamics() const { return *dyn_; }
+  [[nodiscard]] const featherstop::FeatherStopModel& model() const { return dyn_->model(); }
   /// The collective the system is built at (the case's at t = 0) [rad].
   [[nodiscard]] double base_collective() const { return base_collective_; }
   /// The gimbal held (locked from the start, or by its lockout at this rotor speed).
@@ -64,9 +68,11 @@ class OperatingSystem {
                                                    bool blade_aerodynamics = true);
 
  private:
+  struct Sharing {};
+  OperatingSystem(const OperatingSystem& shared, Sharing);  // worker(): shared.dyn_, a workspace of its own
   featherstop::FlappingModel flapping_;  // the base's, for gimbal_locked()
   featherstop::FlappingLockout lockout_;
-  featherstop::FeatherStopDynamics dyn_;
+  std::shared_ptr<const featherstop::FeatherStopDynamics> dyn_;  // const: shared by the workers' workspaces
   featherstop::DynamicsWorkspace ws_;
   double base_collective_ = 0;
 };

@@ -5,11 +5,15 @@
 #include <cstddef>
 #include <cmath>
 #include <fmt/format.h>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
+#include <vector>
 
 #include "analysis/stability/rotor_derivatives.hpp"
 #include "core/diagnostics.hpp"
 #include "core/eigen_solvers.hpp"
+#include "core/thread_pool.hpp"
 #include "core/units.hpp"
 
 namespace ff::stability {
@@ -254,7 +258,7 @@ Boundary locate_boundary(OperatingSystem& system, RpmSweep& s, const StabilityOp
 
 }  // namespace
 
-StabilityResult run(const featherstop::FeatherStopModel& base, const StabilityOptions& o) {
+StabilityResult run(const featherstop::FeatherStopModel& base, const StabilityOptions& o, int jobs) {
   const auto start = std::chrono::steady_clock::now();
   if (o.rotor_speeds.empty() || o.airspeeds.empty())
     throw std::invalid_argument("stability: at least one rotor speed and one airspeed are needed");
@@ -264,24 +268,33 @@ StabilityResult run(const featherstop::FeatherStopModel& base, const StabilityOp
   for (double omega : o.rotor_speeds)
     if (!(omega >= 0.0)) throw std::invalid_argument("stability: rotor speeds must be >= 0");
   StabilityResult res;
-  // The one system of the sweep (built at its first point; every point is a parameter of its workspace).
+  // The one system of the sweep (built at its first point; every point is a parameter of its workspace). Rotor
+  // speeds are independent (each one's trim continuation, mode tracking and bisection start afresh), so they run
+  // on threads, each thread on a workspace of its own over the shared const system (worker 0: this one).
   OperatingSystem system(base, o.rotor_speeds.front(), o.airspeeds.front());
-  std::size_t done = 0;
-  const std::size_t total = o.rotor_speeds.size() * o.airspeeds.size();
-  for (double omega : o.rotor_speeds) {
-    RpmSweep s;
+  const std::size_t nr = o.rotor_speeds.size();
+  std::vector<std::unique_ptr<OperatingSystem>> workers(worker_count(nr, jobs));
+  std::size_t done = 0;       // points finished, counted in the progress lines
+  std::mutex progress_lock;  // one progress call at a time (and the count)
+  const std::size_t total = nr * o.airspeeds.size();
+  res.sweeps.resize(nr);
+  parallel_for_workers(nr, jobs, [&](std::size_t i, std::size_t w) {
+    if (w > 0 && !workers[w]) workers[w] = system.worker();
+    OperatingSystem& sys = w == 0 ? system : *workers[w];
+    const double omega = o.rotor_speeds[i];
+    RpmSweep& s = res.sweeps[i];
     s.rotor_speed = omega;
     std::ptrdiff_t warm = -1;  // index of the last trimmed point of this rotor speed
     for (double U : o.airspeeds) {
       const PointResult* near = warm >= 0 ? &s.points[static_cast<std::size_t>(warm)] : nullptr;
-      PointResult p = safe_point(system, omega, U, warm_started(o, base, near, omega, U));
+      PointResult p = safe_point(sys, omega, U, warm_started(o, base, near, omega, U));
       s.points.push_back(std::move(p));
       if (s.points.back().ok()) warm = static_cast<std::ptrdiff_t>(s.points.size()) - 1;
-      ++done;
-      if (o.progress)
-        o.progress(fmt::format("stability: {:.1f} rpm, {:.2f} m/s ({} of {}){}", omega / kRpmToRadPerSec, U, done, total,
+      if (o.progress) {
+        const std::lock_guard<std::mutex> guard(progress_lock);
+        o.progress(fmt::format("stability: {:.1f} rpm, {:.2f} m/s ({} of {}){}", omega / kRpmToRadPerSec, U, ++done, total,
                                s.points.back().ok() ? "" : ": " + s.points.back().summary.message));
-      absorb(res.summary, s.points.back().summary);
+      }
     }
     std::vector<std::vector<Mode>> modes;
     std::vector<bool> failed;
@@ -290,7 +303,7 @@ StabilityResult run(const featherstop::FeatherStopModel& base, const StabilityOp
       failed.push_back(!p.ok());
     }
     s.tracks = track_modes(modes, o.tracking, failed);
-    s.boundary = locate_boundary(system, s, o);
+    s.boundary = locate_boundary(sys, s, o);
     if (o.limit_speed > 0.0) {
       const double need = o.limit_factor * o.limit_speed;
       if (s.boundary.kind == "none") {
@@ -301,8 +314,10 @@ StabilityResult run(const featherstop::FeatherStopModel& base, const StabilityOp
         s.boundary.margin_met = s.boundary.airspeed >= need;
       }
     }
-    res.sweeps.push_back(std::move(s));
-  }
+  });
+  // in the order of one thread: the first failed point's summary
+  for (const auto& sw : res.sweeps)
+    for (const auto& p : sw.points) absorb(res.summary, p.summary);
   for (const auto& sw : res.sweeps)
     for (const auto& p : sw.points)
       if (p.ok() && res.coordinate_names.empty()) res.coordinate_names = p.coordinates;

@@ -26,7 +26,9 @@ namespace ff::stability {
 
 /// The whole sweep, on one system built once (OperatingSystem: every point, boundary bisection and trim
 /// on its workspace). A failed point is recorded (its Summary: the PointError's status and message; any other
-/// exception: failed) and the sweep goes on; the result's Summary is the first failed point's.
-[[nodiscard]] StabilityResult run(const featherstop::FeatherStopModel& base, const StabilityOptions& options);
+/// exception: failed) and the sweep goes on; the result's Summary is the first failed point's. The rotor speeds
+/// on up to `jobs` threads, each on a workspace of its own over the one system (OperatingSystem::worker()):
+/// the result does not depend on `jobs`; options.progress is called one call at a time.
+[[nodiscard]] StabilityResult run(const featherstop::FeatherStopModel& base, const StabilityOptions& options, int jobs = 1);
 
 }  // namespace ff::stability

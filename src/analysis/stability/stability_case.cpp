@@ -50,8 +50,8 @@ std::function<DerivativeAerodynamics(double, double)> quasi_steady_derivative_la
   };
 }
 
-StabilityResult run_case(const StabilityCase& c, const StabilityOptions& options) {
-  auto result = run(c.featherstop.model, options);
+StabilityResult run_case(const StabilityCase& c, const StabilityOptions& options, int jobs) {
+  auto result = run(c.featherstop.model, options, jobs);
   if (c.featherstop.inputs.rotor)
     result.rotor_summary =
         assembly::rotor_summary(*c.featherstop.inputs.rotor, c.featherstop.model.flight.density, options.rotor_speeds);

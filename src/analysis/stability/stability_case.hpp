@@ -16,8 +16,9 @@ namespace ff::stability {
 void assemble(StabilityCase& c);
 
 /// The stability analysis of an assembled case (stability::run on its model with `options`, the case's or
-/// with a progress callback) and the rotor summary at the flight density and the sweep's rotor speeds.
-[[nodiscard]] StabilityResult run_case(const StabilityCase& c, const StabilityOptions& options);
+/// with a progress callback; its rotor speeds on `jobs` threads) and the rotor summary at the flight density and
+/// the sweep's rotor speeds.
+[[nodiscard]] StabilityResult run_case(const StabilityCase& c, const StabilityOptions& options, int jobs = 1);
 
 /// The quasi-steady law of derivative rotor aerodynamics at a fixed advance ratio: K = q K_hat,
 /// C = (q / U) C_hat, q = rho U^2 / 2 (K_hat [m], C_hat [m^2]: the table's stiffness_per_q, damping_per_q).
