@@ -94,6 +94,16 @@ foreach(cmd flutter:folding gust:gust modes^blade:blade fan:blade modes^airframe
                    -DCASE=${PROJECT_SOURCE_DIR}/examples/semispan/${case}.yaml
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/jobs_out/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/jobs_identical.cmake)
 endforeach()
+# Rotor speeds on threads: the whirl-flutter example's three (trim continuation, tracking, bisection, rotor
+# derivatives; the summary's wall time the one value that may differ) and a short feathering-limits case of three.
+add_test(NAME jobs.stability
+         COMMAND ${CMAKE_COMMAND} -DFEATHERFOLD=$<TARGET_FILE:featherfold_cli> -DCOMMAND=stability
+                 -DCASE=${PROJECT_SOURCE_DIR}/examples/whirl_flutter/stability_strips.yaml -DTIMING_KEY=wall_time_s
+                 -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/jobs_out/stability -P ${CMAKE_CURRENT_SOURCE_DIR}/jobs_identical.cmake)
+add_test(NAME jobs.limits
+         COMMAND ${CMAKE_COMMAND} -DFEATHERFOLD=$<TARGET_FILE:featherfold_cli> -DCOMMAND=limits
+                 -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/data/limits_short.yaml
+                 -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/jobs_out/limits -P ${CMAKE_CURRENT_SOURCE_DIR}/jobs_identical.cmake)
 
 # The installed package used from outside: find_package(featherfold) and only the public headers. Normal
 # builds only: a sanitizer-instrumented static library would need the consumer built with the same flags.

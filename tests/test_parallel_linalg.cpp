@@ -1,12 +1,14 @@
-// The thread pool (order of results, exceptions, progress), the eigen-solver dispatch (LAPACK against Eigen), the
+// The thread pool (order of results, exceptions, progress, worker indices), the eigen-solver dispatch (LAPACK against Eigen), the
 // thin SVD and the flutter solvers' independence of the thread count.
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <random>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -47,6 +49,30 @@ TEST(ThreadPool, RethrowsTheLowestFailingIndex) {
       EXPECT_STREQ(e.what(), "index 3");
     }
   }
+}
+
+TEST(ThreadPool, EachWorkerIndexIsOneThreadsOwn) {
+  // a per-thread workspace by worker index: no two iterations of one worker at once, one worker with one job
+  for (int jobs : {1, 2, 3}) {
+    const std::size_t workers = ff::worker_count(40, jobs);
+    EXPECT_EQ(workers, static_cast<std::size_t>(jobs));
+    std::vector<std::atomic<int>> busy(workers);
+    std::vector<std::size_t> worker_of(40, workers);
+    std::atomic<bool> overlap{false};
+    ff::parallel_for_workers(40, jobs, [&](std::size_t i, std::size_t w) {
+      ASSERT_LT(w, workers);
+      if (busy[w].fetch_add(1) != 0) overlap = true;
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      worker_of[i] = w;
+      busy[w].fetch_sub(1);
+    });
+    EXPECT_FALSE(overlap.load()) << jobs << " jobs";
+    if (jobs == 1) {
+      for (std::size_t w : worker_of) EXPECT_EQ(w, 0u);
+    }
+  }
+  EXPECT_EQ(ff::worker_count(0, 4), 1u);
+  EXPECT_EQ(ff::worker_count(3, 8), 3u);
 }
 
 Eigen::MatrixXcd random_complex(Eigen::Index n, unsigned seed) {
