@@ -185,6 +185,7 @@ std::vector<BadInput> table() {
       {"gust_amplitude", "semispan", "gust", "gust.yaml", "gust.yaml", "amplitude: ", "219", "", "gust.amplitude", &hostile_positive},
       {"end_time", "semispan", "featherstop", "featherstop_feather.yaml", "featherstop_feather.yaml", "end_time: ", "1.0", "", "featherstop.run.end_time", &hostile_positive},
       {"sample_rate", "semispan", "featherstop", "featherstop_feather.yaml", "featherstop_feather.yaml", "sample_rate: ", "2000", "", "featherstop.run.sample_rate", &hostile_positive},
+      {"loads_evaluation_rate", "semispan", "featherstop", "featherstop_feather.yaml", "featherstop_feather.yaml", "loads_evaluation_rate: ", "1000", "", "featherstop.run.loads_evaluation_rate", &hostile_nonneg},
       {"fs_density", "semispan", "featherstop", "featherstop_feather.yaml", "featherstop_feather.yaml", "density: ", "1.1463e-7", "", "featherstop.flight.density", &hostile_nonneg},
       {"rotor_rpm", "semispan", "featherstop", "featherstop_feather.yaml", "featherstop_feather.yaml", "    rpm: ", "775", "", "featherstop.speed.rpm", &hostile_signed},
       {"strip_count", "semispan", "featherstop", "featherstop_feather.yaml", "featherstop_feather.yaml", "strip_count: ", "10", "", "featherstop.rotor.strip_count", &hostile_count},
