@@ -5,6 +5,7 @@
 # command of each example; the sanitizer pass runs `unit` and `example_quick`).
 # FEATHERFOLD_UNIT_TESTS=OFF leaves the GoogleTest executable out of a build: scripts/test.sh compiles and runs the
 # cases once, in its sanitizer build, and the optimized build only what needs optimized code (below).
+include(GoogleTest)
 option(FEATHERFOLD_UNIT_TESTS "Build and register the GoogleTest cases (featherfold_tests)" ON)
 if(FEATHERFOLD_UNIT_TESTS)
 file(GLOB FEATHERFOLD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
@@ -22,7 +23,6 @@ if(FEATHERFOLD_UNITY_BUILD)
 else()
   target_compile_definitions(featherfold_tests PRIVATE FEATHERFOLD_TEST_FILE=this_test_file)
 endif()
-include(GoogleTest)
 if(NOT FEATHERFOLD_SANITIZE)
   gtest_discover_tests(featherfold_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 else()
@@ -43,7 +43,6 @@ if(NOT FEATHERFOLD_SANITIZE)
   add_executable(featherfold_optimized_tests optimized/test_featherstop_allocations.cpp optimized/allocation_counter.cpp)
   target_include_directories(featherfold_optimized_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(featherfold_optimized_tests PRIVATE featherfold GTest::gtest GTest::gtest_main featherfold_warnings)
-  include(GoogleTest)
   gtest_discover_tests(featherfold_optimized_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endif()
 

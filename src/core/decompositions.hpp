@@ -21,10 +21,4 @@ struct SymmetricEigen {
 [[nodiscard]] SymmetricEigen generalized_symmetric_eigen(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                                          bool vectors = true);
 
-/// The `count` largest eigenvalues (ascending) of A (symmetric, lower triangle read) and their orthonormal
-/// eigenvectors: LAPACK's dsyevr (Householder tridiagonal reduction, MRRR for the wanted pairs only, their
-/// back-transformation) where the library is built with LAPACK, else the last `count` of symmetric_eigen.
-/// For a few modes of a large system this is several times cheaper than every pair. (core/eigen_solvers.cpp)
-[[nodiscard]] SymmetricEigen symmetric_eigen_largest(const Eigen::MatrixXd& a, Eigen::Index count);
-
 }  // namespace ff

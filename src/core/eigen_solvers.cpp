@@ -1,8 +1,6 @@
 // Eigen-solver dispatch: Eigen's solvers for small orders, LAPACK's zgeev, dgeev and dggev for larger ones.
 #include "core/eigen_solvers.hpp"
 
-#include "core/decompositions.hpp"
-
 #include <algorithm>
 #include <cstdlib>
 #include <mutex>

@@ -1,10 +1,12 @@
-// Dense eigen-solutions of the flutter and response analyses (Eigen for small matrices, LAPACK above a size) and the
-// singular value decompositions (LAPACK where built with it).
+// Dense eigen-solutions of the flutter and response analyses (Eigen for small matrices, LAPACK above a size), the
+// wanted pairs of a symmetric eigenproblem and the singular value decompositions (LAPACK where built with it).
 #pragma once
 
 #include <complex>
 
 #include <Eigen/Dense>
+
+#include "core/decompositions.hpp"
 
 namespace ff {
 
@@ -62,6 +64,12 @@ class RealEigenSolve {
 /// False when the QZ iteration did not converge.
 bool generalized_eigenvalues(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Eigen::VectorXcd& alphas,
                              Eigen::VectorXd& betas, EigenBackend backend = EigenBackend::automatic);
+
+/// The `count` largest eigenvalues (ascending) of A (symmetric, lower triangle read) and their orthonormal
+/// eigenvectors: LAPACK's dsyevr (Householder tridiagonal reduction, MRRR for the wanted pairs only, their
+/// back-transformation) where the library is built with LAPACK, else the last `count` of symmetric_eigen.
+/// For a few modes of a large system this is several times cheaper than every pair.
+[[nodiscard]] SymmetricEigen symmetric_eigen_largest(const Eigen::MatrixXd& a, Eigen::Index count);
 
 /// Thin singular value decomposition A = U diag(s) V' (s descending, U and V with min(rows, cols) orthonormal
 /// columns): LAPACK's dgesdd where the library is built with LAPACK, otherwise Eigen's BDCSVD (the same

@@ -13,6 +13,7 @@
 
 #include "core/decompositions.hpp"
 #include "core/diagnostics.hpp"  // SolverError
+#include "core/eigen_solvers.hpp"  // symmetric_eigen_largest
 
 namespace ff::structure {
 namespace {

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -79,7 +81,6 @@ Eigen2 eigen_with_left(const Eigen::MatrixXd& a, const char* what) {
   return r;
 }
 
-// Term from a state-space root: residue r = (C phi_q)(psi^T B), pair (r/(s-p) + conj) or first order.
 // The pole-zero test without the zeros, where it can be decided exactly. H(s) of one channel and input, in
 // partial fractions r_q / (s - q) (a second-order term splits into its pole p and conjugate with residues
 // a = (n0 + n1 p) / (p - conj p) and conj a), is near a pole p_t: G(s) = (s - p_t) H(s) = R + (s - p_t) H_rest(s),
@@ -88,11 +89,6 @@ Eigen2 eigen_with_left(const Eigen::MatrixXd& a, const char* what) {
 // B = sum |r_q| / ((d_q - r) d_q). Where | r |H_rest(p_t)| - |R| | exceeds that bound, G has as many zeros in the
 // disc as f (Rouche): one when |R| < r |H_rest(p_t)|, none otherwise. Returns per term 1 (a zero within reach),
 // 0 (none) or -1 (not decided: the zeros are computed). The terms must be in conjugate form (partial_fraction_form).
-struct PartialFraction {
-  cd pole, residue;
-  Eigen::Index term;
-};
-
 bool partial_fraction_form(const std::vector<ModalTerm>& terms) {
   for (const auto& t : terms) {
     if (t.first_order) {
@@ -108,49 +104,80 @@ bool partial_fraction_form(const std::vector<ModalTerm>& terms) {
   return true;
 }
 
-std::vector<int> decide_zeros_within_reach(const std::vector<ModalTerm>& terms, int c, int j,
-                                           const std::vector<double>& reach, std::vector<PartialFraction>& pf) {
-  pf.clear();
-  for (std::size_t t = 0; t < terms.size(); ++t) {
-    const auto& term = terms[t];
-    const auto ti = static_cast<Eigen::Index>(t);
-    if (term.first_order) {
-      pf.push_back({term.pole, cd(term.n0(c, j), 0.0), ti});
-    } else {
-      const cd p = term.pole;
-      const cd a = (term.n0(c, j) + term.n1(c, j) * p) / (p - std::conj(p));
-      pf.push_back({p, a, ti});
-      pf.push_back({std::conj(p), std::conj(a), -1});
+// What the test needs of the poles, the same for every channel and input: the partial fractions' poles (a
+// second-order term's p, then conj p), and per term t, against every other pole q, p_t - q and (d - r) d with
+// d = |p_t - q|; `decided[t]` false where a pole lies within the reach (or the reach is 0).
+class PoleGeometry {
+ public:
+  PoleGeometry(const std::vector<ModalTerm>& terms, const std::vector<double>& reach) {
+    const auto nt = static_cast<Eigen::Index>(terms.size());
+    for (const auto& t : terms) {
+      own_.push_back(static_cast<Eigen::Index>(poles_.size()));
+      poles_.push_back(t.pole);
+      if (!t.first_order) poles_.push_back(std::conj(t.pole));
     }
-  }
-  std::vector<int> out(terms.size(), -1);
-  for (std::size_t k = 0; k < pf.size(); ++k) {
-    if (pf[k].term < 0) continue;
-    const auto t = static_cast<std::size_t>(pf[k].term);
-    const cd p = pf[k].pole;
-    const double r = reach[t];
-    cd rest = 0.0;
-    double bound = 0.0;
-    bool separated = true;
-    for (std::size_t q = 0; q < pf.size(); ++q) {
-      if (q == k) continue;
-      const double d = std::abs(p - pf[q].pole);
-      if (!(d > r)) {
-        separated = false;
-        break;
+    const auto np = static_cast<Eigen::Index>(poles_.size());
+    diff_.resize(nt, np);
+    den_.resize(nt, np);
+    decided_.assign(terms.size(), 1);
+    for (Eigen::Index t = 0; t < nt; ++t) {
+      const auto ts = static_cast<std::size_t>(t);
+      const double r = reach[ts];
+      if (!(r > 0.0)) decided_[ts] = 0;
+      const cd p = poles_[static_cast<std::size_t>(own_[ts])];
+      for (Eigen::Index q = 0; q < np; ++q) {
+        if (q == own_[ts]) continue;
+        diff_(t, q) = p - poles_[static_cast<std::size_t>(q)];
+        const double d = std::abs(diff_(t, q));
+        if (!(d > r)) decided_[ts] = 0;
+        den_(t, q) = (d - r) * d;
       }
-      rest += pf[q].residue / (p - pf[q].pole);
-      bound += std::abs(pf[q].residue) / ((d - r) * d);
     }
-    if (!separated || !(r > 0.0)) continue;
-    const double big_r = std::abs(pf[k].residue), lin = r * std::abs(rest);
-    const double margin = lin - big_r;
-    // the bound with room for the round-off of the sums
-    if (std::abs(margin) > 1.01 * r * r * bound + 1e-12 * (big_r + lin)) out[t] = margin > 0.0 ? 1 : 0;
   }
-  return out;
-}
 
+  // Per term 1, 0 or -1 for one channel and input (zeros_within_reach); `residues` a buffer.
+  void decide(const std::vector<ModalTerm>& terms, int c, int j, const std::vector<double>& reach,
+              std::vector<cd>& residues, std::vector<int>& out) const {
+    residues.clear();
+    for (const auto& term : terms) {
+      if (term.first_order) {
+        residues.emplace_back(term.n0(c, j), 0.0);
+      } else {
+        const cd p = term.pole;
+        const cd a = (term.n0(c, j) + term.n1(c, j) * p) / (p - std::conj(p));
+        residues.push_back(a);
+        residues.push_back(std::conj(a));
+      }
+    }
+    out.assign(terms.size(), -1);
+    for (std::size_t t = 0; t < terms.size(); ++t) {
+      if (!decided_[t]) continue;
+      const auto row = static_cast<Eigen::Index>(t);
+      cd rest = 0.0;
+      double bound = 0.0;
+      for (std::size_t q = 0; q < residues.size(); ++q) {
+        const auto col = static_cast<Eigen::Index>(q);
+        if (col == own_[t]) continue;
+        rest += residues[q] / diff_(row, col);
+        bound += std::abs(residues[q]) / den_(row, col);
+      }
+      const double r = reach[t];
+      const double big_r = std::abs(residues[static_cast<std::size_t>(own_[t])]), lin = r * std::abs(rest);
+      const double margin = lin - big_r;
+      // the bound with room for the round-off of the sums
+      if (std::abs(margin) > 1.01 * r * r * bound + 1e-12 * (big_r + lin)) out[t] = margin > 0.0 ? 1 : 0;
+    }
+  }
+
+ private:
+  std::vector<cd> poles_;
+  std::vector<Eigen::Index> own_;  // each term's pole among poles_
+  Eigen::MatrixXcd diff_;
+  Eigen::MatrixXd den_;
+  std::vector<char> decided_;
+};
+
+// Term from a state-space root: residue r = (C phi_q)(psi^T B), pair (r/(s-p) + conj) or first order.
 ModalTerm state_root_term(const Eigen2& e, Eigen::Index at, const Eigen::MatrixXd& ch, const Eigen::MatrixXd& b,
                           Eigen::Index n) {
   const cd p = e.values(at);
@@ -411,8 +438,10 @@ TransferFunction build_transfer_function(const ResponseSystem& s, const Eigen::M
     for (std::size_t t = 0; t < reach.size(); ++t) reach[t] = o.pole_zero_tolerance * spacing[t];
     // Decided term by term from the partial fractions where that is exact (zeros_within_reach), else from
     // the zeros of the Rosenbrock pencil, one QZ per channel and input.
-    const bool local = partial_fraction_form(tf.terms);
-    std::vector<PartialFraction> pf;
+    std::optional<PoleGeometry> local;
+    if (partial_fraction_form(tf.terms)) local.emplace(tf.terms, reach);
+    std::vector<cd> residues;
+    std::vector<int> near;
     for (int c = 0; c < tf.channels; ++c) {
       Eigen::Array<bool, Eigen::Dynamic, 1> keep = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(nt, false);
       for (int j = 0; j < tf.inputs && !keep.all(); ++j) {
@@ -421,8 +450,10 @@ TransferFunction build_transfer_function(const ResponseSystem& s, const Eigen::M
           scale = std::max({scale, std::abs(t.n0(c, j)) / std::max(t.d0, 1e-300),
                             std::abs(t.n1(c, j)) / std::sqrt(std::max(t.d0, 1e-300))});
         if (!(scale > 0.0)) continue;  // the channel does not respond to this input at all
-        std::vector<int> near(static_cast<std::size_t>(nt), -1);
-        if (local) near = decide_zeros_within_reach(tf.terms, c, j, reach, pf);
+        if (local)
+          local->decide(tf.terms, c, j, reach, residues, near);
+        else
+          near.assign(static_cast<std::size_t>(nt), -1);
         bool open = false;
         for (Eigen::Index t = 0; t < nt; ++t) open = open || (!keep(t) && near[static_cast<std::size_t>(t)] < 0);
         std::vector<cd> zeros;
@@ -453,8 +484,10 @@ std::vector<int> zeros_within_reach(const std::vector<ModalTerm>& terms, int cha
   if (reach.size() != terms.size())
     throw std::invalid_argument(fmt::format("pole-zero test: {} reaches for {} terms", reach.size(), terms.size()));
   if (!partial_fraction_form(terms)) return std::vector<int>(terms.size(), -1);
-  std::vector<PartialFraction> pf;
-  return decide_zeros_within_reach(terms, channel, input, reach, pf);
+  std::vector<cd> residues;
+  std::vector<int> out;
+  PoleGeometry(terms, reach).decide(terms, channel, input, reach, residues, out);
+  return out;
 }
 
 std::vector<std::complex<double>> transfer_zeros(const std::vector<ModalTerm>& terms, int channel, int input) {
