@@ -8,9 +8,11 @@
 
 #include "analysis/featherstop/featherstop_case.hpp"
 #include "analysis/limits/feathering_limits.hpp"
+#include "assembly/rotor_summary.hpp"
 #include "command.hpp"
 #include "io/limits_input.hpp"
 #include "io/limits_output.hpp"
+#include "io/rotor_summary_output.hpp"
 
 namespace ff::app {
 
@@ -43,6 +45,9 @@ Command limits_command() {
         extra["case_file"] = inv.input;
         extra["featherstop_notes"] = in.featherstop.notes;
         const auto& u = *in.featherstop.units;
+        if (in.featherstop.inputs.rotor)  // at the flight density and the limits' rotor speeds
+          extra["rotor_summary"] = io::rotor_summary_json(
+              assembly::rotor_summary(*in.featherstop.inputs.rotor, in.featherstop.model.flight.density, in.request.rotor_speeds), u);
         io::write_limits(result, in.request, inv.out, u, extra);
         std::cout << fmt::format("feathering limits at {:.1f} {} (load station at {:.4g} {}):\n",
                                  u.from_si(in.request.airspeed, dim::velocity), u.label(dim::velocity),

@@ -18,6 +18,7 @@
 #include "analysis/limits/feathering_limits.hpp"
 #include "core/diagnostics.hpp"
 #include "core/units.hpp"
+#include "io/featherstop_output.hpp"
 #include "io/limits_input.hpp"
 
 namespace {
@@ -464,6 +465,15 @@ TEST(FeatheringLimits, OneSystemPerAnalysisAndEachRunIsTheRebuiltOnes) {
   const auto tf = featherstop::load_factor_trim(f, o, 2.0, qf.weight, 0.05);
   EXPECT_TRUE(tf.summary.ok()) << tf.summary.message;
   EXPECT_EQ(FeatherStopDynamics::built_count() - free_trim_before, 1) << tf.runs << " runs";
+  // the trimmed model sees (n - 1) g of the accelerating frame as gravity; its summary reports the typed gravity
+  // (off here) and the frame's acceleration apart
+  EXPECT_EQ(f.flight.gravity, 0.0);
+  EXPECT_EQ(tf.model.flight.frame_acceleration, (tf.achieved_load_factor - 1.0) * kStandardGravity);
+  EXPECT_EQ(tf.model.flight.gravity, tf.model.flight.frame_acceleration);
+  EXPECT_GT(tf.model.flight.frame_acceleration, 0.5 * kStandardGravity);
+  const nlohmann::json ts = io::featherstop_summary(tf.model, o, FeatherStopResult{}, unit_system_si());
+  EXPECT_EQ(ts["model"]["flight"]["gravity"], false);
+  EXPECT_EQ(ts["model"]["flight"]["frame_acceleration"], tf.model.flight.frame_acceleration);
   // a run in the frame accelerating upward at 0.7 g0 on the reused system is the run of a model whose gravity is
   // raised by 0.7 g0 (the model's 0 + the frame's: the same sum), the rigid-body balance of the start included
   FeatherStopModel free_station = f;

@@ -243,6 +243,9 @@ struct FlightCondition {
   double speed_of_sound = 340.3;  ///< [m/s]
   double wing_angle_of_attack = 0;  ///< alpha_w [rad]
   double gravity = 0;          ///< g along Z_F [m/s^2]; 0: no gravity (eqs. 39, 55, 80-81, 94)
+  /// The part of `gravity` that is the frame's acceleration, (n - 1) g of a free aircraft's load-factor trim
+  /// seen from its accelerating frame [m/s^2]; 0 otherwise. Reported apart from the typed gravity.
+  double frame_acceleration = 0;
 };
 
 /// Wing-blade aerodynamic interference (eqs. 108-133).

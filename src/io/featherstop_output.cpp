@@ -128,7 +128,9 @@ nlohmann::json featherstop_summary(const FeatherStopModel& m, const RunOptions& 
                           {"density", u.from_si(m.flight.density, dim::density)},
                           {"speed_of_sound", u.from_si(m.flight.speed_of_sound, dim::velocity)},
                           {"wing_alpha_deg", m.flight.wing_angle_of_attack / kDegToRad},
-                          {"gravity", m.flight.gravity > 0.0}};
+                          {"gravity", m.flight.gravity - m.flight.frame_acceleration > 0.0}};
+  if (m.flight.frame_acceleration != 0.0)
+    j["model"]["flight"]["frame_acceleration"] = u.from_si(m.flight.frame_acceleration, dim::acceleration);
   j["model"]["interference"] = m.interference.enabled;
   j["options"] = {{"end_time", o.end_time},
                   {"sample_rate", o.sample_rate},

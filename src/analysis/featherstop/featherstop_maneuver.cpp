@@ -191,7 +191,10 @@ LoadFactorTrim load_factor_trim(const FeatherStopModel& model, const RunOptions&
   t.angle = trim.angle;
   t.achieved_load_factor = trim.load_factor;
   t.model = tilted(model, trim.angle);
-  if (free_plunge) t.model.flight.gravity += (trim.load_factor - 1.0) * kStandardGravity;  // the frame of n
+  if (free_plunge) {  // the frame of n
+    t.model.flight.frame_acceleration = (trim.load_factor - 1.0) * kStandardGravity;
+    t.model.flight.gravity += t.model.flight.frame_acceleration;
+  }
   if (!trim.last_ok && t.summary.ok()) absorb(t.summary, Summary{Status::not_converged, "load-factor trim: a run failed", {}});
   return t;
 }
