@@ -26,6 +26,11 @@ if(NOT QUICK)
     ff_expect_between("D270A feathering limit load factor, point ${i}" ${n} 1.0 2.0 "maneuver limits too low, l. 3071")
   endforeach()
 endif()
+if(NOT QUICK)
+  # Proprotor stability with the flapping locked at 0-300 rpm (Floquet at the rotating points): a stored answer of
+  # the rotating-rotor stability path (the semispan's stored cases are at 0 rpm).
+  ff_run_stability(stability_locked)
+endif()
 # Feather-stop cases (quick pass: the first 0.05 s).
 ff_check_featherstop(featherstop_feather_1s 0.05)
 ff_check_featherstop(featherstop_feather_5s 0.05)
