@@ -594,10 +594,10 @@ class Recorder {
       }
       double eta = 0.0, xi = 0.0;
       if (!tip_flap_.empty()) {
-        const VectorXd zeta = dyn_.blade_map(static_cast<std::size_t>(k)) * q;
+        tip_zeta_.noalias() = dyn_.blade_map(static_cast<std::size_t>(k)) * q;  // the member: no allocation per sample
         for (std::size_t j = 0; j < tip_flap_.size(); ++j) {
-          eta += tip_flap_[j] * zeta(static_cast<Eigen::Index>(j));
-          xi += tip_lag_[j] * zeta(static_cast<Eigen::Index>(j));
+          eta += tip_flap_[j] * tip_zeta_(static_cast<Eigen::Index>(j));
+          xi += tip_lag_[j] * tip_zeta_(static_cast<Eigen::Index>(j));
         }
       }
       put(R * (std::sin(beta) - std::sin(a0)) + eta * std::cos(a0));
@@ -608,6 +608,7 @@ class Recorder {
   FeatherStopResult& r_;
   VectorXd xd_;
   std::vector<double> tip_flap_, tip_lag_;  // each blade mode's phi_eta, phi_xi at r = R
+  VectorXd tip_zeta_;                         // a blade's mode coordinates, sized by the first sample
   // Per load sample: evaluated (1) or a placeholder (0), its segment and time.
   std::vector<char> load_evaluated_;
   std::vector<int> load_segment_;
