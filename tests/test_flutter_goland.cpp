@@ -113,6 +113,28 @@ TEST(FlutterGoland, PkAgreesWithKMethod) {
   EXPECT_EQ(fp.name, "torsion 1");
 }
 
+// Every root of the 6-mode Goland wing through and beyond flutter (to 1.5 x V_F): the later iterates followed by
+// Newton's method give the roots of MAC matching at every iterate, to round-off, in as many iterations.
+TEST(FlutterGoland, PkNewtonFollowPicksTheRootsOfMacAtEveryIterate) {
+  const auto model = fftest::uniform_wing_model(UniformWing{});
+  PkOptions po;
+  po.density = kRho;
+  for (int i = 1; i <= 50; ++i) po.velocities.push_back(4.0 * i);
+  po.modal_basis = 6;
+  po.mode_names = in_vacuo_names(model);
+  const auto follow = solve_pk_method(model, po);
+  po.follow_by_newton = false;
+  const auto every = solve_pk_method(model, po);
+  ASSERT_EQ(follow.modes.size(), every.modes.size());
+  EXPECT_EQ(follow.summary.counters.iterations, every.summary.counters.iterations);
+  constexpr double kRoundOff = 1e-10;
+  for (std::size_t m = 0; m < every.modes.size(); ++m)
+    for (std::size_t i = 0; i < every.modes[m].points.size(); ++i) {
+      const auto pe = every.modes[m].points[i].eigenvalue, pf = follow.modes[m].points[i].eigenvalue;
+      EXPECT_LE(std::abs(pf - pe), kRoundOff * std::abs(pe)) << m << " " << i;
+    }
+}
+
 TEST(FlutterGoland, CantileverDivergenceClosedForm) {
   UniformWing w;
   w.elements = 20;

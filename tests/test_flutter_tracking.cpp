@@ -6,6 +6,7 @@
 
 #include "aero/theodorsen.hpp"
 #include "analysis/flutter/k_method.hpp"
+#include "analysis/flutter/pk_method.hpp"
 #include "core/units.hpp"
 
 // File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
@@ -96,6 +97,28 @@ TEST(FlutterTracking, CoupledCurvesStayOnTheirBranchesThroughTheCrossing) {
   }
   EXPECT_LT(plunge.points.front().frequency, structure.points.front().frequency);
   EXPECT_GT(plunge.points.back().frequency, structure.points.back().frequency);
+}
+
+// p-k through the same crossing (5 % coupling: the shapes veer): the later iterates at each airspeed followed by
+// Newton's method give the roots of MAC matching at every iterate, to round-off, in as many iterations.
+TEST(FlutterTracking, PkNewtonFollowPicksTheRootsOfMacAtEveryIterate) {
+  PkOptions o;
+  o.density = 1.0;
+  for (int i = 1; i <= 60; ++i) o.velocities.push_back(0.4 * i);
+  const auto model = crossing_model(0.05);
+  const auto follow = solve_pk_method(model, o);
+  o.follow_by_newton = false;
+  const auto every = solve_pk_method(model, o);
+  ASSERT_EQ(follow.modes.size(), every.modes.size());
+  EXPECT_EQ(follow.summary.counters.iterations, every.summary.counters.iterations);
+  constexpr double kRoundOff = 1e-10;
+  for (std::size_t m = 0; m < every.modes.size(); ++m) {
+    EXPECT_EQ(follow.modes[m].name, every.modes[m].name);
+    for (std::size_t i = 0; i < every.modes[m].points.size(); ++i) {
+      const auto pe = every.modes[m].points[i].eigenvalue, pf = follow.modes[m].points[i].eigenvalue;
+      EXPECT_LE(std::abs(pf - pe), kRoundOff * std::abs(pe)) << m << " " << i;
+    }
+  }
 }
 
 TEST(FlutterTracking, MacAndAssignment) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -51,6 +52,46 @@ struct RootTrack {
   int first_failure_iterations = 0;
 };
 
+using cd = std::complex<double>;
+
+// Later iterates at one airspeed follow the root picked there by Newton's method on T(p) x = 0 (below) only while
+// the pick was unambiguous: its MAC above every other root's by this margin, and the root staying within this
+// fraction of its distance to the nearest other eigenvalue of the pick's solution. Otherwise every iterate is
+// matched by MAC over all roots, as the first.
+constexpr double kMacMargin = 0.2;
+constexpr double kFollowReach = 0.25;
+// Newton steps on T(p) x = 0 end when the step in p is below this fraction of |p| (quadratic convergence: the
+// eigenvalue is then at round-off); at most kNewtonSteps, or the iterate is solved in full.
+constexpr double kNewtonTolerance = 1e-13;
+constexpr int kNewtonSteps = 8;
+
+// The state matrix's eigenproblem in its n x n form: T(p) x = (p^2 M + p C + K) x = 0 (Hassig's equation at the
+// iterate's k; the state vector is [x; p x]). Newton's method on T(p) x = 0, u^H x = 1 with u = x0 / |x0|^2:
+// solve T(p) z = T'(p) x, then p <- p - 1 / (u^H z), x <- z / (u^H z). One complex n x n LU per step instead of
+// the 2n x 2n eigen-solution with all eigenvectors.
+struct NewtonWork {
+  Eigen::MatrixXcd mass, t;
+  Eigen::VectorXcd rhs, z, u;
+  Eigen::PartialPivLU<Eigen::MatrixXcd> lu;
+};
+bool newton_root(const Eigen::MatrixXd& ke, const Eigen::MatrixXd& ce, cd& p, Eigen::VectorXcd& x, NewtonWork& w) {
+  w.u = x / x.squaredNorm();
+  for (int step = 0; step < kNewtonSteps; ++step) {
+    w.t = (p * p) * w.mass + p * ce.cast<cd>() + ke.cast<cd>();
+    w.lu.compute(w.t);
+    w.rhs.noalias() = (2.0 * p) * (w.mass * x);
+    w.rhs.noalias() += ce.cast<cd>() * x;
+    w.z = w.lu.solve(w.rhs);
+    const cd d = w.u.dot(w.z);
+    if (!std::isfinite(d.real()) || !std::isfinite(d.imag()) || d == cd(0.0)) return false;
+    const cd dp = 1.0 / d;
+    p -= dp;
+    x = w.z / d;
+    if (std::abs(dp) <= kNewtonTolerance * std::abs(p)) return x.allFinite();
+  }
+  return false;
+}
+
 RootTrack track_root(const FlutterModel& full, const FlutterModel& model, bool reduced, const PkOptions& options,
                      Eigen::Index start, int index, const Eigen::LLT<Eigen::MatrixXd>& mass_llt, const Eigen::MatrixXd& g_struct) {
   const Eigen::Index n = model.size();
@@ -62,36 +103,62 @@ RootTrack track_root(const FlutterModel& full, const FlutterModel& model, bool r
   Eigen::MatrixXd state = Eigen::MatrixXd::Zero(2 * n, 2 * n);
   state.topRightCorner(n, n).setIdentity();
   RealEigenSolve es;
+  NewtonWork nw;
+  nw.mass = model.mass().cast<cd>();
+  Eigen::MatrixXd ke(n, n), ce(n, n);
   for (std::size_t iv = 0; iv < options.velocities.size(); ++iv) {
     const double v = options.velocities[iv];
     double w = omega;
     std::complex<double> p;
     Eigen::VectorXcd q = shape;
     bool converged = false;
+    bool follow = false;  // the iterate's root continued by Newton from the last one
+    cd picked;            // the root of the last full solution and its reach
+    double reach = 0.0;
     int it = 0;
     for (; it < options.max_iterations && !converged; ++it) {
       const double k = std::max(w * br / v, kMinK);
       const Eigen::MatrixXcd qa = model.aero_matrix_v2(k, options.density);
-      const Eigen::MatrixXd ke = k_struct - v * v * qa.real();
-      const Eigen::MatrixXd ce = g_struct / std::max(w, kMinK * v / br) - (v * br / k) * qa.imag();
-      state.bottomLeftCorner(n, n) = -mass_llt.solve(ke);
-      state.bottomRightCorner(n, n) = -mass_llt.solve(ce);
-      // every iterate: the root whose shape correlates best (MAC) with the root's shape at the previous airspeed
+      ke = k_struct - v * v * qa.real();
+      ce = g_struct / std::max(w, kMinK * v / br) - (v * br / k) * qa.imag();
       ++out.iterations;
-      if (!es.compute(state, true)) break;
-      Eigen::Index at = -1;
-      double best = -1.0;
-      for (Eigen::Index r = 0; r < 2 * n; ++r) {
-        if (es.eigenvalues()(r).imag() < 0.0) continue;
-        const double c = mac(shape, es.eigenvectors().col(r).head(n));
-        if (c > best) {
-          best = c;
-          at = r;
+      if (follow) {
+        cd pn = p;
+        Eigen::VectorXcd xn = q;
+        follow = newton_root(ke, ce, pn, xn, nw) && pn.imag() > 0.0 && std::abs(pn - picked) <= reach;
+        if (follow) {
+          q = xn.normalized();
+          p = pn;
         }
       }
-      if (at < 0) break;
-      q = es.eigenvectors().col(at).head(n).normalized();
-      p = es.eigenvalues()(at);
+      if (!follow) {
+        // the root whose shape correlates best (MAC) with the root's shape at the previous airspeed
+        state.bottomLeftCorner(n, n) = -mass_llt.solve(ke);
+        state.bottomRightCorner(n, n) = -mass_llt.solve(ce);
+        if (!es.compute(state, true)) break;
+        Eigen::Index at = -1;
+        double best = -1.0, second = -1.0;
+        for (Eigen::Index r = 0; r < 2 * n; ++r) {
+          if (es.eigenvalues()(r).imag() < 0.0) continue;
+          const double c = mac(shape, es.eigenvectors().col(r).head(n));
+          if (c > best) {
+            second = best;
+            best = c;
+            at = r;
+          } else if (c > second) {
+            second = c;
+          }
+        }
+        if (at < 0) break;
+        q = es.eigenvectors().col(at).head(n).normalized();
+        p = es.eigenvalues()(at);
+        picked = p;
+        double gap = std::numeric_limits<double>::infinity();
+        for (Eigen::Index r = 0; r < 2 * n; ++r)
+          if (r != at) gap = std::min(gap, std::abs(es.eigenvalues()(r) - p));
+        reach = kFollowReach * gap;
+        follow = options.follow_by_newton && p.imag() > 0.0 && best - second >= kMacMargin;
+      }
       const double wn = p.imag();
       converged = std::abs(wn - w) <= options.frequency_tolerance * std::max(wn, omega);
       w = wn;

@@ -19,6 +19,10 @@ struct PkOptions {
   int max_iterations = 50;           ///< per root and airspeed
   double frequency_tolerance = 1e-7; ///< relative change of omega that ends the k iteration
   double damping_threshold = 0.0;
+  /// After each airspeed's first iterate (matched by MAC over all roots), follow the picked root by Newton's
+  /// method on the n x n equation while the pick is unambiguous (docs/THEORY.md, p-k method); false: every
+  /// iterate a full eigen-solution matched by MAC. The same roots to round-off (tests, docs/VALIDATION.md).
+  bool follow_by_newton = true;
   std::vector<std::string> mode_names;  ///< as KMethodOptions::mode_names
   /// Threads over the roots (each root is followed on its own; the result is the same for any value).
   int jobs = 1;
@@ -28,7 +32,8 @@ struct PkOptions {
 ///   [M p^2 + (G / omega - V b_r Q_I / k) p + (K - V^2 Q_R)] q = 0,
 /// G the hysteretic part of the complex stiffness. Each root starts at its in-vacuo frequency at the first
 /// speed and at its previous value after; the root followed is the one whose shape correlates best (MAC)
-/// with the root's previous shape. Damping g = 2 Re(p)/Im(p) (NASTRAN's p = omega (g/2 + i)).
+/// with the root's previous shape (the later iterates at one airspeed continue it by Newton's method while that
+/// pick is unambiguous: PkOptions::follow_by_newton). Damping g = 2 Re(p)/Im(p) (NASTRAN's p = omega (g/2 + i)).
 /// A root that does not converge in max_iterations sets status not_converged (its last iterate is kept).
 /// Throws std::invalid_argument for bad options.
 [[nodiscard]] FlutterResult solve_pk_method(const FlutterModel& model, const PkOptions& options);
