@@ -32,6 +32,9 @@ constexpr double kRealRootTol = 1e-8;
 constexpr int kPkLadder = 8;
 // Fixed-point refinements of the k-method match k = omega(k) b_r / V after interpolating along the V-g curve.
 constexpr int kKMatchIterations = 6;
+// Singular values of a root's stacked numerators [n0; n1] below this fraction of the largest are round-off of
+// their rank-2 product form (the march drops them: a change of 1e-12 of the term, far below the answers' 1e-4).
+constexpr double kNumeratorRankTol = 1e-12;
 
 // Channels: q (identity) then the system's outputs.
 Eigen::MatrixXd channel_matrix(const ResponseSystem& s) {
@@ -576,30 +579,44 @@ Eigen::MatrixXd march_transfer_function(const TransferFunction& tf, const Eigen:
   if (!(dt > 0.0)) throw std::invalid_argument(fmt::format("transfer function march: dt must be > 0, found {}", dt));
   const Eigen::Index steps = u.cols();
   Eigen::MatrixXd y = Eigen::MatrixXd::Zero(tf.channels, steps);
-  Eigen::MatrixXd z(tf.inputs, steps), zd(tf.inputs, steps);
+  Eigen::MatrixXd stacked(2 * tf.channels, tf.inputs), uw, z, zd;
   Eigen::RowVectorXd zr, zdr;
   for (std::size_t t = 0; t < tf.terms.size(); ++t) {
     const auto& term = tf.terms[t];
-    for (int j = 0; j < tf.inputs; ++j) {
+    Eigen::MatrixXd n0 = term.n0, n1 = term.n1;
+    for (int c = 0; c < tf.channels; ++c)
+      if (!tf.active(c, static_cast<Eigen::Index>(t))) n0.row(c).setZero(), n1.row(c).setZero();
+    // A root's numerators are the real and imaginary parts of one outer product (C phi)(psi^T B): [n0; n1] has rank
+    // <= 2 (eqs. 208-209). The march is linear in its input, so it runs on the inputs' combinations V^T u spanning
+    // their rows ([n0; n1] = U S V^T, the singular values above round-off kept): N z(u) = (N V) z(V^T u).
+    stacked.topRows(tf.channels) = n0;
+    stacked.bottomRows(tf.channels) = n1;
+    const ThinSvd svd = thin_svd(stacked);
+    if (!svd.ok) throw SolverError("transfer function march: SVD of a root's numerators failed");
+    Eigen::Index rank = 0;
+    const double s0 = svd.singular_values.size() > 0 ? svd.singular_values(0) : 0.0;
+    while (rank < svd.singular_values.size() && svd.singular_values(rank) > kNumeratorRankTol * s0) ++rank;
+    if (rank == 0) continue;
+    const auto basis = svd.v.leftCols(rank);
+    uw.noalias() = basis.transpose() * u;
+    z.resize(rank, steps);
+    zd.resize(rank, steps);
+    for (Eigen::Index j = 0; j < rank; ++j) {
       if (term.first_order) {
         // trapezoidal rule for z' = p z + u
         const double p = term.pole.real();
         zr = Eigen::RowVectorXd::Zero(steps);
         for (Eigen::Index k = 1; k < steps; ++k)
-          zr(k) = ((1.0 + 0.5 * p * dt) * zr(k - 1) + 0.5 * dt * (u(j, k - 1) + u(j, k))) / (1.0 - 0.5 * p * dt);
+          zr(k) = ((1.0 + 0.5 * p * dt) * zr(k - 1) + 0.5 * dt * (uw(j, k - 1) + uw(j, k))) / (1.0 - 0.5 * p * dt);
         z.row(j) = zr;
-        zd.row(j).setZero();
       } else {
-        march_eq210(1.0, term.d0, term.d1, u.row(j), dt, zr, zdr);
+        march_eq210(1.0, term.d0, term.d1, uw.row(j), dt, zr, zdr);
         z.row(j) = zr;
         zd.row(j) = zdr;
       }
     }
-    Eigen::MatrixXd n0 = term.n0, n1 = term.n1;
-    for (int c = 0; c < tf.channels; ++c)
-      if (!tf.active(c, static_cast<Eigen::Index>(t))) n0.row(c).setZero(), n1.row(c).setZero();
-    y.noalias() += n0 * z;
-    if (!term.first_order) y.noalias() += n1 * zd;
+    y.noalias() += (n0 * basis) * z;
+    if (!term.first_order) y.noalias() += (n1 * basis) * zd;
   }
   return y;
 }
