@@ -203,6 +203,39 @@ TEST(SymmetricEigenLargest, TheWantedPairsOfTheSecondDifferenceMatrix) {
   }
 }
 
+// The eigenvalues of a banded pencil (dsbgv with LAPACK, the dense generalized solver without) against the dense
+// solver on the same matrices: a random pencil of half-bandwidth 3 with eigenvalues spread over 1e-2..1e5, to
+// round-off of the largest (the accuracy of either direct solution); and a B that is not positive definite.
+TEST(BandedGeneralizedEigenvalues, AgreeWithTheDenseSolution) {
+  const Eigen::Index n = 40, kd = 3;
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd a_band = Eigen::MatrixXd::Zero(kd + 1, n), b_band = Eigen::MatrixXd::Zero(kd + 1, n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index d = 0; d <= kd && j + d < n; ++d) {
+      a_band(d, j) = u(gen);
+      b_band(d, j) = 0.2 * u(gen);
+    }
+  for (Eigen::Index j = 0; j < n; ++j) {
+    a_band(0, j) += std::pow(10.0, -2.0 + 7.0 * static_cast<double>(j) / static_cast<double>(n - 1));
+    b_band(0, j) += 2.0;
+  }
+  const Eigen::MatrixXd a = ff::symmetric_from_band(a_band), b = ff::symmetric_from_band(b_band);
+  EXPECT_EQ(a(2, 5), a_band(3, 2));
+  EXPECT_EQ(a(5, 2), a_band(3, 2));
+  EXPECT_EQ(a(0, 4), 0.0);
+  const ff::SymmetricEigen banded = ff::banded_generalized_eigenvalues(a_band, b_band);
+  const ff::SymmetricEigen dense = ff::generalized_symmetric_eigen(a, b, false);
+  ASSERT_TRUE(banded.ok && dense.ok);
+  ASSERT_EQ(banded.values.size(), n);
+  const double scale = dense.values.cwiseAbs().maxCoeff();
+  for (Eigen::Index i = 0; i < n; ++i) EXPECT_NEAR(banded.values(i), dense.values(i), 1e-13 * scale) << i;
+  for (Eigen::Index i = 1; i < n; ++i) EXPECT_LE(banded.values(i - 1), banded.values(i));
+  Eigen::MatrixXd indefinite = b_band;
+  indefinite(0, 10) = -3.0;
+  EXPECT_FALSE(ff::banded_generalized_eigenvalues(a_band, indefinite).ok);
+}
+
 // The complex SVD (zgesvd with LAPACK, JacobiSVD without) with full U and V: both unitary, A = U S V^H to
 // round-off, s descending; each factor alone is the same factorization's (singular values equal to round-off).
 TEST(ComplexSvd, FullFactorsAreUnitaryAndReproduceTheMatrix) {

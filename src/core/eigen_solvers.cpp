@@ -1,4 +1,5 @@
-// Eigen-solver dispatch: Eigen's solvers for small orders, LAPACK's zgeev, dgeev and dggev for larger ones.
+// Eigen-solver dispatch: Eigen's solvers for small orders, LAPACK's zgeev, dgeev and dggev for larger ones; LAPACK's
+// dsyevr, dsbgv and SVDs where the library is built with it.
 #include "core/eigen_solvers.hpp"
 
 #include <algorithm>
@@ -215,6 +216,39 @@ SymmetricEigen symmetric_eigen_largest(const Eigen::MatrixXd& a, Eigen::Index co
   }
 #endif
   return r;
+}
+
+Eigen::MatrixXd symmetric_from_band(const Eigen::MatrixXd& band) {
+  const Eigen::Index n = band.cols(), kd = band.rows() - 1;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j; i <= std::min(n - 1, j + kd); ++i) a(i, j) = a(j, i) = band(i - j, j);
+  return a;
+}
+
+SymmetricEigen banded_generalized_eigenvalues(const Eigen::MatrixXd& a_band, const Eigen::MatrixXd& b_band) {
+  SymmetricEigen r;
+  const Eigen::Index n = a_band.cols();
+  if (b_band.cols() != n || b_band.rows() > a_band.rows()) return r;
+  if (n == 0) {
+    r.values.resize(0);
+    r.ok = true;
+    return r;
+  }
+#ifdef FEATHERFOLD_HAVE_LAPACK
+  blas_threads_once();
+  Eigen::MatrixXd ab = a_band, bb = b_band;
+  r.values.resize(n);
+  double dummy = 0.0;
+  const lapack_int info = LAPACKE_dsbgv(LAPACK_COL_MAJOR, 'N', 'L', static_cast<lapack_int>(n),
+                                        static_cast<lapack_int>(ab.rows() - 1), static_cast<lapack_int>(bb.rows() - 1),
+                                        ab.data(), static_cast<lapack_int>(ab.rows()), bb.data(),
+                                        static_cast<lapack_int>(bb.rows()), r.values.data(), &dummy, 1);
+  r.ok = info == 0;
+  return r;
+#else
+  return generalized_symmetric_eigen(symmetric_from_band(a_band), symmetric_from_band(b_band), false);
+#endif
 }
 
 ThinSvd thin_svd(const Eigen::MatrixXd& a) {

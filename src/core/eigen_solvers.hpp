@@ -1,5 +1,6 @@
 // Dense eigen-solutions of the flutter and response analyses (Eigen for small matrices, LAPACK above a size), the
-// wanted pairs of a symmetric eigenproblem and the singular value decompositions (LAPACK where built with it).
+// wanted pairs of a symmetric eigenproblem, the eigenvalues of a banded symmetric pencil and the singular value
+// decompositions (LAPACK where built with it).
 #pragma once
 
 #include <complex>
@@ -70,6 +71,18 @@ bool generalized_eigenvalues(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
 /// back-transformation) where the library is built with LAPACK, else the last `count` of symmetric_eigen.
 /// For a few modes of a large system this is several times cheaper than every pair.
 [[nodiscard]] SymmetricEigen symmetric_eigen_largest(const Eigen::MatrixXd& a, Eigen::Index count);
+
+/// A symmetric band matrix in LAPACK's lower band storage, (kd + 1) x n: band(i - j, j) = A(i, j) for
+/// 0 <= i - j <= kd. The dense symmetric matrix of it:
+[[nodiscard]] Eigen::MatrixXd symmetric_from_band(const Eigen::MatrixXd& band);
+
+/// Every eigenvalue (ascending, no vectors) of A x = lambda B x, A symmetric and B symmetric positive definite,
+/// both in lower band storage (B's bandwidth at most A's): LAPACK's dsbgv (split Cholesky of B, reduction to a
+/// banded standard problem and to tridiagonal form by rotations, O(n^2 kd)) where the library is built with
+/// LAPACK, else generalized_symmetric_eigen of the dense matrices. `ok` is false when B is not positive definite
+/// or the iteration did not converge.
+[[nodiscard]] SymmetricEigen banded_generalized_eigenvalues(const Eigen::MatrixXd& a_band,
+                                                            const Eigen::MatrixXd& b_band);
 
 /// Thin singular value decomposition A = U diag(s) V' (s descending, U and V with min(rows, cols) orthonormal
 /// columns): LAPACK's dgesdd where the library is built with LAPACK, otherwise Eigen's BDCSVD (the same

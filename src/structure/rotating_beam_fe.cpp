@@ -13,7 +13,7 @@
 
 #include "core/decompositions.hpp"
 #include "core/diagnostics.hpp"  // SolverError
-#include "core/eigen_solvers.hpp"  // symmetric_eigen_largest
+#include "core/eigen_solvers.hpp"  // symmetric_eigen_largest, banded_generalized_eigenvalues
 
 namespace ff::structure {
 namespace {
@@ -27,10 +27,14 @@ using Eigen::VectorXd;
 // are integrated exactly.
 const model::GaussRule kGauss6 = model::gauss_rule(6);
 
-// Degrees of freedom per element node: w, w', v, v', phi. Element midpoints carry one extra phi each.
+// Degrees of freedom per element node: w, w', v, v', phi. Element midpoints carry one extra phi each,
+// numbered after the element's inboard node, so that an element's dofs are consecutive and K and M are banded
+// with half-bandwidth kBand.
 constexpr Index kNodeDofs = 5;
 constexpr Index kDofW = 0, kDofWs = 1, kDofV = 2, kDofVs = 3, kDofPhi = 4;
+constexpr Index kNodeStride = kNodeDofs + 1;  // a node's dofs and the following midpoint phi
 constexpr int kElementDofs = 11;  // 4 (w) + 4 (v) + 3 (phi)
+constexpr Index kBand = kElementDofs - 1;
 using ElementMatrix = Eigen::Matrix<double, kElementDofs, kElementDofs>;
 using ElementVector = Eigen::Matrix<double, kElementDofs, 1>;
 
@@ -55,11 +59,62 @@ double mass_moment(const BladeSectionTable& t, double a, double b) {
 }
 
 // Global index of local element dof k (0-3 w, 4-7 v, 8-10 phi at start, midpoint, end).
-std::array<Index, kElementDofs> element_map(Index e, Index segments) {
-  const Index a = kNodeDofs * e;
-  const Index b = kNodeDofs * (e + 1);
-  const Index mid_phi = kNodeDofs * (segments + 1) + e;
+std::array<Index, kElementDofs> element_map(Index e) {
+  const Index a = kNodeStride * e;
+  const Index b = kNodeStride * (e + 1);
+  const Index mid_phi = a + kNodeDofs;
   return {a + kDofW, a + kDofWs, b + kDofW, b + kDofWs, a + kDofV, a + kDofVs, b + kDofV, b + kDofVs, a + kDofPhi, mid_phi, b + kDofPhi};
+}
+
+// Symmetric band matrices are held in LAPACK's lower band storage: band(i - j, j) = A(i, j), 0 <= i - j <= kd.
+
+// x^T A x of a symmetric band matrix.
+double band_quadratic_form(const MatrixXd& band, const VectorXd& x) {
+  const Index n = band.cols(), kd = band.rows() - 1;
+  double s = 0.0;
+  for (Index j = 0; j < n; ++j) {
+    double off = 0.0;
+    for (Index i = j + 1; i <= std::min(n - 1, j + kd); ++i) off += band(i - j, j) * x(i);
+    s += x(j) * (band(0, j) * x(j) + 2.0 * off);
+  }
+  return s;
+}
+
+// In place: the Cholesky factor L (A = L L^T, with A's bandwidth); false when A is not positive definite.
+bool band_cholesky(MatrixXd& band) {
+  const Index n = band.cols(), kd = band.rows() - 1;
+  for (Index j = 0; j < n; ++j) {
+    double d = band(0, j);
+    for (Index k = std::max<Index>(0, j - kd); k < j; ++k) d -= band(j - k, k) * band(j - k, k);
+    if (!(d > 0.0) || !std::isfinite(d)) return false;
+    const double ljj = std::sqrt(d);
+    band(0, j) = ljj;
+    for (Index i = j + 1; i <= std::min(n - 1, j + kd); ++i) {
+      double s = band(i - j, j);
+      for (Index k = std::max<Index>(0, i - kd); k < j; ++k) s -= band(i - k, k) * band(j - k, k);
+      band(i - j, j) = s / ljj;
+    }
+  }
+  return true;
+}
+
+// In place X <- X L^-T for the band Cholesky factor L: column by column, X(:, j) L(j, j) = X(:, j) - sum_k X(:, k) L(j, k).
+void solve_right_transpose(const MatrixXd& l, MatrixXd& x) {
+  const Index n = l.cols(), kd = l.rows() - 1;
+  for (Index j = 0; j < n; ++j) {
+    for (Index k = std::max<Index>(0, j - kd); k < j; ++k) x.col(j) -= l(j - k, k) * x.col(k);
+    x.col(j) /= l(0, j);
+  }
+}
+
+// In place y <- L^-T y (back substitution) for the band Cholesky factor L.
+void solve_transpose(const MatrixXd& l, Eigen::Ref<VectorXd> y) {
+  const Index n = l.cols(), kd = l.rows() - 1;
+  for (Index i = n; i-- > 0;) {
+    double s = y(i);
+    for (Index k = i + 1; k <= std::min(n - 1, i + kd); ++k) s -= l(k - i, i) * y(k);
+    y(i) = s / l(0, i);
+  }
 }
 
 }  // namespace
@@ -93,9 +148,9 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
   for (std::size_t i = node_r.size() - 1; i-- > 0;)
     moment_outboard[i] = moment_outboard[i + 1] + mass_moment(table, node_r[i], node_r[i + 1]);
 
-  const Index ndof = kNodeDofs * (n + 1) + n;
-  MatrixXd K = MatrixXd::Zero(ndof, ndof);
-  MatrixXd M = MatrixXd::Zero(ndof, ndof);
+  const Index ndof = kNodeStride * n + kNodeDofs;
+  MatrixXd K = MatrixXd::Zero(kBand + 1, ndof);  // lower band storage
+  MatrixXd M = MatrixXd::Zero(kBand + 1, ndof);
 
   for (Index e = 0; e < n; ++e) {
     const auto ue = static_cast<std::size_t>(e);
@@ -179,11 +234,13 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
         Ke += wt * omega2 * m * r * ybar * (c * wsp - s * vsp);
       }
     }
-    const auto map = element_map(e, n);
+    const auto map = element_map(e);
     for (int i = 0; i < kElementDofs; ++i)
       for (int j = 0; j < kElementDofs; ++j) {
-        K(map[static_cast<std::size_t>(i)], map[static_cast<std::size_t>(j)]) += Ke(i, j);
-        M(map[static_cast<std::size_t>(i)], map[static_cast<std::size_t>(j)]) += Me(i, j);
+        const Index gi = map[static_cast<std::size_t>(i)], gj = map[static_cast<std::size_t>(j)];
+        if (gi < gj) continue;  // the lower triangle
+        K(gi - gj, gj) += Ke(i, j);
+        M(gi - gj, gj) += Me(i, j);
       }
   }
 
@@ -193,12 +250,12 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
   auto hold = [&constrained](Index dof) { constrained[static_cast<std::size_t>(dof)] = true; };
   hold(kDofW);
   if (root.flap == RootBending::cantilevered) hold(kDofWs);
-  else K(kDofWs, kDofWs) += root.flap_spring;
+  else K(0, kDofWs) += root.flap_spring;
   hold(kDofV);
   if (root.lag == RootBending::cantilevered) hold(kDofVs);
-  else K(kDofVs, kDofVs) += root.lag_spring;
+  else K(0, kDofVs) += root.lag_spring;
   if (std::isinf(root.pitch_spring)) hold(kDofPhi);
-  else K(kDofPhi, kDofPhi) += root.pitch_spring;
+  else K(0, kDofPhi) += root.pitch_spring;
 
   std::vector<Index> free;
   for (Index d = 0; d < ndof; ++d)
@@ -208,21 +265,29 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
     throw std::invalid_argument(fmt::format(
         "finite-element blade modes: mode_count {} exceeds the {} degrees of freedom of {} elements",
         options.mode_count, nfree, n));
-  MatrixXd Kr(nfree, nfree);
-  MatrixXd Mr(nfree, nfree);
-  for (Index i = 0; i < nfree; ++i)
-    for (Index j = 0; j < nfree; ++j) {
-      Kr(i, j) = K(free[static_cast<std::size_t>(i)], free[static_cast<std::size_t>(j)]);
-      Mr(i, j) = M(free[static_cast<std::size_t>(i)], free[static_cast<std::size_t>(j)]);
+  // The free dofs keep their order, so the reduced matrices keep the bandwidth.
+  const Index kd = std::min<Index>(kBand, nfree - 1);
+  MatrixXd Kr = MatrixXd::Zero(kd + 1, nfree);
+  MatrixXd Mr = MatrixXd::Zero(kd + 1, nfree);
+  for (Index j = 0; j < nfree; ++j)
+    for (Index i = j; i <= std::min(nfree - 1, j + kd); ++i) {
+      const Index gi = free[static_cast<std::size_t>(i)], gj = free[static_cast<std::size_t>(j)];
+      if (gi - gj > kBand) continue;
+      Kr(i - j, j) = K(gi - gj, gj);
+      Mr(i - j, j) = M(gi - gj, gj);
     }
 
-  if (Eigen::LLT<MatrixXd>(Mr).info() != Eigen::Success)
-    throw SolverError("finite-element blade modes: mass matrix is not positive definite (check m, I_f, y_bar)");
+  {
+    MatrixXd mass_factor = Mr;
+    if (!band_cholesky(mass_factor))
+      throw SolverError("finite-element blade modes: mass matrix is not positive definite (check m, I_f, y_bar)");
+  }
   // A direct dense solution of K x = lambda M x has an absolute error of order eps * max|lambda|, which
   // for stiff torsion or a very stiff blade swamps the low modes. So the wanted (lowest) modes are taken
   // from the shift-inverted problem M x = mu (K + sigma M) x, mu = 1 / (lambda + sigma), whose error
-  // is relative to the low end of the spectrum. A first eigenvalues-only solve places sigma.
-  const SymmetricEigen first = generalized_symmetric_eigen(Kr, Mr, false);
+  // is relative to the low end of the spectrum. A first eigenvalues-only solve (of the band pencil, the
+  // same kind of direct solution, with the same round-off) places sigma.
+  const SymmetricEigen first = banded_generalized_eigenvalues(Kr, Mr);
   if (!first.ok || !first.values.allFinite())
     throw SolverError("finite-element blade modes: generalized eigenvalue solution did not converge");
   const VectorXd& rough = first.values;
@@ -234,17 +299,19 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
     if (std::abs(rough(j)) > 1e-8 * scale) sigma = 0.5 * std::abs(rough(j));
   sigma += 2.0 * std::max(0.0, -rough(0));
   if (!(sigma > 0.0)) sigma = 1.0;
-  Eigen::LLT<MatrixXd> shifted;
+  MatrixXd L;  // K + sigma M = L L^T, in band storage
   for (int attempt = 0;; ++attempt) {
-    shifted.compute(Kr + sigma * Mr);
-    if (shifted.info() == Eigen::Success) break;
+    L = Kr + sigma * Mr;
+    if (band_cholesky(L)) break;
     if (attempt == 60)
       throw SolverError("finite-element blade modes: no shift makes K + sigma M positive definite");
     sigma *= 4.0;
   }
-  const auto Lt = shifted.matrixL();
-  const MatrixXd LinvM = Lt.solve(Mr);
-  MatrixXd A = Lt.solve(LinvM.transpose());
+  // A = L^-1 M L^-T (dense) by band substitutions: V = M L^-T, then A = A^T = V^T L^-T.
+  MatrixXd V = symmetric_from_band(Mr);
+  solve_right_transpose(L, V);
+  MatrixXd A = V.transpose();
+  solve_right_transpose(L, A);
   A = 0.5 * (A + A.transpose()).eval();
   // the wanted modes only: the largest mu (lowest lambda), ascending
   const SymmetricEigen solver = symmetric_eigen_largest(A, options.mode_count);
@@ -268,7 +335,8 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
   for (Index k = 0; k < options.mode_count; ++k) {
     VectorXd x = VectorXd::Zero(ndof);
     const Index col = options.mode_count - 1 - k;  // largest mu first = lowest lambda first
-    const VectorXd xr = shifted.matrixU().solve(solver.vectors.col(col));
+    VectorXd xr = solver.vectors.col(col);
+    solve_transpose(L, xr);
     for (Index i = 0; i < nfree; ++i) x(free[static_cast<std::size_t>(i)]) = xr(i);
 
     BladeMode mode;
@@ -278,23 +346,23 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
     // Kinetic-energy share of each motion (diagonal blocks of M; the cg coupling is not attributed).
     VectorXd xw = VectorXd::Zero(ndof), xv = VectorXd::Zero(ndof), xp = VectorXd::Zero(ndof);
     for (Index i = 0; i <= n; ++i) {
-      const Index a = kNodeDofs * i;
+      const Index a = kNodeStride * i;
       xw(a + kDofW) = x(a + kDofW);
       xw(a + kDofWs) = x(a + kDofWs);
       xv(a + kDofV) = x(a + kDofV);
       xv(a + kDofVs) = x(a + kDofVs);
       xp(a + kDofPhi) = x(a + kDofPhi);
     }
-    for (Index e = 0; e < n; ++e) xp(kNodeDofs * (n + 1) + e) = x(kNodeDofs * (n + 1) + e);
-    const double ew = xw.dot(M * xw);
-    const double ev = xv.dot(M * xv);
-    const double ep = xp.dot(M * xp);
+    for (Index e = 0; e < n; ++e) xp(kNodeStride * e + kNodeDofs) = x(kNodeStride * e + kNodeDofs);
+    const double ew = band_quadratic_form(M, xw);
+    const double ev = band_quadratic_form(M, xv);
+    const double ep = band_quadratic_form(M, xp);
     mode.dominant = ew >= ev && ew >= ep ? "flap" : (ev >= ep ? "lag" : "pitch");
 
     double peak = 0.0;
     double peak_signed = 1.0;
     for (Index i = 0; i <= n; ++i) {
-      const Index a = kNodeDofs * i;
+      const Index a = kNodeStride * i;
       const std::array<double, 3> comp{x(a + kDofW), x(a + kDofV), x(a + kDofPhi) * tip};
       for (double v : comp)
         if (std::abs(v) > peak) {
@@ -305,7 +373,7 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
     // (peak stays 0 only for a shape that vanishes at every node, possible for the highest modes of a
     // coarse mesh; it is then left unscaled.)
     for (Index i = 0; i <= n; ++i) {
-      const Index a = kNodeDofs * i;
+      const Index a = kNodeStride * i;
       mode.flap.push_back(x(a + kDofW) / peak_signed);
       mode.lag.push_back(x(a + kDofV) / peak_signed);
       mode.pitch.push_back(x(a + kDofPhi) / peak_signed);
