@@ -34,6 +34,7 @@ struct Station {
   double inertia = 0;        // lumped I_f [kg m^2]
   double static_moment = 0;  // lumped m y_bar [kg m]
   double theta = 0;          // principal-axis angle, collective + twist [rad]
+  double cos_theta = 1, sin_theta = 0;
 };
 
 // Transfer matrix of a massless field of constant properties and tension: exp(A L) of the field
@@ -81,11 +82,16 @@ Mat10 field_transfer(const BladeSection& s, double theta, double tension, double
   }
   a *= length / std::ldexp(1.0, squarings);
   Mat10 term = Mat10::Identity();
+  // Coefficient-based products (lazyProduct): at this size Eigen's blocked GEMM spends more in packing than it saves.
   for (int k = 1; k <= 18; ++k) {
-    term = (term * a) / static_cast<double>(k);
+    const Mat10 next = term.lazyProduct(a) / static_cast<double>(k);
+    term = next;
     e += term;
   }
-  for (int k = 0; k < squarings; ++k) e = e * e;
+  for (int k = 0; k < squarings; ++k) {
+    const Mat10 square = e.lazyProduct(e);
+    e = square;
+  }
   return e;
 }
 
@@ -114,6 +120,8 @@ class LumpedBlade {
       st.inertia = table.integrate(a, b, [](const BladeSection& s) { return s.torsional_inertia; });
       st.static_moment = table.integrate(a, b, [](const BladeSection& s) { return s.mass_per_length * s.cg_offset; });
       st.theta = op.collective + table.at(st.radius).twist;
+      st.cos_theta = std::cos(st.theta);
+      st.sin_theta = std::sin(st.theta);
       stations_.push_back(st);
     }
     // Field k runs from station k-1 (the root for k = 0) to station k; its tension is the centrifugal
@@ -137,7 +145,8 @@ class LumpedBlade {
       Mat10 field = Mat10::Identity();
       for (std::size_t j = 0; j + 1 < cuts.size(); ++j) {
         const BladeSection s = table.at(0.5 * (cuts[j] + cuts[j + 1]));
-        field = field_transfer(s, op.collective + s.twist, tensions[k], cuts[j + 1] - cuts[j]) * field;
+        const Mat10 next = field_transfer(s, op.collective + s.twist, tensions[k], cuts[j + 1] - cuts[j]).lazyProduct(field);
+        field = next;
       }
       fields_.push_back(field);
     }
@@ -185,14 +194,14 @@ class LumpedBlade {
     for (std::size_t k = 0; k < stations_.size(); ++k) {
       // Bending (states 0-7) and torsion (8-9) do not couple inside a massless field.
       const Mat10& fk = fields_[k];
-      const Eigen::Matrix<double, 8, 5> bend = fk.topLeftCorner<8, 8>() * u.topRows<8>();
-      const Eigen::Matrix<double, 2, 5> twist = fk.bottomRightCorner<2, 2>() * u.bottomRows<2>();
+      const Eigen::Matrix<double, 8, 5> bend = fk.topLeftCorner<8, 8>().lazyProduct(u.topRows<8>());
+      const Eigen::Matrix<double, 2, 5> twist = fk.bottomRightCorner<2, 2>().lazyProduct(u.bottomRows<2>());
       u.topRows<8>() = bend;
       u.bottomRows<2>() = twist;
       if (history) history->push_back(u);
       const Station& st = stations_[k];
-      const double c = std::cos(st.theta);
-      const double sn = std::sin(st.theta);
+      const double c = st.cos_theta;
+      const double sn = st.sin_theta;
       const double cos2t = c * c - sn * sn;
       for (int j = 0; j < 5; ++j) {
         const double w = u(kW, j);
