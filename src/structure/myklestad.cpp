@@ -27,6 +27,10 @@ using Vec10 = Eigen::Matrix<double, 10, 1>;
 enum StateIndex : int { kW = 0, kSlopeW, kMomentW, kShearW, kV, kSlopeV, kMomentV, kShearV, kPhi, kTorque };
 // Tip conditions (free end): these five state components vanish.
 constexpr int kTipRows[5] = {kMomentW, kShearW, kMomentV, kShearV, kTorque};
+// The bending states a massless field changes: its transverse forces pass unchanged (Q' = 0, so the shear rows of
+// the field transfer are unit rows, exactly: every term of its series has zeros there).
+constexpr int kFieldBendRows[6] = {kW, kSlopeW, kMomentW, kV, kSlopeV, kMomentV};
+using FieldBend = Eigen::Matrix<double, 6, 8>;
 
 struct Station {
   double radius = 0;         // [m]
@@ -148,7 +152,12 @@ class LumpedBlade {
         const Mat10 next = field_transfer(s, op.collective + s.twist, tensions[k], cuts[j + 1] - cuts[j]).lazyProduct(field);
         field = next;
       }
-      fields_.push_back(field);
+      if (field.row(kShearW) != Mat10::Identity().row(kShearW) || field.row(kShearV) != Mat10::Identity().row(kShearV))
+        throw std::logic_error("Myklestad: a field transfer changed a transverse force");
+      FieldBend bend;
+      for (int i = 0; i < 6; ++i) bend.row(i) = field.block<1, 8>(kFieldBendRows[i], 0);
+      field_bend_.push_back(bend);
+      field_twist_.push_back(field.bottomRightCorner<2, 2>());
     }
 
     // Root unknowns, scaled so that the determinant is dimensionless and of order one.
@@ -193,10 +202,9 @@ class LumpedBlade {
     if (history) history->clear();
     for (std::size_t k = 0; k < stations_.size(); ++k) {
       // Bending (states 0-7) and torsion (8-9) do not couple inside a massless field.
-      const Mat10& fk = fields_[k];
-      const Eigen::Matrix<double, 8, 5> bend = fk.topLeftCorner<8, 8>().lazyProduct(u.topRows<8>());
-      const Eigen::Matrix<double, 2, 5> twist = fk.bottomRightCorner<2, 2>().lazyProduct(u.bottomRows<2>());
-      u.topRows<8>() = bend;
+      const Eigen::Matrix<double, 6, 5> bend = field_bend_[k].lazyProduct(u.topRows<8>());
+      const Eigen::Matrix<double, 2, 5> twist = field_twist_[k].lazyProduct(u.bottomRows<2>());
+      for (int i = 0; i < 6; ++i) u.row(kFieldBendRows[i]) = bend.row(i);
       u.bottomRows<2>() = twist;
       if (history) history->push_back(u);
       const Station& st = stations_[k];
@@ -235,7 +243,8 @@ class LumpedBlade {
 
  private:
   std::vector<Station> stations_;
-  std::vector<Mat10> fields_;
+  std::vector<FieldBend> field_bend_;               // the changed bending rows of each field's transfer
+  std::vector<Eigen::Matrix2d> field_twist_;       // its torsion block
   Mat10x5 root_;
   Vec5 row_scale_;
   double length_ = 0;
