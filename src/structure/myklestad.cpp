@@ -202,7 +202,15 @@ class LumpedBlade {
     if (history) history->clear();
     for (std::size_t k = 0; k < stations_.size(); ++k) {
       // Bending (states 0-7) and torsion (8-9) do not couple inside a massless field.
-      const Eigen::Matrix<double, 6, 5> bend = field_bend_[k].lazyProduct(u.topRows<8>());
+      // Column by column as sums of the field's columns: unrolled and vectorised, where Eigen's product of these
+      // sizes runs a generic loop.
+      const FieldBend& fb = field_bend_[k];
+      Eigen::Matrix<double, 6, 5> bend;
+      for (int j = 0; j < 5; ++j) {
+        Eigen::Matrix<double, 6, 1> acc = fb.col(0) * u(0, j);
+        for (int i = 1; i < 8; ++i) acc += fb.col(i) * u(i, j);
+        bend.col(j) = acc;
+      }
       const Eigen::Matrix<double, 2, 5> twist = field_twist_[k].lazyProduct(u.bottomRows<2>());
       for (int i = 0; i < 6; ++i) u.row(kFieldBendRows[i]) = bend.row(i);
       u.bottomRows<2>() = twist;
