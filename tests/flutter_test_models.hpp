@@ -1,14 +1,17 @@
 // Structural models for the flutter tests: the 2-DOF typical section and a uniform bending-torsion cantilever.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 
 #include "analysis/flutter/flutter_model.hpp"
+#include "analysis/flutter/flutter_result.hpp"
 #include "core/units.hpp"
 
 namespace fftest {
@@ -123,6 +126,21 @@ inline ff::analysis::FlutterModel uniform_wing_model(const UniformWing& w) {
   for (int e = 1; e <= ne; ++e)
     for (const char* l : {"bending", "slope", "torsion"}) d.dof_labels.push_back(l);
   return FlutterModel(std::move(d));
+}
+
+/// The largest |p_a - p_b| / |p_b| over every root and airspeed of two flutter results (infinity when their modes
+/// or points do not pair up): two p-k rules that pick the same roots agree to round-off.
+inline double largest_root_difference(const ff::analysis::FlutterResult& a, const ff::analysis::FlutterResult& b) {
+  if (a.modes.size() != b.modes.size()) return std::numeric_limits<double>::infinity();
+  double worst = 0.0;
+  for (std::size_t m = 0; m < b.modes.size(); ++m) {
+    if (a.modes[m].points.size() != b.modes[m].points.size()) return std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < b.modes[m].points.size(); ++i) {
+      const auto pa = a.modes[m].points[i].eigenvalue, pb = b.modes[m].points[i].eigenvalue;
+      worst = std::max(worst, std::abs(pa - pb) / std::abs(pb));
+    }
+  }
+  return worst;
 }
 
 }  // namespace fftest

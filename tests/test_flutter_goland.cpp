@@ -125,14 +125,8 @@ TEST(FlutterGoland, PkNewtonFollowPicksTheRootsOfMacAtEveryIterate) {
   const auto follow = solve_pk_method(model, po);
   po.follow_by_newton = false;
   const auto every = solve_pk_method(model, po);
-  ASSERT_EQ(follow.modes.size(), every.modes.size());
   EXPECT_EQ(follow.summary.counters.iterations, every.summary.counters.iterations);
-  constexpr double kRoundOff = 1e-10;
-  for (std::size_t m = 0; m < every.modes.size(); ++m)
-    for (std::size_t i = 0; i < every.modes[m].points.size(); ++i) {
-      const auto pe = every.modes[m].points[i].eigenvalue, pf = follow.modes[m].points[i].eigenvalue;
-      EXPECT_LE(std::abs(pf - pe), kRoundOff * std::abs(pe)) << m << " " << i;
-    }
+  EXPECT_LE(fftest::largest_root_difference(follow, every), 1e-10);  // round-off
 }
 
 TEST(FlutterGoland, CantileverDivergenceClosedForm) {

@@ -8,6 +8,7 @@
 #include "analysis/flutter/k_method.hpp"
 #include "analysis/flutter/pk_method.hpp"
 #include "core/units.hpp"
+#include "flutter_test_models.hpp"
 
 // File-local names, also in the tests' unity batches (tests/CMakeLists.txt).
 namespace {
@@ -111,14 +112,8 @@ TEST(FlutterTracking, PkNewtonFollowPicksTheRootsOfMacAtEveryIterate) {
   const auto every = solve_pk_method(model, o);
   ASSERT_EQ(follow.modes.size(), every.modes.size());
   EXPECT_EQ(follow.summary.counters.iterations, every.summary.counters.iterations);
-  constexpr double kRoundOff = 1e-10;
-  for (std::size_t m = 0; m < every.modes.size(); ++m) {
-    EXPECT_EQ(follow.modes[m].name, every.modes[m].name);
-    for (std::size_t i = 0; i < every.modes[m].points.size(); ++i) {
-      const auto pe = every.modes[m].points[i].eigenvalue, pf = follow.modes[m].points[i].eigenvalue;
-      EXPECT_LE(std::abs(pf - pe), kRoundOff * std::abs(pe)) << m << " " << i;
-    }
-  }
+  for (std::size_t m = 0; m < every.modes.size(); ++m) EXPECT_EQ(follow.modes[m].name, every.modes[m].name);
+  EXPECT_LE(fftest::largest_root_difference(follow, every), 1e-10);  // round-off
 }
 
 TEST(FlutterTracking, MacAndAssignment) {
