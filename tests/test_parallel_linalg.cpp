@@ -234,6 +234,9 @@ TEST(BandedGeneralizedEigenvalues, AgreeWithTheDenseSolution) {
   Eigen::MatrixXd indefinite = b_band;
   indefinite(0, 10) = -3.0;
   EXPECT_FALSE(ff::banded_generalized_eigenvalues(a_band, indefinite).ok);
+  // the dense solution reports the indefinite B too (Eigen's solver alone would return a spectrum)
+  EXPECT_FALSE(ff::generalized_symmetric_eigen(a, ff::symmetric_from_band(indefinite), false).ok);
+  EXPECT_FALSE(ff::generalized_symmetric_eigen(a, ff::symmetric_from_band(indefinite), true).ok);
 }
 
 // The complex SVD (zgesvd with LAPACK, JacobiSVD without) with full U and V: both unitary, A = U S V^H to

@@ -26,6 +26,9 @@ SymmetricEigen symmetric_eigen(const Eigen::MatrixXd& a, bool vectors) {
 }
 
 SymmetricEigen generalized_symmetric_eigen(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, bool vectors) {
+  // Eigen's solver factors B without reporting a failed factorization (its info() is the standard problem's), so
+  // B is checked here: an indefinite or singular B is `ok` false, not a spectrum of garbage.
+  if (Eigen::LLT<Eigen::MatrixXd>(b).info() != Eigen::Success) return {};
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(
       a, b, (vectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly) | Eigen::Ax_lBx);
   return result_of(es, vectors);

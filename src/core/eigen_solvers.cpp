@@ -247,10 +247,7 @@ SymmetricEigen banded_generalized_eigenvalues(const Eigen::MatrixXd& a_band, con
   r.ok = info == 0;
   return r;
 #else
-  // Eigen's generalized solver does not report an indefinite B: checked here, as dsbgv does
-  const Eigen::MatrixXd b = symmetric_from_band(b_band);
-  if (Eigen::LLT<Eigen::MatrixXd>(b).info() != Eigen::Success) return r;
-  return generalized_symmetric_eigen(symmetric_from_band(a_band), b, false);
+  return generalized_symmetric_eigen(symmetric_from_band(a_band), symmetric_from_band(b_band), false);  // B checked there
 #endif
 }
 
