@@ -5,6 +5,7 @@
 #include <random>
 
 #include "analysis/flutter/k_method.hpp"
+#include "core/eigen_solvers.hpp"
 
 namespace {
 
@@ -135,6 +136,28 @@ void BM_Part_HessenbergQ(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Part_HessenbergQ)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The floor of a sweep of full eigen-solutions: one complex n x n solve as the k-method dispatches it
+// (ComplexEigenSolve, automatic: Eigen below lapack_from_size_complex(), zgeev from it), eigenvalues only
+// (vectors 0) and with the right eigenvectors (1). 100 reduced frequencies cost at least 100 of these.
+void BM_Floor_ComplexEigenSolve(benchmark::State& state) {
+  const auto n = static_cast<Eigen::Index>(state.range(0));
+  const bool vectors = state.range(1) != 0;
+  std::mt19937 gen(3);
+  std::normal_distribution<double> g;
+  Eigen::MatrixXcd a(n, n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = 0; i < n; ++i) a(i, j) = {g(gen), 0.1 * g(gen)};
+  ff::ComplexEigenSolve es;
+  for (auto _ : state) {
+    if (!es.compute(a, vectors)) state.SkipWithError("eigen-solution did not converge");
+    benchmark::DoNotOptimize(es.eigenvalues().data());
+  }
+}
+BENCHMARK(BM_Floor_ComplexEigenSolve)
+    ->ArgsProduct({{20, 74, 200}, {0, 1}})
+    ->ArgNames({"n", "vectors"})
+    ->Unit(benchmark::kMicrosecond);
 }  // namespace
 
 #include <filesystem>
