@@ -14,6 +14,7 @@
 
 #include "analysis/flutter/k_method.hpp"
 #include "analysis/flutter/pk_method.hpp"
+#include "core/band_matrix.hpp"
 #include "core/decompositions.hpp"
 #include "core/eigen_solvers.hpp"
 #include "core/thread_pool.hpp"

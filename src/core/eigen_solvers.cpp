@@ -7,6 +7,8 @@
 #include <mutex>
 #include <vector>
 
+#include "core/band_matrix.hpp"
+
 #ifndef FEATHERFOLD_HAVE_LAPACK
 #include <Eigen/SVD>
 #endif
@@ -17,6 +19,7 @@
 #define lapack_complex_float std::complex<float>
 #define lapack_complex_double std::complex<double>
 #include <lapacke.h>
+
 // OpenBLAS's thread control (every OpenBLAS build has it; declared here rather than through the variant's cblas.h)
 extern "C" void openblas_set_num_threads(int num_threads);
 extern "C" int openblas_get_num_threads(void);
@@ -216,14 +219,6 @@ SymmetricEigen symmetric_eigen_largest(const Eigen::MatrixXd& a, Eigen::Index co
   }
 #endif
   return r;
-}
-
-Eigen::MatrixXd symmetric_from_band(const Eigen::MatrixXd& band) {
-  const Eigen::Index n = band.cols(), kd = band.rows() - 1;
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
-  for (Eigen::Index j = 0; j < n; ++j)
-    for (Eigen::Index i = j; i <= std::min(n - 1, j + kd); ++i) a(i, j) = a(j, i) = band(i - j, j);
-  return a;
 }
 
 SymmetricEigen banded_generalized_eigenvalues(const Eigen::MatrixXd& a_band, const Eigen::MatrixXd& b_band) {

@@ -72,12 +72,8 @@ bool generalized_eigenvalues(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
 /// For a few modes of a large system this is several times cheaper than every pair.
 [[nodiscard]] SymmetricEigen symmetric_eigen_largest(const Eigen::MatrixXd& a, Eigen::Index count);
 
-/// A symmetric band matrix in LAPACK's lower band storage, (kd + 1) x n: band(i - j, j) = A(i, j) for
-/// 0 <= i - j <= kd. The dense symmetric matrix of it:
-[[nodiscard]] Eigen::MatrixXd symmetric_from_band(const Eigen::MatrixXd& band);
-
 /// Every eigenvalue (ascending, no vectors) of A x = lambda B x, A symmetric and B symmetric positive definite,
-/// both in lower band storage (B's bandwidth at most A's): LAPACK's dsbgv (split Cholesky of B, reduction to a
+/// both in lower band storage (core/band_matrix.hpp; B's bandwidth at most A's): LAPACK's dsbgv (split Cholesky of B, reduction to a
 /// banded standard problem and to tridiagonal form by rotations, O(n^2 kd)) where the library is built with
 /// LAPACK, else generalized_symmetric_eigen of the dense matrices. `ok` is false when B is not positive definite
 /// or the iteration did not converge.

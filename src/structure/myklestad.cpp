@@ -37,8 +37,7 @@ struct Station {
   double mass = 0;           // lumped m [kg]
   double inertia = 0;        // lumped I_f [kg m^2]
   double static_moment = 0;  // lumped m y_bar [kg m]
-  double theta = 0;          // principal-axis angle, collective + twist [rad]
-  double cos_theta = 1, sin_theta = 0;
+  double cos_theta = 1, sin_theta = 0;  // of the principal-axis angle, collective + twist
 };
 
 // Transfer matrix of a massless field of constant properties and tension: exp(A L) of the field
@@ -123,9 +122,9 @@ class LumpedBlade {
       st.mass = table.mass_between(a, b);
       st.inertia = table.integrate(a, b, [](const BladeSection& s) { return s.torsional_inertia; });
       st.static_moment = table.integrate(a, b, [](const BladeSection& s) { return s.mass_per_length * s.cg_offset; });
-      st.theta = op.collective + table.at(st.radius).twist;
-      st.cos_theta = std::cos(st.theta);
-      st.sin_theta = std::sin(st.theta);
+      const double theta = op.collective + table.at(st.radius).twist;
+      st.cos_theta = std::cos(theta);
+      st.sin_theta = std::sin(theta);
       stations_.push_back(st);
     }
     // Field k runs from station k-1 (the root for k = 0) to station k; its tension is the centrifugal

@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
+#include "core/band_matrix.hpp"
 #include "core/decompositions.hpp"
 #include "core/diagnostics.hpp"  // SolverError
 #include "core/eigen_solvers.hpp"  // symmetric_eigen_largest, banded_generalized_eigenvalues
@@ -64,57 +65,6 @@ std::array<Index, kElementDofs> element_map(Index e) {
   const Index b = kNodeStride * (e + 1);
   const Index mid_phi = a + kNodeDofs;
   return {a + kDofW, a + kDofWs, b + kDofW, b + kDofWs, a + kDofV, a + kDofVs, b + kDofV, b + kDofVs, a + kDofPhi, mid_phi, b + kDofPhi};
-}
-
-// Symmetric band matrices are held in LAPACK's lower band storage: band(i - j, j) = A(i, j), 0 <= i - j <= kd.
-
-// x^T A x of a symmetric band matrix.
-double band_quadratic_form(const MatrixXd& band, const VectorXd& x) {
-  const Index n = band.cols(), kd = band.rows() - 1;
-  double s = 0.0;
-  for (Index j = 0; j < n; ++j) {
-    double off = 0.0;
-    for (Index i = j + 1; i <= std::min(n - 1, j + kd); ++i) off += band(i - j, j) * x(i);
-    s += x(j) * (band(0, j) * x(j) + 2.0 * off);
-  }
-  return s;
-}
-
-// In place: the Cholesky factor L (A = L L^T, with A's bandwidth); false when A is not positive definite.
-bool band_cholesky(MatrixXd& band) {
-  const Index n = band.cols(), kd = band.rows() - 1;
-  for (Index j = 0; j < n; ++j) {
-    double d = band(0, j);
-    for (Index k = std::max<Index>(0, j - kd); k < j; ++k) d -= band(j - k, k) * band(j - k, k);
-    if (!(d > 0.0) || !std::isfinite(d)) return false;
-    const double ljj = std::sqrt(d);
-    band(0, j) = ljj;
-    for (Index i = j + 1; i <= std::min(n - 1, j + kd); ++i) {
-      double s = band(i - j, j);
-      for (Index k = std::max<Index>(0, i - kd); k < j; ++k) s -= band(i - k, k) * band(j - k, k);
-      band(i - j, j) = s / ljj;
-    }
-  }
-  return true;
-}
-
-// In place X <- X L^-T for the band Cholesky factor L: column by column, X(:, j) L(j, j) = X(:, j) - sum_k X(:, k) L(j, k).
-void solve_right_transpose(const MatrixXd& l, MatrixXd& x) {
-  const Index n = l.cols(), kd = l.rows() - 1;
-  for (Index j = 0; j < n; ++j) {
-    for (Index k = std::max<Index>(0, j - kd); k < j; ++k) x.col(j) -= l(j - k, k) * x.col(k);
-    x.col(j) /= l(0, j);
-  }
-}
-
-// In place y <- L^-T y (back substitution) for the band Cholesky factor L.
-void solve_transpose(const MatrixXd& l, Eigen::Ref<VectorXd> y) {
-  const Index n = l.cols(), kd = l.rows() - 1;
-  for (Index i = n; i-- > 0;) {
-    double s = y(i);
-    for (Index k = i + 1; k <= std::min(n - 1, i + kd); ++k) s -= l(k - i, i) * y(k);
-    y(i) = s / l(0, i);
-  }
 }
 
 }  // namespace
@@ -309,9 +259,9 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
   }
   // A = L^-1 M L^-T (dense) by band substitutions: V = M L^-T, then A = A^T = V^T L^-T.
   MatrixXd V = symmetric_from_band(Mr);
-  solve_right_transpose(L, V);
+  band_solve_right_transpose(L, V);
   MatrixXd A = V.transpose();
-  solve_right_transpose(L, A);
+  band_solve_right_transpose(L, A);
   A = 0.5 * (A + A.transpose()).eval();
   // the wanted modes only: the largest mu (lowest lambda), ascending
   const SymmetricEigen solver = symmetric_eigen_largest(A, options.mode_count);
@@ -336,7 +286,7 @@ BladeModes solve_rotating_beam_fe(const BladeStructure& blade, const BladeOperat
     VectorXd x = VectorXd::Zero(ndof);
     const Index col = options.mode_count - 1 - k;  // largest mu first = lowest lambda first
     VectorXd xr = solver.vectors.col(col);
-    solve_transpose(L, xr);
+    band_solve_transpose(L, xr);
     for (Index i = 0; i < nfree; ++i) x(free[static_cast<std::size_t>(i)]) = xr(i);
 
     BladeMode mode;
