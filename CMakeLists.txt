@@ -141,7 +141,8 @@ set_property(SOURCE ${PROJECT_SOURCE_DIR}/src/io/report/report.cpp APPEND PROPER
 # The command table (app/commands_*.cpp, app/command_runner.cpp), shared by the command line (app/main.cpp)
 # and the Python package (python/).
 file(GLOB FEATHERFOLD_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
-list(REMOVE_ITEM FEATHERFOLD_APP_SOURCES ${PROJECT_SOURCE_DIR}/app/main.cpp ${PROJECT_SOURCE_DIR}/app/study_mpi.cpp)
+list(REMOVE_ITEM FEATHERFOLD_APP_SOURCES ${PROJECT_SOURCE_DIR}/app/main.cpp ${PROJECT_SOURCE_DIR}/app/study_mpi.cpp
+            ${PROJECT_SOURCE_DIR}/app/one_blas_thread.cpp)
 add_library(featherfold_commands OBJECT ${FEATHERFOLD_APP_SOURCES})
 target_link_libraries(featherfold_commands PUBLIC featherfold CLI11::CLI11 PRIVATE featherfold_warnings)
 set_target_properties(featherfold_commands PROPERTIES UNITY_BUILD ${FEATHERFOLD_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 12)
@@ -150,6 +151,11 @@ set_target_properties(featherfold_commands PROPERTIES UNITY_BUILD ${FEATHERFOLD_
 # the library's, compiled as configured.
 set(FEATHERFOLD_APP_OPT $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
 target_compile_options(featherfold_commands PRIVATE ${FEATHERFOLD_APP_OPT})
+# Every featherfold program (command line, tests, benchmarks) stops OpenBLAS's idle worker threads as it starts
+# (app/one_blas_thread.cpp, a static initialiser of the executable; the Python module does it at its first solve).
+add_library(featherfold_program INTERFACE)
+target_sources(featherfold_program INTERFACE ${PROJECT_SOURCE_DIR}/app/one_blas_thread.cpp)
+target_link_libraries(featherfold_program INTERFACE featherfold)
 # main.cpp compiled once (CLI11 makes it one of the costlier files), linked by the command line and, in a build with
 # MPI, by its twin without MPI (tests/CMakeLists.txt).
 add_library(featherfold_cli_main OBJECT ${PROJECT_SOURCE_DIR}/app/main.cpp)
@@ -157,7 +163,8 @@ target_link_libraries(featherfold_cli_main PUBLIC featherfold_commands featherfo
 target_compile_options(featherfold_cli_main PRIVATE ${FEATHERFOLD_APP_OPT})
 add_executable(featherfold_cli)
 set_target_properties(featherfold_cli PROPERTIES OUTPUT_NAME featherfold)
-target_link_libraries(featherfold_cli PRIVATE featherfold_cli_main featherfold_commands featherfold CLI11::CLI11 featherfold_warnings)
+target_link_libraries(featherfold_cli PRIVATE featherfold_cli_main featherfold_commands featherfold CLI11::CLI11 featherfold_warnings
+                                      featherfold_program)
 if(FEATHERFOLD_MPI)
   # the one file that sees mpi.h; it registers itself with the study command (app/study_cluster.hpp)
   target_sources(featherfold_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/study_mpi.cpp)

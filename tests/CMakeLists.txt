@@ -10,7 +10,7 @@ option(FEATHERFOLD_UNIT_TESTS "Build and register the GoogleTest cases (featherf
 if(FEATHERFOLD_UNIT_TESTS)
 file(GLOB FEATHERFOLD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(featherfold_tests ${FEATHERFOLD_TEST_SOURCES})
-target_link_libraries(featherfold_tests PRIVATE featherfold GTest::gtest GTest::gtest_main featherfold_warnings)
+target_link_libraries(featherfold_tests PRIVATE featherfold GTest::gtest GTest::gtest_main featherfold_warnings featherfold_program)
 target_compile_definitions(featherfold_tests PRIVATE
   FEATHERFOLD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FEATHERFOLD_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
@@ -42,7 +42,7 @@ endif()
 if(NOT FEATHERFOLD_SANITIZE)
   add_executable(featherfold_optimized_tests optimized/test_featherstop_allocations.cpp optimized/allocation_counter.cpp)
   target_include_directories(featherfold_optimized_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(featherfold_optimized_tests PRIVATE featherfold GTest::gtest GTest::gtest_main featherfold_warnings)
+  target_link_libraries(featherfold_optimized_tests PRIVATE featherfold GTest::gtest GTest::gtest_main featherfold_warnings featherfold_program)
   gtest_discover_tests(featherfold_optimized_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endif()
 
@@ -145,7 +145,7 @@ set_tests_properties(study.mpi PROPERTIES LABELS example SKIP_REGULAR_EXPRESSION
 # app/study_mpi.cpp (the one file that differs) stands for the build without it.
 if(FEATHERFOLD_MPI)
   add_executable(featherfold_cli_no_mpi)
-  target_link_libraries(featherfold_cli_no_mpi PRIVATE featherfold_cli_main featherfold_commands featherfold CLI11::CLI11 featherfold_warnings)
+  target_link_libraries(featherfold_cli_no_mpi PRIVATE featherfold_cli_main featherfold_commands featherfold CLI11::CLI11 featherfold_warnings featherfold_program)
   set(study_no_mpi_cli $<TARGET_FILE:featherfold_cli_no_mpi>)
 else()
   set(study_no_mpi_cli $<TARGET_FILE:featherfold_cli>)

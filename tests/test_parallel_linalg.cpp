@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <random>
 #include <stdexcept>
 #include <thread>
@@ -125,6 +126,20 @@ TEST(EigenSolvers, LapackRunsOpenBlasOnOneThread) {
     if (std::getenv(v) != nullptr) GTEST_SKIP() << v << " is set: OpenBLAS keeps it";
   ff::ComplexEigenSolve le(ff::EigenBackend::lapack);
   ASSERT_TRUE(le.compute(random_complex(30, 5), false));
+  EXPECT_EQ(ff::blas_thread_count(), 1);
+}
+
+// The test program stopped OpenBLAS's idle workers as it started (app/one_blas_thread.cpp), so the process has
+// gtest's thread only (every thread pool of the other tests is joined when it is destroyed). Without that,
+// OpenBLAS keeps one worker per further core from its load on, so on this 2-core machine the process has 2 threads
+// and the test fails (checked); on one core it cannot fail.
+TEST(EigenSolvers, ProgramStopsOpenBlasWorkersAtStart) {
+  if (!ff::lapack_available()) GTEST_SKIP() << "built without LAPACK";
+  for (const char* v : {"OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS"})
+    if (std::getenv(v) != nullptr) GTEST_SKIP() << v << " is set: OpenBLAS keeps it";
+  std::size_t threads = 0;
+  for ([[maybe_unused]] const auto& task : std::filesystem::directory_iterator("/proc/self/task")) ++threads;
+  EXPECT_EQ(threads, 1u);
   EXPECT_EQ(ff::blas_thread_count(), 1);
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/band_matrix.hpp"
+#include "core/blas_threads.hpp"
 
 #ifndef FEATHERFOLD_HAVE_LAPACK
 #include <Eigen/SVD>
@@ -23,6 +24,9 @@
 // OpenBLAS's thread control (every OpenBLAS build has it; declared here rather than through the variant's cblas.h)
 extern "C" void openblas_set_num_threads(int num_threads);
 extern "C" int openblas_get_num_threads(void);
+// Stops the worker threads (exported by the threaded builds, for OpenBLAS's own fork handler; weak: other builds
+// may lack it). Later calls on one thread run in the caller.
+extern "C" int blas_thread_shutdown_(void) __attribute__((weak));
 #endif
 
 namespace ff {
@@ -35,29 +39,31 @@ constexpr Eigen::Index kComplexFrom = 24;
 constexpr Eigen::Index kRealFrom = 16;
 constexpr Eigen::Index kPencilFrom = 8;
 
+bool use_lapack(EigenBackend b, Eigen::Index n, Eigen::Index from) {
+  if (!lapack_available()) return false;
+  const bool lapack = b == EigenBackend::lapack || (b == EigenBackend::automatic && n >= from);
+  if (lapack) use_one_blas_thread();
+  return lapack;
+}
+
+}  // namespace
+
 // OpenBLAS runs on one thread unless the environment says otherwise (OPENBLAS_NUM_THREADS, GOTO_NUM_THREADS or
 // OMP_NUM_THREADS, the variables OpenBLAS reads). featherfold runs independent points on its own pool (--jobs),
 // and its matrices (tens to a few hundred) gain nothing from BLAS threads, whose idle threads spin in sched_yield:
 // on the shared 2-core machine that made a k-method sweep 4.3x slower in wall time (docs/VALIDATION.md).
-void blas_threads_once() {
+// openblas_set_num_threads only ever adds workers, so the ones started at load are stopped explicitly.
+void use_one_blas_thread() {
 #ifdef FEATHERFOLD_HAVE_LAPACK
   static std::once_flag once;
   std::call_once(once, [] {
     for (const char* v : {"OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS"})
       if (std::getenv(v) != nullptr) return;
     openblas_set_num_threads(1);
+    if (blas_thread_shutdown_ != nullptr) blas_thread_shutdown_();
   });
 #endif
 }
-
-bool use_lapack(EigenBackend b, Eigen::Index n, Eigen::Index from) {
-  if (!lapack_available()) return false;
-  const bool lapack = b == EigenBackend::lapack || (b == EigenBackend::automatic && n >= from);
-  if (lapack) blas_threads_once();
-  return lapack;
-}
-
-}  // namespace
 
 bool lapack_available() {
 #ifdef FEATHERFOLD_HAVE_LAPACK
@@ -198,7 +204,7 @@ SymmetricEigen symmetric_eigen_largest(const Eigen::MatrixXd& a, Eigen::Index co
     return r;
   }
 #ifdef FEATHERFOLD_HAVE_LAPACK
-  blas_threads_once();
+  use_one_blas_thread();
   Eigen::MatrixXd work = a;
   Eigen::VectorXd w(n);
   r.vectors.resize(n, count);
@@ -231,7 +237,7 @@ SymmetricEigen banded_generalized_eigenvalues(const Eigen::MatrixXd& a_band, con
     return r;
   }
 #ifdef FEATHERFOLD_HAVE_LAPACK
-  blas_threads_once();
+  use_one_blas_thread();
   Eigen::MatrixXd ab = a_band, bb = b_band;
   r.values.resize(n);
   double dummy = 0.0;
@@ -256,7 +262,7 @@ ThinSvd thin_svd(const Eigen::MatrixXd& a) {
     return r;
   }
 #ifdef FEATHERFOLD_HAVE_LAPACK
-  blas_threads_once();
+  use_one_blas_thread();
   Eigen::MatrixXd work = a, vt(k, n);
   r.singular_values.resize(k);
   r.u.resize(m, k);
@@ -285,7 +291,7 @@ ComplexSvd complex_svd(const Eigen::MatrixXcd& a, bool full_u, bool full_v) {
     return r;
   }
 #ifdef FEATHERFOLD_HAVE_LAPACK
-  blas_threads_once();
+  use_one_blas_thread();
   Eigen::MatrixXcd work = a, vh;
   r.singular_values.resize(k);
   if (full_u) r.u.resize(m, m);
