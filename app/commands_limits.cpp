@@ -8,7 +8,6 @@
 
 #include "analysis/featherstop/featherstop_case.hpp"
 #include "analysis/limits/feathering_limits.hpp"
-#include "assembly/rotor_summary.hpp"
 #include "command.hpp"
 #include "io/limits_input.hpp"
 #include "io/limits_output.hpp"
@@ -38,16 +37,15 @@ Command limits_command() {
         return in;
       },
       [](const limits::FeatheringLimitsCase& in, const Invocation& inv) {
-        return limits::run(in.featherstop.model, in.featherstop.options, in.request, &std::cerr, inv.common->jobs);
+        return limits::run_case(in, &std::cerr, inv.common->jobs);
       },
       [](const limits::FeatheringLimitsCase& in, const limits::FeatheringLimitsResult& result, const Invocation& inv) {
         nlohmann::json extra;
         extra["case_file"] = inv.input;
         extra["featherstop_notes"] = in.featherstop.notes;
         const auto& u = *in.featherstop.units;
-        if (in.featherstop.inputs.rotor)  // at the flight density and the limits' rotor speeds
-          extra["rotor_summary"] = io::rotor_summary_json(
-              assembly::rotor_summary(*in.featherstop.inputs.rotor, in.featherstop.model.flight.density, in.request.rotor_speeds), u);
+        if (result.rotor_summary)  // at the flight density and the limits' rotor speeds
+          extra["rotor_summary"] = io::rotor_summary_json(*result.rotor_summary, u);
         io::write_limits(result, in.request, inv.out, u, extra);
         std::cout << fmt::format("feathering limits at {:.1f} {} (load station at {:.4g} {}):\n",
                                  u.from_si(in.request.airspeed, dim::velocity), u.label(dim::velocity),

@@ -2,11 +2,13 @@
 // the request (rotor speeds, gust, load factor, allowable schedules) and the result per rotor speed.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/summary.hpp"
 #include "data/featherstop_case.hpp"
+#include "data/rotor_summary.hpp"
 #include "data/stability.hpp"  // TrimSettings (the windmilling collective at each rotor speed)
 
 namespace ff::limits {
@@ -115,6 +117,9 @@ struct FeatheringLimitsResult {
   /// The free aircraft's plunging weight per side (a rigid-body plunge mode: plunge relief, the load factor its
   /// acceleration; featherstop::plunge_mass g0) [N]; 0: the aircraft held (no rigid-body plunge).
   double plunge_weight = 0;
+  /// The rotor's summary (Lock number, solidity, ...) at the flight density and the limits' rotor speeds, where
+  /// the feather-stop case has a rotor input (run_case).
+  std::optional<rotor::RotorSummary> rotor_summary;
 };
 
 /// A limits case as read: the feather-stop case it runs (not assembled) and the request.

@@ -18,6 +18,7 @@
 #include "analysis/featherstop/featherstop_operating.hpp"
 #include "analysis/featherstop/featherstop_simulation.hpp"
 #include "analysis/stability/linear_system.hpp"  // trim_equilibrium: the windmilling collective
+#include "assembly/rotor_summary.hpp"
 #include "core/diagnostics.hpp"
 #include "core/thread_pool.hpp"
 #include "core/units.hpp"
@@ -530,6 +531,14 @@ FeatheringLimitsResult run(const FeatherStopModel& base, const featherstop::RunO
     result.points.push_back(std::move(p));
   }
   result.summary.counters.points = static_cast<long>(result.points.size());
+  return result;
+}
+
+FeatheringLimitsResult run_case(const FeatheringLimitsCase& c, std::ostream* progress, int jobs) {
+  auto result = run(c.featherstop.model, c.featherstop.options, c.request, progress, jobs);
+  if (c.featherstop.inputs.rotor)
+    result.rotor_summary =
+        assembly::rotor_summary(*c.featherstop.inputs.rotor, c.featherstop.model.flight.density, c.request.rotor_speeds);
   return result;
 }
 

@@ -47,5 +47,9 @@ using featherstop::tilted;
 [[nodiscard]] FeatheringLimitsResult run(const featherstop::FeatherStopModel& base,
                                          const featherstop::RunOptions& options, const FeatheringLimitsRequest& request,
                                          std::ostream* progress = nullptr, int jobs = 1);
+/// run() on a limits case as read and assembled (featherstop::assemble), with the rotor's summary at the flight
+/// density and the limits' rotor speeds.
+[[nodiscard]] FeatheringLimitsResult run_case(const FeatheringLimitsCase& c, std::ostream* progress = nullptr,
+                                              int jobs = 1);
 
 }  // namespace ff::limits
