@@ -4,6 +4,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fmt/format.h>
 #include <optional>
 #include <stdexcept>
@@ -709,14 +710,18 @@ FloquetResult floquet(const LinearModel& model, int steps) {
   if (w.head(n).maxCoeff() <= 0.0) w.setOnes();
   const int hmax = std::max(1, steps / 2 - 1);
   // Cluster the multipliers (a repeated multiplier has an eigenspace, not a vector: an isotropic rotor
-  // in rotating coordinates has one for every cyclic pair); inside a cluster pick pure harmonics.
+  // in rotating coordinates has one for every cyclic pair); inside a cluster pick pure harmonics. Relative to the
+  // multiplier, plus the eigen-solution's round-off (eps |Phi|, with a margin): a well-damped mode's multiplier
+  // exp(sigma T) is small at a slow rotor (1.9e-7 for sigma = -6.45 1/s at 25 rpm), and an absolute test would
+  // lump every such mode into one cluster and give them all the first one's damping.
+  const double roundoff = 1e3 * std::numeric_limits<double>::epsilon() * res.monodromy.lpNorm<Eigen::Infinity>();
   std::vector<bool> done(static_cast<std::size_t>(m), false);
   const std::complex<double> I(0.0, 1.0);
   for (int i = 0; i < m; ++i) {
     if (done[static_cast<std::size_t>(i)]) continue;
     std::vector<int> cl;
     for (int j = i; j < m; ++j)
-      if (!done[static_cast<std::size_t>(j)] && std::abs(mu(j) - mu(i)) <= 1e-6 * std::max(1.0, std::abs(mu(i)))) {
+      if (!done[static_cast<std::size_t>(j)] && std::abs(mu(j) - mu(i)) <= 1e-6 * std::abs(mu(i)) + roundoff) {
         cl.push_back(j);
         done[static_cast<std::size_t>(j)] = true;
       }
