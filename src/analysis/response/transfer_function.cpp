@@ -292,6 +292,30 @@ double frueh_miller_damping(double g, double omega, double domega_dv, double spe
   return -0.5 * (1.0 - (speed / omega) * domega_dv) * g;  // eq. 213 (g > 0: unstable, hence the minus)
 }
 
+// A root's numerators are the real and imaginary parts of one outer product (C phi)(psi^T B): [n0; n1] has rank
+// <= 2 (eqs. 208-209). The march is linear in its input, so it runs on the inputs' combinations V^T u spanning
+// their rows ([n0; n1] = U S V^T, the singular values above round-off kept): N z(u) = (N V) z(V^T u). The channels
+// the pole-zero test dropped the term from are zero in N.
+namespace {
+void set_march_form(TransferFunction& tf, std::size_t t) {
+  ModalTerm& term = tf.terms[t];
+  Eigen::MatrixXd n0 = term.n0, n1 = term.n1;
+  for (int c = 0; c < tf.channels; ++c)
+    if (!tf.active(c, static_cast<Eigen::Index>(t))) n0.row(c).setZero(), n1.row(c).setZero();
+  Eigen::MatrixXd stacked(2 * tf.channels, tf.inputs);
+  stacked.topRows(tf.channels) = n0;
+  stacked.bottomRows(tf.channels) = n1;
+  const ThinSvd svd = thin_svd(stacked);
+  if (!svd.ok) throw SolverError("transfer function: SVD of a root's numerators failed");
+  Eigen::Index rank = 0;
+  const double s0 = svd.singular_values.size() > 0 ? svd.singular_values(0) : 0.0;
+  while (rank < svd.singular_values.size() && svd.singular_values(rank) > kNumeratorRankTol * s0) ++rank;
+  term.march_inputs = svd.v.leftCols(rank);
+  term.march_n0 = n0 * term.march_inputs;
+  term.march_n1 = n1 * term.march_inputs;
+}
+}  // namespace
+
 TransferFunction build_transfer_function(const ResponseSystem& s, const Eigen::MatrixXd& forces,
                                          const TransferFunctionOptions& o) {
   validate(s);
@@ -479,6 +503,7 @@ TransferFunction build_transfer_function(const ResponseSystem& s, const Eigen::M
         }
     }
   }
+  for (std::size_t t = 0; t < tf.terms.size(); ++t) set_march_form(tf, t);
   return tf;
 }
 
@@ -579,26 +604,16 @@ Eigen::MatrixXd march_transfer_function(const TransferFunction& tf, const Eigen:
   if (!(dt > 0.0)) throw std::invalid_argument(fmt::format("transfer function march: dt must be > 0, found {}", dt));
   const Eigen::Index steps = u.cols();
   Eigen::MatrixXd y = Eigen::MatrixXd::Zero(tf.channels, steps);
-  Eigen::MatrixXd stacked(2 * tf.channels, tf.inputs), uw, z, zd;
+  Eigen::MatrixXd uw, z, zd;
   Eigen::RowVectorXd zr, zdr;
   for (std::size_t t = 0; t < tf.terms.size(); ++t) {
     const auto& term = tf.terms[t];
-    Eigen::MatrixXd n0 = term.n0, n1 = term.n1;
-    for (int c = 0; c < tf.channels; ++c)
-      if (!tf.active(c, static_cast<Eigen::Index>(t))) n0.row(c).setZero(), n1.row(c).setZero();
-    // A root's numerators are the real and imaginary parts of one outer product (C phi)(psi^T B): [n0; n1] has rank
-    // <= 2 (eqs. 208-209). The march is linear in its input, so it runs on the inputs' combinations V^T u spanning
-    // their rows ([n0; n1] = U S V^T, the singular values above round-off kept): N z(u) = (N V) z(V^T u).
-    stacked.topRows(tf.channels) = n0;
-    stacked.bottomRows(tf.channels) = n1;
-    const ThinSvd svd = thin_svd(stacked);
-    if (!svd.ok) throw SolverError("transfer function march: SVD of a root's numerators failed");
-    Eigen::Index rank = 0;
-    const double s0 = svd.singular_values.size() > 0 ? svd.singular_values(0) : 0.0;
-    while (rank < svd.singular_values.size() && svd.singular_values(rank) > kNumeratorRankTol * s0) ++rank;
+    if (term.march_inputs.rows() != tf.inputs)
+      throw std::invalid_argument("transfer function march: a term without its march form (build_transfer_function)");
+    // the inputs' combinations spanning the term's numerators (set_march_form): the march is linear in its input
+    const Eigen::Index rank = term.march_inputs.cols();
     if (rank == 0) continue;
-    const auto basis = svd.v.leftCols(rank);
-    uw.noalias() = basis.transpose() * u;
+    uw.noalias() = term.march_inputs.transpose() * u;
     z.resize(rank, steps);
     zd.resize(rank, steps);
     for (Eigen::Index j = 0; j < rank; ++j) {
@@ -615,8 +630,8 @@ Eigen::MatrixXd march_transfer_function(const TransferFunction& tf, const Eigen:
         zd.row(j) = zdr;
       }
     }
-    y.noalias() += (n0 * basis) * z;
-    if (!term.first_order) y.noalias() += (n1 * basis) * zd;
+    y.noalias() += term.march_n0 * z;
+    if (!term.first_order) y.noalias() += term.march_n1 * zd;
   }
   return y;
 }

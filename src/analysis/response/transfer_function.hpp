@@ -25,6 +25,10 @@ struct ModalTerm {
   double k = 0.0;             ///< reduced frequency of the root
   std::string name;
   Eigen::MatrixXd n0, n1;     ///< channels x inputs
+  /// The march's form of the term (build_transfer_function, after the pole-zero test): the input combinations
+  /// spanning the rows of the active numerators [n0; n1] (inputs x rank, rank <= 2) and those numerators times
+  /// them (channels x rank); rank 0 when no channel keeps the term.
+  Eigen::MatrixXd march_inputs, march_n0, march_n1;
 };
 
 /// The retained roots and, per channel, which of them survive the pole-zero test.
@@ -63,7 +67,8 @@ struct TransferFunction {
                                                   const std::vector<double>& reach);
 
 /// Eq. 210 (Newmark's average-acceleration rule, see docs) for z'' + d1 z' + d0 z = u from rest, per term and
-/// input, then y = n0 z + n1 z'. First-order terms by the trapezoidal rule. inputs: n_in x steps samples.
+/// input, then y = n0 z + n1 z'. First-order terms by the trapezoidal rule. inputs: n_in x steps samples. The
+/// terms as build_transfer_function gives them (each with its march form; std::invalid_argument otherwise).
 [[nodiscard]] Eigen::MatrixXd march_transfer_function(const TransferFunction& tf, const Eigen::MatrixXd& inputs, double dt);
 
 /// One scalar second-order march of eq. 210: returns z and z' at every sample for z'' + d1 z' + d0 z = n0 u.
