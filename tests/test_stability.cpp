@@ -8,9 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -425,6 +427,124 @@ TEST(Stability, TwoBladedPropellerInVacuumHasTheRotatingFrameRootsByFloquet) {
     EXPECT_EQ(largest > 1e-9, band) << omega << " rad/s, largest real part " << largest;
     std::printf("two blades, %.1f rad/s: K/I_p %.1f 1/s^2, J %.3f kg m^2, largest real part %.6f 1/s (band: %s), "
                 "exponents within %.1e of the rotating-frame roots\n", omega, K / I, J, largest, band ? "yes" : "no", worst);
+  }
+}
+
+TEST(Stability, PeriodicEigenSolutionResolvesMultipliersTheMonodromyProductLoses) {
+  // Half-period factors Phi_A = Phi_B = exp(A T/2) of a constant, non-normal A = V D V^-1 (cond(V) = 7.4) with
+  // the exponents +3 (unstable), -11 (twice: an eigenspace, as an isotropic rotor's cyclic pair), -20, -6, -2.5
+  // and -1 +- 5i 1/s over T = 2.4 s: the multipliers are exactly exp(lambda T). The unstable root makes
+  // max|Phi| = 1.5e3 while exp(-11 T) = 3.4e-12 and exp(-20 T) = 1.4e-21 are below 1e3 eps max|Phi| = 3.2e-10.
+  const double T = 2.4;
+  const std::vector<cd> exact = {3.0, -11.0, -11.0, -20.0, -6.0, -2.5, cd(-1.0, 5.0), cd(-1.0, -5.0)};
+  const int m = 8;
+  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(m, m);  // exp(D T/2), D real block-diagonal
+  for (int i = 0; i < 6; ++i) E(i, i) = std::exp(exact[static_cast<std::size_t>(i)].real() * T / 2);
+  const double g = std::exp(-1.0 * T / 2), w = 5.0 * T / 2;
+  E(6, 6) = E(7, 7) = g * std::cos(w);
+  E(6, 7) = g * std::sin(w);
+  E(7, 6) = -g * std::sin(w);
+  Eigen::MatrixXd V = Eigen::MatrixXd::Identity(m, m);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j)
+      if (i != j) V(i, j) = 0.6 * std::sin(1.0 + 3.0 * i + 7.0 * j);  // fixed, no symmetry
+  const Eigen::MatrixXd Phi_half = V * E * V.inverse();
+  const PeriodicEigen pe = periodic_eigen(Phi_half, Phi_half);
+  ASSERT_EQ(pe.multipliers.size(), m);
+  ASSERT_EQ(pe.x.cols(), m);
+  // The one-matrix solution it replaces: the eigenvalues of Phi = Phi_B Phi_A.
+  ff::RealEigenSolve es(ff::EigenBackend::eigen);
+  ASSERT_TRUE(es.compute(Phi_half * Phi_half, false));
+  // Each exact exponent against the nearest unclaimed computed one, by log(mu) / T (real part: the decay rate).
+  auto errors = [&](const Eigen::VectorXcd& mu) {
+    std::vector<double> err;
+    std::vector<bool> used(static_cast<std::size_t>(mu.size()), false);
+    for (cd l : exact) {
+      Eigen::Index best = -1;
+      for (Eigen::Index k = 0; k < mu.size(); ++k)
+        if (!used[static_cast<std::size_t>(k)] &&
+            (best < 0 || std::abs(mu(k) - std::exp(l * T)) < std::abs(mu(best) - std::exp(l * T))))
+          best = k;
+      used[static_cast<std::size_t>(best)] = true;
+      err.push_back(std::abs(std::log(std::abs(mu(best))) / T - l.real()));
+    }
+    return err;
+  };
+  const std::vector<double> now = errors(pe.multipliers), old = errors(es.eigenvalues());
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (std::size_t i = 0; i < exact.size(); ++i) {
+    const cd l = exact[i];
+    // Resolution: lambda = mu^(1/2) to eps H absolutely (H = max|Phi_half| = 40), so Re(log mu) / T to
+    // 2 eps H / (|mu|^(1/2) T): 4.0e-9 1/s at -11, 2.0e-4 at -20. Bound 30 times that (the eigenvalue's condition,
+    // <= cond(V), and the round-off of forming V E V^-1), and not below 1e-12 1/s. Measured 5.2e-10 at -11 and
+    // 2.5e-5 at -20 (the product's: 7.9e-3 and 2.3e-2 at -11, 6.6 at -20).
+    const double resolution = 2 * eps * pe.half_norm / (std::exp(l.real() * T / 2) * T);
+    EXPECT_LT(now[i], std::max(30 * resolution, 1e-12)) << l << ": resolution " << resolution;
+    std::printf("exponent %+5.1f%+4.1fi: error of the periodic solution %.2e 1/s (resolution %.1e), of the product's "
+                "%.2e\n", l.real(), l.imag(), now[i], resolution, old[i]);
+  }
+  // The case needs it: the product's -11 roots are off by far more than the bound.
+  EXPECT_GT(std::max(old[1], old[2]), 100 * 2 * eps * pe.half_norm / (std::exp(-11.0 * T / 2) * T));
+  // The eigenvector relations (x of unit norm; Phi_A x = lambda y, Phi_B y = lambda x to the solver's round-off).
+  for (int k = 0; k < m; ++k) {
+    EXPECT_NEAR(pe.x.col(k).norm(), 1.0, 1e-12);
+    const Eigen::VectorXcd xa = Phi_half.cast<cd>() * pe.x.col(k), yb = Phi_half.cast<cd>() * pe.y.col(k);
+    EXPECT_LT((xa - pe.roots(k) * pe.y.col(k)).norm(), 1e-12 * pe.half_norm) << k;
+    EXPECT_LT((yb - pe.roots(k) * pe.x.col(k)).norm(), 1e-12 * pe.half_norm) << k;
+    EXPECT_LT(std::abs(pe.multipliers(k) - pe.roots(k) * pe.roots(k)), 1e-12 * pe.half_norm * std::abs(pe.roots(k))) << k;
+  }
+}
+
+TEST(Stability, FloquetResolvesAStronglyDampedRootBesideAnUnstableOne) {
+  // The gimbal on a rigid support of the first test, no hub spring, at 25 rpm (T = 2.4 s) in dense air (flap
+  // damping c = 8 I_b) and with a delta-3 of -45 deg (a negative aerodynamic spring): the rotating-frame roots are
+  // real, +3 and -11 1/s, as the D270A's at 25 rpm and 800 kt (docs/THEORY.md, Floquet). exp(-11 T) = 3.4e-12 is
+  // below 1e3 eps max|Phi| = 7e-10 (max|Phi| ~ 3.2e3 from exp(3 T)). The rotating-frame matrix is constant, so Magnus
+  // steps are exact, the Floquet exponents are the roots +- i Omega, and the multiblade eigenvalues (of the
+  // constant fixed-frame matrix, to round-off) are the reference.
+  RotorSpec spec;
+  const double omega = 2.0 * kPi / 2.4, U = 0.7 * omega * spec.radius;
+  auto sums = [&](const featherstop::FeatherStopModel& m, double density) {
+    double ib = 0, c = 0, kd = 0;  // kd per unit tan(delta3)
+    for (const auto& s : m.rotor.stations) {
+      const double phi = std::atan2(U, omega * s.radius), V2 = U * U + omega * omega * s.radius * s.radius;
+      ib += s.mass * s.radius * s.radius;
+      c += 0.5 * density * s.chord * 2 * kPi * omega * std::pow(s.radius, 3) * std::cos(phi) * s.width;
+      kd += 0.5 * density * s.chord * 2 * kPi * V2 * std::cos(phi) * s.radius * s.width;
+    }
+    return std::array<double, 3>{ib, c, kd};
+  };
+  const auto unit = sums(stability_test::strip_rotor(spec, U, omega), 1.0);
+  spec.density = 8.0 * unit[0] / unit[1];  // c / I_b = 8: the roots' sum -8
+  auto m = stability_test::strip_rotor(spec, U, omega);
+  m.rotor.flapping = featherstop::FlappingModel::gimbal;
+  const auto [ib, c, kd1] = sums(m, spec.density);
+  // I_b s^2 + c s + I_b Omega^2 + tan(delta3) kd1 = 0 with the roots' product -33
+  m.rotor.controls.delta3 = std::atan(-ib * (omega * omega + 33.0) / kd1);
+  const double kd = std::tan(m.rotor.controls.delta3) * kd1;
+  const double disc = std::sqrt(c * c - 4 * ib * (ib * omega * omega + kd));
+  const double s_up = (-c + disc) / (2 * ib), s_down = (-c - disc) / (2 * ib);
+  auto o = options_for(omega, U);
+  o.method = Method::multiblade;
+  const PointResult mbc = analyse_point(m, omega, U, o);
+  o.method = Method::floquet;
+  const PointResult flq = analyse_point(m, omega, U, o);
+  ASSERT_TRUE(mbc.ok() && flq.ok());
+  const cd I(0, 1);
+  for (double s : {s_up, s_down}) {
+    const cd target = s + I * omega;
+    const Mode& a = nearest(mbc.modes, target);
+    const Mode& b = nearest(flq.modes, target);
+    // closed form against the linearisation as in the first test (bound 1e-6 of |s|)
+    EXPECT_LT(std::abs(a.eigenvalue - target) / std::abs(target), 1e-6) << a.eigenvalue << " vs " << target;
+    // Floquet against multiblade. The damped root's resolution: lambda = mu^(1/2) = exp(-11 T/2) to eps H
+    // (H = max|Phi_half| ~ 86 for a' with the roots +3, -11), its real part to 2 eps H / (|mu|^(1/2) T) = 8.6e-9 1/s
+    // (the monodromy product's eps max|Phi| / (|mu| T) = 8.5e-2). Measured 3.8e-9 (the product's eigen-solution:
+    // 1.1e-2); bound 1e-7.
+    EXPECT_LT(std::abs(a.eigenvalue.real() - b.eigenvalue.real()), 1e-7) << s << ": " << a.eigenvalue << " vs " << b.eigenvalue;
+    EXPECT_LT(std::abs(a.eigenvalue.imag() - b.eigenvalue.imag()), 1e-7) << s << ": " << a.eigenvalue << " vs " << b.eigenvalue;
+    std::printf("gimbal, rotating-frame root %+.4f 1/s: multiblade %.10f%+.10fi, Floquet %.10f%+.10fi (%zu Floquet modes)\n",
+                s, a.eigenvalue.real(), a.eigenvalue.imag(), b.eigenvalue.real(), b.eigenvalue.imag(), flq.modes.size());
   }
 }
 

@@ -670,14 +670,79 @@ PeriodicResidual periodic_residual(const LinearModel& model, int samples) {
 
 // ----------------------------------------------------------------------------------------- Floquet
 
+// The periodic (block-cyclic) eigenvalue problem, a standard numerical method rather than one of the report's
+// equations, hence no citation: the eigen-solution of the product Phi = Phi_B Phi_A is backward stable for Phi only,
+// so a multiplier is resolved to about eps ||Phi||, and a strongly damped one (exp(sigma T) near eps ||Phi||, at a
+// slow rotor) is round-off. The 2m x 2m lifting C keeps the factors apart: its eigenvalues +-mu^(1/2) are resolved
+// to about eps max ||Phi_half||, each multiplier to 2 |lambda| eps max ||Phi_half||.
+PeriodicEigen periodic_eigen(const MatrixXd& phi_a, const MatrixXd& phi_b) {
+  const Eigen::Index m = phi_a.rows();
+  MatrixXd c = MatrixXd::Zero(2 * m, 2 * m);
+  c.topRightCorner(m, m) = phi_b;
+  c.bottomLeftCorner(m, m) = phi_a;
+  // Eigen's solver as for every other stability eigenproblem: the answers do not depend on whether the build has
+  // LAPACK (the eigen-solution is a small part of a Floquet point: 2 x 64 Jacobians).
+  RealEigenSolve es(EigenBackend::eigen);
+  if (!es.compute(c, true)) throw PointError(Status::failed, "Floquet: the periodic eigen-solution did not converge");
+  const Eigen::VectorXcd& ev = es.eigenvalues();
+  const Eigen::MatrixXcd& vec = es.eigenvectors();
+  // Pair every eigenvalue with a partner near its negative: greedily by |lambda_i + lambda_j|, smallest first
+  // (ties by index), which always pairs all 2m, also inside repeated or near-zero clusters where the nearest
+  // partner is ambiguous (any pairing there is as good: the members agree to round-off).
+  const Eigen::Index n2 = 2 * m;
+  struct Edge {
+    double d;
+    Eigen::Index i, j;
+  };
+  std::vector<Edge> edges;
+  edges.reserve(static_cast<std::size_t>(n2 * (n2 - 1) / 2));
+  for (Eigen::Index i = 0; i < n2; ++i)
+    for (Eigen::Index j = i + 1; j < n2; ++j) edges.push_back({std::abs(ev(i) + ev(j)), i, j});
+  std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) {
+    return a.d != b.d ? a.d < b.d : (a.i != b.i ? a.i < b.i : a.j < b.j);
+  });
+  std::vector<bool> used(static_cast<std::size_t>(n2), false);
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> pairs;  // (kept, partner)
+  for (const Edge& e : edges) {
+    if (used[static_cast<std::size_t>(e.i)] || used[static_cast<std::size_t>(e.j)]) continue;
+    used[static_cast<std::size_t>(e.i)] = used[static_cast<std::size_t>(e.j)] = true;
+    const std::complex<double> a = ev(e.i), b = ev(e.j);
+    // keep the larger real part; an exact tie is a conjugate pair +-i s (mu < 0): the positive imaginary part
+    const bool first = a.real() != b.real() ? a.real() > b.real() : a.imag() >= b.imag();
+    pairs.emplace_back(first ? e.i : e.j, first ? e.j : e.i);
+  }
+  // in the eigen-solver's order of the kept members
+  std::sort(pairs.begin(), pairs.end());
+  PeriodicEigen r;
+  r.half_norm = std::max(phi_a.lpNorm<Eigen::Infinity>(), phi_b.lpNorm<Eigen::Infinity>());
+  r.multipliers.resize(m);
+  r.roots.resize(m);
+  r.x.resize(m, m);
+  r.y.resize(m, m);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const auto [i, j] = pairs[static_cast<std::size_t>(k)];
+    r.roots(k) = ev(i);
+    // -lambda_i lambda_j: both members' estimate, and exactly real for a real pair or a conjugate pair +-i s
+    r.multipliers(k) = -ev(i) * ev(j);
+    const double norm = vec.col(i).head(m).norm();
+    const double scale = norm > 0.0 ? norm : 1.0;  // x = 0 only for a multiplier that is exactly zero
+    r.x.col(k) = vec.col(i).head(m) / scale;
+    r.y.col(k) = vec.col(i).tail(m) / scale;
+  }
+  return r;
+}
+
 FloquetResult floquet(const LinearModel& model, int steps) {
   if (!(model.omega() > 0.0)) throw std::invalid_argument("stability: Floquet analysis needs a turning rotor");
   const double omega = model.omega();
   const double period = 2.0 * kPi / omega, h = period / steps;
   const int m = model.selection().size();
   const int n = model.selection().displacement_count();
+  const int mid = steps / 2;
   FloquetResult res;
   res.steps = steps;
+  // Step products of the two half-periods, each from the identity: phi[k] = Phi_A(t_k) for k <= mid and
+  // Phi_B(t_k) (from t_mid) for k > mid, phi[steps] = Phi_B.
   std::vector<MatrixXd> phi;
   phi.reserve(static_cast<std::size_t>(steps) + 1);
   phi.push_back(MatrixXd::Identity(m, m));
@@ -687,21 +752,27 @@ FloquetResult floquet(const LinearModel& model, int steps) {
     const double t = k * h;
     const MatrixXd a1 = model.A(t + c1 * h), a2 = model.A(t + c2 * h);
     const MatrixXd om = 0.5 * h * (a1 + a2) + std::sqrt(3.0) / 12.0 * h * h * (a2 * a1 - a1 * a2);
-    phi.push_back(MatrixXd(om.exp()) * phi.back());
+    const MatrixXd e = om.exp();
+    phi.push_back(k == mid ? e : MatrixXd(e * phi.back()));
   }
-  res.monodromy = phi.back();
-  RealEigenSolve es(EigenBackend::eigen);  // instantiated once, in core/eigen_solvers.cpp
-  if (!es.compute(res.monodromy, true)) throw PointError(Status::failed, "Floquet: the monodromy matrix's eigen-solution did not converge");
-  const Eigen::VectorXcd mu = es.eigenvalues();
-  const Eigen::MatrixXcd V = es.eigenvectors();
-  // Fixed-frame periodic part of every Floquet mode at the step instants: y_k = S_k^-1 Phi_k V e^{-lambda0 t_k}.
+  const MatrixXd& phi_a = phi[static_cast<std::size_t>(mid)];
+  const MatrixXd& phi_b = phi.back();
+  res.monodromy = phi_b * phi_a;
+  const PeriodicEigen pe = periodic_eigen(phi_a, phi_b);
+  const Eigen::VectorXcd& mu = pe.multipliers;
+  // Fixed-frame periodic part of every Floquet mode at the step instants: y_k = S_k^-1 Phi_k x e^{-lambda0 t_k},
+  // Phi_k x = lambda phi_b[k] y after the midpoint: a decaying mode propagated from there carries the growing
+  // ones' round-off amplified over half a revolution, not a whole one.
   std::vector<Eigen::MatrixXcd> sinv(static_cast<std::size_t>(steps));
+  const Eigen::MatrixXcd y_lambda = pe.y * pe.roots.asDiagonal();
   const auto& dyn = model.dynamics();
   for (int k = 0; k < steps; ++k) {
     const double t = k * h;
     const double psi = dyn.rotor_motion(t, model.equilibrium().x, model.workspace()).psi;
     const MatrixXd s = model.multiblade().rotating_coordinates() ? model.multiblade().S(psi, omega) : MatrixXd::Identity(m, m);
-    sinv[static_cast<std::size_t>(k)] = s.inverse().cast<std::complex<double>>() * phi[static_cast<std::size_t>(k)].cast<std::complex<double>>();
+    const MatrixXd& pk = phi[static_cast<std::size_t>(k)];
+    const Eigen::MatrixXcd phi_x = pk.cast<std::complex<double>>() * (k <= mid ? pe.x : y_lambda);
+    sinv[static_cast<std::size_t>(k)] = s.inverse().cast<std::complex<double>>() * phi_x;
   }
   const MatrixXd mass = model.fixed_mass();
   Eigen::VectorXd w = Eigen::VectorXd::Ones(m);
@@ -711,29 +782,31 @@ FloquetResult floquet(const LinearModel& model, int steps) {
   const int hmax = std::max(1, steps / 2 - 1);
   // Cluster the multipliers (a repeated multiplier has an eigenspace, not a vector: an isotropic rotor
   // in rotating coordinates has one for every cyclic pair); inside a cluster pick pure harmonics. Relative to the
-  // multiplier, plus the eigen-solution's round-off (eps |Phi|, with a margin): a well-damped mode's multiplier
-  // exp(sigma T) is small at a slow rotor (1.9e-7 for sigma = -6.45 1/s at 25 rpm), and an absolute test would
-  // lump every such mode into one cluster and give them all the first one's damping.
-  const double roundoff = 1e3 * std::numeric_limits<double>::epsilon() * res.monodromy.lpNorm<Eigen::Infinity>();
+  // multiplier, plus the eigen-solution's round-off with a margin: lambda = mu^(1/2) is resolved to about
+  // eps H (H = max |coefficient| of Phi_A, Phi_B), so mu to 2 |lambda| eps H, and two equal multipliers differ by up
+  // to 2 eps H (|mu_i|^(1/2) + |mu_j|^(1/2)). A well-damped mode's multiplier exp(sigma T) is small at a slow rotor
+  // (1.9e-7 for sigma = -6.45 1/s at 25 rpm), and an absolute test would lump every such mode into one cluster and
+  // give them all the first one's damping.
+  const double roundoff = 1e3 * 2.0 * std::numeric_limits<double>::epsilon() * pe.half_norm;
   std::vector<bool> done(static_cast<std::size_t>(m), false);
   const std::complex<double> I(0.0, 1.0);
   for (int i = 0; i < m; ++i) {
     if (done[static_cast<std::size_t>(i)]) continue;
     std::vector<int> cl;
-    for (int j = i; j < m; ++j)
-      if (!done[static_cast<std::size_t>(j)] && std::abs(mu(j) - mu(i)) <= 1e-6 * std::abs(mu(i)) + roundoff) {
+    for (int j = i; j < m; ++j) {
+      const double tol = 1e-6 * std::abs(mu(i)) + roundoff * (std::sqrt(std::abs(mu(i))) + std::sqrt(std::abs(mu(j))));
+      if (!done[static_cast<std::size_t>(j)] && std::abs(mu(j) - mu(i)) <= tol) {
         cl.push_back(j);
         done[static_cast<std::size_t>(j)] = true;
       }
+    }
     const std::complex<double> lambda0 = std::log(mu(i)) / period;
     // Harmonic coefficients C_h (state x cluster) of the fixed-frame periodic parts.
     const int cs = static_cast<int>(cl.size());
-    Eigen::MatrixXcd Vc(m, cs);
-    for (int c = 0; c < cs; ++c) Vc.col(c) = V.col(cl[static_cast<std::size_t>(c)]);
     std::vector<Eigen::MatrixXcd> C(static_cast<std::size_t>(2 * hmax + 1), Eigen::MatrixXcd::Zero(m, cs));
     for (int k = 0; k < steps; ++k) {
       const double t = k * h;
-      const Eigen::MatrixXcd y = sinv[static_cast<std::size_t>(k)] * Vc * std::exp(-lambda0 * t);
+      const Eigen::MatrixXcd y = sinv[static_cast<std::size_t>(k)](Eigen::all, cl) * std::exp(-lambda0 * t);
       for (int hh = -hmax; hh <= hmax; ++hh)
         C[static_cast<std::size_t>(hh + hmax)] += y * std::exp(-I * static_cast<double>(hh) * omega * t) / static_cast<double>(steps);
     }

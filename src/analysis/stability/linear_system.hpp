@@ -218,10 +218,23 @@ struct FloquetMode {
   Eigen::VectorXcd shape;               ///< fixed-frame state vector of the chosen harmonic
 };
 struct FloquetResult {
-  Eigen::MatrixXd monodromy;
+  Eigen::MatrixXd monodromy;  ///< Phi = Phi_B Phi_A (the eigen-solution uses the two factors, not this product)
   std::vector<FloquetMode> modes;
   int steps = 0;
 };
 [[nodiscard]] FloquetResult floquet(const LinearModel& model, int steps_per_revolution);
+
+/// Eigen-solution of the monodromy matrix Phi = Phi_B Phi_A from its two half-period factors, without forming
+/// the product (the periodic or block-cyclic eigenvalue problem): C = [[0, Phi_B], [Phi_A, 0]] has the eigenvalues
+/// +-lambda, lambda^2 = mu, and C [x; y] = lambda [x; y] means Phi_A x = lambda y, Phi_B y = lambda x, so x is an
+/// eigenvector of Phi. A multiplier's absolute error is then about 2 |lambda| eps max(||Phi_A||, ||Phi_B||)
+/// rather than eps ||Phi|| (docs/THEORY.md, Floquet).
+struct PeriodicEigen {
+  Eigen::VectorXcd multipliers;  ///< mu_i = -lambda_i lambda_i' of each pair (lambda_i' ~ -lambda_i): m of them
+  Eigen::VectorXcd roots;        ///< the pair's member kept: the larger real part (a tie: the larger imaginary)
+  Eigen::MatrixXcd x, y;         ///< Phi_A x_i ~ lambda_i y_i, Phi_B y_i ~ lambda_i x_i; x_i of unit 2-norm
+  double half_norm = 0;          ///< max |coefficient| of Phi_A and Phi_B
+};
+[[nodiscard]] PeriodicEigen periodic_eigen(const Eigen::MatrixXd& phi_a, const Eigen::MatrixXd& phi_b);
 
 }  // namespace ff::stability
