@@ -27,6 +27,12 @@ enum Local : int { kX0 = 0, kY0, kZ0, kThetaP, kPsiP, kPsiK, kBetaK, kCollective
 // The local coordinates whose rows of the map u_k = L_k q are every blade's (the hub's motion, the azimuth).
 constexpr int kCommonRows = kBetaK;
 
+[[gnu::always_inline]] inline void cross3(const double* a, const double* b, double* r) {
+  r[0] = a[1] * b[2] - a[2] * b[1];
+  r[1] = a[2] * b[0] - a[0] * b[2];
+  r[2] = a[0] * b[1] - a[1] * b[0];
+}
+
 using Eigen::MatrixXd;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
@@ -51,6 +57,13 @@ double schedule_integral(const rotor::CollectiveSchedule& s, double t) {
 }
 
 }  // namespace
+
+// A blade's sums for its hub angles' rows (double evaluations: station_mass_rows, BladeAero, station_mass_hub).
+struct StationMassSums {
+  double Q[6];                         // sum m p p' + I chord chord': xx, yy, zz, xy, xz, yz
+  double X[3 * kMaxLocalCoordinates];  // X_j at 3 j (the blade's own columns j = 0 .. nu - kPsiK - 1)
+  double mp[3], pf[3];                 // sum m p; sum (p x f + chord x fr) and the strips' b x f
+};
 
 namespace {
 std::atomic<long> systems_built{0};
@@ -576,10 +589,12 @@ struct FeatherStopDynamics::BladeKinematics {
 
   // Every per-point quantity of the station is affine in the chordwise offset y (b = b0 + span r +
   // chord y, with span and chord, hence their rates, the same for the whole station): the station's
-  // partial velocities J(y) = J0 + y J1 (rows a, columns kThetaP..nu-1, rotating components), offset
-  // b(y) = bb + y chord, velocity v0 + y v1 and bias acceleration acc0 + y acc1, formed once here.
+  // partial velocities J(y) = J0 + y J1 (rows a, columns kThetaP..nu-1, rotating components; for doubles
+  // columns kPsiK..nu-1 without the hub angles' part, hub_columns), offset b(y) = bb + y chord, velocity
+  // v0 + y v1 and bias acceleration acc0 + y acc1, formed once here.
   std::array<S, 3 * kMaxLocalCoordinates> J0, J1;
   S bb[3], v0[3], v1[3], acc0[3], acc1[3];
+  S j1_psi[3];  // J1's psi_k column without the hub angles' part (station_mass_rows: the psi_k column of J0 is 0)
   void station_affine() {
     const auto z = [](int c) { return static_cast<std::size_t>(c); };
     constexpr int kFirstModeBody = kFirstMode - kPsiK, kBetaBody = kBetaK - kPsiK;
@@ -591,20 +606,14 @@ struct FeatherStopDynamics::BladeKinematics {
       for (int cc = kFirstModeBody; cc < nbd; ++cc) J0a[cc] = gb0[a][z(cc)], J1a[cc] = chord_dp[a] * gp[z(cc)];
       J0a[kBetaBody] += span_db[a] * radius;
       J1a[kBetaBody] += chord_db[a];
+      j1_psi[a] = J1a[0];
       bb[a] = b0[a] + span[a] * radius;
       bd1[a] = b0d1[a] + span_d1[a] * radius;
       bd2[a] = b0d2[a] + span_d2[a] * radius;
     }
-    S w0[3], w1[3];
-    for (int cc = 0; cc < 3; ++cc) {  // the hub angles: W_c b = w_c x b
-      cross(w_hub[cc], bb, w0);
-      cross(w_hub[cc], chord, w1);
-      for (std::size_t a = 0; a < 3; ++a) {
-        const std::size_t at = a * static_cast<std::size_t>(nu) + z(kThetaP + cc);
-        J0[at] = cc == 2 ? J0[at] + w0[a] : w0[a];
-        J1[at] = cc == 2 ? J1[at] + w1[a] : w1[a];
-      }
-    }
+    // Doubles keep the blade's own columns only: their inertia rows and strip projection take the hub angles'
+    // part w_c x b through the blade's sums (station_mass_rows, BladeAero), the outputs add it (hub_columns).
+    if constexpr (!std::is_same_v<S, double>) hub_columns(J0.data(), J1.data());
     S t1[3], t2[3];
     cross(w_rot, bb, t1);
     for (std::size_t a = 0; a < 3; ++a) v0[a] = X0d_rot[a] + t1[a] + bd1[a];
@@ -618,10 +627,27 @@ struct FeatherStopDynamics::BladeKinematics {
     for (std::size_t a = 0; a < 3; ++a) acc1[a] = t1[a] + 2.0 * t2[a] + chord_d2[a];
   }
 
-  // The station's point at chordwise y: J (rows a, columns kThetaP..nu-1), b, velocity, bias acceleration.
+  // The hub angles' part of J0 and J1 (columns kThetaP..kPsiK), added to their own columns' (psi_k's):
+  // W_c b = w_c x b.
+  void hub_columns(S* J0o, S* J1o) const {
+    S w0[3], w1[3];
+    for (int cc = 0; cc < 3; ++cc) {
+      cross(w_hub[cc], bb, w0);
+      cross(w_hub[cc], chord, w1);
+      for (std::size_t a = 0; a < 3; ++a) {
+        const std::size_t at = a * static_cast<std::size_t>(nu) + static_cast<std::size_t>(kThetaP + cc);
+        J0o[at] = cc == 2 ? J0o[at] + w0[a] : w0[a];
+        J1o[at] = cc == 2 ? J1o[at] + w1[a] : w1[a];
+      }
+    }
+  }
+
+  // The station's point at chordwise y: J (rows a, columns kThetaP..nu-1; for doubles kPsiK..nu-1 without
+  // the hub angles' part, as J0 and J1), b, velocity, bias acceleration.
   PointRot point(double y, S* J) const {
+    constexpr int first = std::is_same_v<S, double> ? kPsiK : kThetaP;
     for (std::size_t a = 0; a < 3; ++a)
-      for (int cc = kThetaP; cc < nu; ++cc) {
+      for (int cc = first; cc < nu; ++cc) {
         const std::size_t at = a * static_cast<std::size_t>(nu) + static_cast<std::size_t>(cc);
         J[at] = J0[at] + y * J1[at];
       }
@@ -658,6 +684,7 @@ struct Evaluation {
   std::array<S, 3 * kMaxLocalCoordinates> J;  // a point's partial velocities, row a: dR_a/du (rotating)
   std::array<S, 3 * kMaxLocalCoordinates> sJ;  // per blade: sum m J over its points, column-major
   std::array<S, 3> f_sum;  // per blade: sum of the points' forces (rotating components)
+  StationMassSums mass_sums;  // per blade (double evaluations): the stations' sums for the hub angles' rows
   double m_sum = 0;        // per blade: sum of the point masses
   Vec3S<S> strip_interference;        // the wing's perturbation at the station's strip point
   aero::WingFieldTrig interference_trig;  // the wing placement's trigonometry, formed once (size())
@@ -1070,53 +1097,142 @@ struct FeatherStopDynamics::Excitation {
 
 namespace {
 
-// One station's inertia rows on the local columns kThetaP..nu-1 (double evaluations), NC of them as a
-// compile-time count (0: nu - kThetaP at run time), so the small products unroll: with J = J0 + c J1 the
-// partial velocities at the station's cg c and J1 their chordwise derivative (rows of stride nu, rotating
-// components), M_u += m J'J + I J1'J1 (lower triangle), f_u += J'f + J1'fr and sJ(3 c + a) += m J(a, c).
-template <int NC>
-void station_mass_rows_n(int nu, const double* J0, const double* J1, double c, double m, double I, const double* f,
-                         const double* fr, double* __restrict Mu, double* __restrict fu, double* __restrict sJ) {
-  const int nc = NC > 0 ? NC : nu - kThetaP;
-  constexpr int kCap = NC > 0 ? NC : kMaxLocalCoordinates;
-  double j0[kCap], j1[kCap], j2[kCap];  // J(c) = J0 + c J1, as BladeKinematics::point
-  const double *k0 = J1 + kThetaP, *k1 = J1 + nu + kThetaP, *k2 = J1 + 2 * nu + kThetaP;
-  for (int i = 0; i < nc; ++i) {
-    j0[i] = J0[kThetaP + i] + c * k0[i];
-    j1[i] = J0[nu + kThetaP + i] + c * k1[i];
-    j2[i] = J0[2 * nu + kThetaP + i] + c * k2[i];
+// One station's inertia rows (double evaluations), the hub angles' part summed over the blade's stations
+// before it is multiplied out (eqs. 25-40 in closed form over the station's points, BladeInertia). With
+// J = J0 + c J1 the partial velocities at the station's cg c (rows of stride nu, rotating components), the hub
+// angles' columns are w_h x p and w_h x chord (p = b(c) the cg's offset, w_h the axial vector of W_h, the
+// same for the whole blade: BladeKinematics::begin_blade), the blade's own columns B = J(c) and B1 = J1 there
+// (BladeKinematics keeps only these for doubles). So m J'J + I J1'J1 splits into
+//   hub x hub:  w_h' Theta w_l, Theta = tr(Q) I - Q with Q = sum m p p' + I chord chord' (the blade's inertia
+//               tensor about the hub, the chordwise inertia's included: 6 sums a station, not 6 x 6 products),
+//   hub x own:  w_h . X_j with X_j = sum m p x B_j + I chord x B1_j (3 sums a column, not 3 x 6 products),
+//   own x own:  m B'B + I B1'B1, per station,
+// and likewise f_u(hub h) = w_h . sum (p x f + chord x fr), sJ(hub h) = w_h x sum m p. The station adds to
+// `acc` and its own columns' rows to M_u, f_u, sJ; station_mass_hub forms the hub rows once per blade. NB =
+// nu - kPsiK own columns as a compile-time count (0: run time), so the small products unroll. The sums are
+// those of the former per-station rows up to round-off.
+//
+// The station's frame data the rows use (BladeKinematics, rotating components): the cg's offset p, the chord,
+// its derivatives along the pitch (dp) and the flap (db), and the pitch's gradient g on the blade's own
+// coordinates: J1's own columns are dp g' + db e_beta' (station_affine).
+struct StationRowsFrame {
+  const double *p, *chord, *dp, *db, *g;
+};
+template <int NB>
+[[gnu::always_inline]] inline void station_mass_rows_n(int nu, const double* J0, const double* J1, const double* j1_psi,
+                                                       const StationRowsFrame& fr3, double c, double m, double I,
+                                                       const double* f, const double* fr, double* __restrict Mu,
+                                                       double* __restrict fu, double* __restrict sJ,
+                                                       StationMassSums& __restrict acc) {
+  constexpr int kBetaBody = kBetaK - kPsiK, kFirstModeBody = kFirstMode - kPsiK;
+  const double *p = fr3.p, *chord = fr3.chord;
+  const int nb = NB > 0 ? NB : nu - kPsiK;
+  constexpr int kCap = NB > 0 ? NB : kMaxLocalCoordinates;
+  // B (rows b0..b2) and B1 (rows k0..k2) on the blade's own columns psi_k, beta_k, collective, modes.
+  double b0[kCap], b1[kCap], b2[kCap], k0[kCap], k1[kCap], k2[kCap];
+  k0[0] = j1_psi[0], k1[0] = j1_psi[1], k2[0] = j1_psi[2];
+  b0[0] = c * k0[0], b1[0] = c * k1[0], b2[0] = c * k2[0];  // J0's own psi_k entry is zero
+  const double *J00 = J0 + kPsiK, *J01 = J0 + nu + kPsiK, *J02 = J0 + 2 * nu + kPsiK;
+  const double *J10 = J1 + kPsiK, *J11 = J1 + nu + kPsiK, *J12 = J1 + 2 * nu + kPsiK;
+  for (int i = 1; i < nb; ++i) {
+    k0[i] = J10[i], k1[i] = J11[i], k2[i] = J12[i];
+    b0[i] = J00[i] + c * k0[i];
+    b1[i] = J01[i] + c * k1[i];
+    b2[i] = J02[i] + c * k2[i];
   }
-  for (int i = 0; i < nc; ++i) {
-    double* s = sJ + 3 * (kThetaP + i);
-    s[0] += m * j0[i];
-    s[1] += m * j1[i];
-    s[2] += m * j2[i];
+  const double mp[3] = {m * p[0], m * p[1], m * p[2]};
+  const double Ic[3] = {I * chord[0], I * chord[1], I * chord[2]};
+  acc.Q[0] += mp[0] * p[0] + Ic[0] * chord[0];
+  acc.Q[1] += mp[1] * p[1] + Ic[1] * chord[1];
+  acc.Q[2] += mp[2] * p[2] + Ic[2] * chord[2];
+  acc.Q[3] += mp[0] * p[1] + Ic[0] * chord[1];
+  acc.Q[4] += mp[0] * p[2] + Ic[0] * chord[2];
+  acc.Q[5] += mp[1] * p[2] + Ic[1] * chord[2];
+  double t[3], u[3];
+  cross3(p, f, t);
+  cross3(chord, fr, u);
+  for (int a = 0; a < 3; ++a) acc.mp[a] += mp[a], acc.pf[a] += t[a] + u[a];
+  // X_i += m p x B_i + I chord x B1_i = m p x J0_i + r x B1_i with r = m c p + I chord (B = J0 + c B1), and
+  // r x B1_i = g_i (r x dp) + [i = beta] (r x db); J0's own columns are zero but for beta and the modes.
+  const double r[3] = {c * mp[0] + Ic[0], c * mp[1] + Ic[1], c * mp[2] + Ic[2]};
+  double rd[3];
+  cross3(r, fr3.dp, rd);
+  for (int i = 0; i < nb; ++i) {
+    double* x = acc.X + 3 * i;
+    const double gi = fr3.g[i];
+    x[0] += gi * rd[0], x[1] += gi * rd[1], x[2] += gi * rd[2];
   }
-  for (int i = 0; i < nc; ++i) {
-    const double a0 = m * j0[i], a1 = m * j1[i], a2 = m * j2[i];
-    double* row = Mu + (kThetaP + i) * nu + kThetaP;
+  {
+    const double j0b[3] = {J00[kBetaBody], J01[kBetaBody], J02[kBetaBody]};
+    cross3(r, fr3.db, t);
+    cross3(mp, j0b, u);
+    double* x = acc.X + 3 * kBetaBody;
+    x[0] += t[0] + u[0], x[1] += t[1] + u[1], x[2] += t[2] + u[2];
+  }
+  for (int i = kFirstModeBody; i < nb; ++i) {
+    const double j0i[3] = {J00[i], J01[i], J02[i]};
+    cross3(mp, j0i, u);
+    double* x = acc.X + 3 * i;
+    x[0] += u[0], x[1] += u[1], x[2] += u[2];
+  }
+  for (int i = 0; i < nb; ++i) {
+    double* s = sJ + 3 * (kPsiK + i);
+    s[0] += m * b0[i];
+    s[1] += m * b1[i];
+    s[2] += m * b2[i];
+    const double a0 = m * b0[i], a1 = m * b1[i], a2 = m * b2[i];
+    double* row = Mu + (kPsiK + i) * nu + kPsiK;
     if (I > 0.0) {
-      const double b0 = I * k0[i], b1 = I * k1[i], b2 = I * k2[i];
-      for (int j = 0; j <= i; ++j) row[j] += (a0 * j0[j] + a1 * j1[j] + a2 * j2[j]) + (b0 * k0[j] + b1 * k1[j] + b2 * k2[j]);
-      fu[kThetaP + i] += (j0[i] * f[0] + j1[i] * f[1] + j2[i] * f[2]) + (k0[i] * fr[0] + k1[i] * fr[1] + k2[i] * fr[2]);
+      const double e0 = I * k0[i], e1 = I * k1[i], e2 = I * k2[i];
+      for (int j = 0; j <= i; ++j) row[j] += (a0 * b0[j] + a1 * b1[j] + a2 * b2[j]) + (e0 * k0[j] + e1 * k1[j] + e2 * k2[j]);
     } else {
-      for (int j = 0; j <= i; ++j) row[j] += a0 * j0[j] + a1 * j1[j] + a2 * j2[j];
-      fu[kThetaP + i] += j0[i] * f[0] + j1[i] * f[1] + j2[i] * f[2];
+      for (int j = 0; j <= i; ++j) row[j] += a0 * b0[j] + a1 * b1[j] + a2 * b2[j];
     }
+    fu[kPsiK + i] += (b0[i] * f[0] + b1[i] * f[1] + b2[i] * f[2]) + (k0[i] * fr[0] + k1[i] * fr[1] + k2[i] * fr[2]);
   }
 }
-void station_mass_rows(int nu, const double* J0, const double* J1, double c, double m, double I, const double* f,
-                       const double* fr, double* Mu, double* fu, double* sJ) {
-  switch (nu - kThetaP) {  // 1 .. 8 blade modes
-    case 6: return station_mass_rows_n<6>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
-    case 7: return station_mass_rows_n<7>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
-    case 8: return station_mass_rows_n<8>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
-    case 9: return station_mass_rows_n<9>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
-    case 10: return station_mass_rows_n<10>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
-    case 11: return station_mass_rows_n<11>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
-    case 12: return station_mass_rows_n<12>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
-    case 13: return station_mass_rows_n<13>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
-    default: return station_mass_rows_n<0>(nu, J0, J1, c, m, I, f, fr, Mu, fu, sJ);
+[[gnu::always_inline]] inline void station_mass_rows(int nu, const double* J0, const double* J1, const double* j1_psi,
+                                                     const StationRowsFrame& fr3, double c, double m, double I,
+                                                     const double* f, const double* fr, double* Mu, double* fu,
+                                                     double* sJ, StationMassSums& acc) {
+  switch (nu - kPsiK) {  // 1 .. 8 blade modes
+#define FF_ROWS(NB) \
+  case NB: return station_mass_rows_n<NB>(nu, J0, J1, j1_psi, fr3, c, m, I, f, fr, Mu, fu, sJ, acc);
+    FF_ROWS(4) FF_ROWS(5) FF_ROWS(6) FF_ROWS(7) FF_ROWS(8) FF_ROWS(9) FF_ROWS(10) FF_ROWS(11)
+#undef FF_ROWS
+    default: return station_mass_rows_n<0>(nu, J0, J1, j1_psi, fr3, c, m, I, f, fr, Mu, fu, sJ, acc);
+  }
+}
+// The hub angles' rows of the blade (after its stations): with w_h (h = 0, 1, 2: theta_p, psi_p, psi_k) the
+// axial vectors of W_h, M_u(h, l) += w_h' Theta w_l, M_u(own j, h) += w_h . X_j (psi_k's diagonal twice: its
+// column is both a hub angle and the blade's own), f_u(h) += w_h . sum (p x f + chord x fr),
+// sJ(h) += w_h x sum m p.
+void station_mass_hub(int nu, const double (*w)[3], const StationMassSums& acc, double* Mu, double* fu, double* sJ) {
+  const double* Q = acc.Q;
+  // Theta = tr(Q) I - Q, its diagonal summed directly (tr(Q) - Q_xx would lose the small Q_yy + Q_zz of a
+  // blade along x to the large Q_xx).
+  const double Th[9] = {Q[1] + Q[2], -Q[3], -Q[4], -Q[3], Q[0] + Q[2], -Q[5], -Q[4], -Q[5], Q[0] + Q[1]};
+  double Tw[3][3];  // Theta w_l
+  for (int l = 0; l < 3; ++l)
+    for (int a = 0; a < 3; ++a) Tw[l][a] = Th[3 * a] * w[l][0] + Th[3 * a + 1] * w[l][1] + Th[3 * a + 2] * w[l][2];
+  for (int h = 0; h < 3; ++h) {
+    double* row = Mu + (kThetaP + h) * nu + kThetaP;
+    for (int l = 0; l <= h; ++l) row[l] += w[h][0] * Tw[l][0] + w[h][1] * Tw[l][1] + w[h][2] * Tw[l][2];
+  }
+  for (int j = 0; j < nu - kPsiK; ++j) {
+    const double* x = acc.X + 3 * j;
+    double* row = Mu + (kPsiK + j) * nu + kThetaP;
+    for (int h = 0; h < 3; ++h) {
+      const double v = w[h][0] * x[0] + w[h][1] * x[1] + w[h][2] * x[2];
+      row[h] += (j == 0 && h == 2) ? 2.0 * v : v;
+    }
+  }
+  for (int h = 0; h < 3; ++h) {
+    fu[kThetaP + h] += w[h][0] * acc.pf[0] + w[h][1] * acc.pf[1] + w[h][2] * acc.pf[2];
+    double t[3];
+    cross3(w[h], acc.mp, t);
+    double* s = sJ + 3 * (kThetaP + h);
+    s[0] += t[0], s[1] += t[1], s[2] += t[2];
   }
 }
 
@@ -1152,7 +1268,8 @@ struct FeatherStopDynamics::BladeInertia {
     e.m_sum += m;
     for (int a = 0; a < 3; ++a) e.f_sum[z(a)] += f[a];
     if constexpr (is_double) {
-      station_mass_rows(nu, b.J0.data(), J1, sm.cg, m, I, f, fr, Mu, fu, e.sJ.data());
+      const StationRowsFrame fr3{p.b, b.chord, b.chord_dp, b.chord_db, b.gp.data()};
+      station_mass_rows(nu, b.J0.data(), J1, b.j1_psi, fr3, sm.cg, m, I, f, fr, Mu, fu, e.sJ.data(), e.mass_sums);
     } else {
       for (int a = 0; a < 3; ++a)
         for (int ii = kThetaP; ii < nu; ++ii) e.sJ[z(3 * ii + a)] += m * J[a * nu + ii];
@@ -1182,13 +1299,14 @@ struct FeatherStopDynamics::BladeInertia {
         const std::size_t slot = static_cast<std::size_t>(k) * d.model_.rotor.stations.size() + b.station;
         auto& so = e.stations_out[slot];
         for (int a = 0; a < 3; ++a) {
-          for (int cc = kThetaP; cc < nu; ++cc) {
+          for (int cc = kPsiK; cc < nu; ++cc) {
             so.J0[z(a * nu + cc)] = b.J0[z(a * nu + cc)];
             so.J1[z(a * nu + cc)] = J1[a * nu + cc];
           }
           so.acc0[a] = b.acc0[a];
           so.acc1[a] = b.acc1[a];
         }
+        b.hub_columns(so.J0.data(), so.J1.data());  // the full J0, J1 (doubles keep their own columns only)
         for (std::size_t pi = b.points_begin; pi < b.points_end; ++pi) {
           const Point& pt = d.points_[pi];
           const auto pp = b.point_state(pt.chordwise);
@@ -1214,6 +1332,8 @@ struct FeatherStopDynamics::BladeInertia {
     const int nu = b.nu, k = b.blade;
     S* Mu = e.M_u.data() + static_cast<std::size_t>(k * nu * nu);
     S* fu = e.f_u.data() + static_cast<std::size_t>(k * nu);
+    // Doubles: the hub angles' rows from the stations' sums (station_mass_hub), before sJ is used below.
+    if constexpr (std::is_same_v<S, double>) station_mass_hub(nu, b.w_hub, e.mass_sums, Mu, fu, e.sJ.data());
     // The translations' rows: J_X0 = e_X (fixed), so M_u(X0_a, c) = (A sum m j_c)_a, f_u(X0_a) = (A sum f)_a.
     const auto& Av = b.Av;
     for (int a = 0; a < 3; ++a) {
@@ -1284,7 +1404,16 @@ struct FeatherStopDynamics::BladeAero {
     S f_rot[3];
     b.mul3_t(load.force.data(), f_rot);
     for (int a = 0; a < 3; ++a) fu[a] += load.force[z(a)];
-    for (int cc = kThetaP; cc < nu; ++cc)
+    int first = kThetaP;
+    if constexpr (std::is_same_v<S, double>) {
+      // The hub angles' columns w_c x b: f_u(c) += w_c . (b x f), summed over the blade (station_mass_hub);
+      // J holds the blade's own columns.
+      double t[3];
+      cross3(p.b, f_rot, t);
+      for (int a = 0; a < 3; ++a) e.mass_sums.pf[a] += t[a];
+      first = kPsiK;
+    }
+    for (int cc = first; cc < nu; ++cc)
       fu[cc] += J[cc] * f_rot[0] + J[nu + cc] * f_rot[1] + J[2 * nu + cc] * f_rot[2];
     for (int cc = kPsiK; cc < nu; ++cc) fu[cc] += load.couple * b.gp[z(cc - kPsiK)];
     e.aero_power += load.force[0] * bk.velocity[0] + load.force[1] * bk.velocity[1] +
@@ -1554,6 +1683,7 @@ void FeatherStopDynamics::blade_terms(Evaluation<S>& e) const {
     for (auto& v : e.sJ) v = S(0.0);
     for (auto& v : e.f_sum) v = S(0.0);
     e.m_sum = 0.0;
+    e.mass_sums = {};
     std::size_t next_point = 0;
     for (std::size_t i = 0; i < st.size(); ++i) {
       b.points_begin = next_point;
