@@ -58,11 +58,19 @@ double schedule_integral(const rotor::CollectiveSchedule& s, double t) {
 
 }  // namespace
 
+// The stations' chordwise inertia I (StationMass::inertia, stations with mass) summed with their modal torsion t:
+// sum I, T1 = sum I t, T2 = sum I t t' (row-major, modes x modes); formed once (chord_inertia_rows).
+struct ChordInertiaSums {
+  double I = 0;
+  std::vector<double> T1, T2;
+};
+
 // A blade's sums for its hub angles' rows (double evaluations: station_mass_rows, BladeAero, station_mass_hub).
 struct StationMassSums {
   double Q[6];                         // sum m p p' + I chord chord': xx, yy, zz, xy, xz, yz
   double X[3 * kMaxLocalCoordinates];  // X_j at 3 j (the blade's own columns j = 0 .. nu - kPsiK - 1)
   double mp[3], pf[3];                 // sum m p; sum (p x f + chord x fr) and the strips' b x f
+  double I_sp2;                        // sum I sin^2(pitch): the flap column's part of I J1'J1
 };
 
 namespace {
@@ -392,7 +400,7 @@ struct FeatherStopDynamics::BladeKinematics {
   std::array<std::array<S, kMaxLocalCoordinates>, 3> gb0;
   std::array<S, kMaxLocalCoordinates> gp;
   S b0[3], b0d1[3], b0d2[3];
-  S pv{0.0}, pd1{0.0}, pd2{0.0};
+  S pv{0.0}, pd1{0.0}, pd2{0.0}, sin_pitch{0.0};
   S chord[3], chord_d1[3], chord_d2[3], chord_db[3], chord_dp[3];
   // ---- the station's strip point (quarter chord), when it has a strip: its kinematics and J.
   bool has_strip = false;
@@ -575,6 +583,7 @@ struct FeatherStopDynamics::BladeKinematics {
     b0d2[0] = ax2 * ca, b0d2[1] = S(0.0), b0d2[2] = ax2 * sa;
     pv = pc_v + st[i].twist + tf, pd1 = pc_d1 + tf1, pd2 = pc_d2;
     const S sp = sin(pv), cp = cos(pv);
+    sin_pitch = sp;
     chord[0] = -(sb * sp), chord[1] = cp, chord[2] = cb * sp;
     chord_db[0] = -(cb * sp), chord_db[1] = S(0.0), chord_db[2] = -(sb * sp);
     chord_dp[0] = -(sb * cp), chord_dp[1] = -sp, chord_dp[2] = cb * cp;
@@ -685,6 +694,7 @@ struct Evaluation {
   std::array<S, 3 * kMaxLocalCoordinates> sJ;  // per blade: sum m J over its points, column-major
   std::array<S, 3> f_sum;  // per blade: sum of the points' forces (rotating components)
   StationMassSums mass_sums;  // per blade (double evaluations): the stations' sums for the hub angles' rows
+  ChordInertiaSums chord_inertia;  // of the model (size())
   double m_sum = 0;        // per blade: sum of the point masses
   Vec3S<S> strip_interference;        // the wing's perturbation at the station's strip point
   aero::WingFieldTrig interference_trig;  // the wing placement's trigonometry, formed once (size())
@@ -785,6 +795,18 @@ struct Evaluation {
     interference_trig = aero::wing_field_trig(placement);
     const auto& stations = d.model().rotor.stations;
     station_airfoil.assign(stations.size(), nullptr);
+    chord_inertia = {0.0, std::vector<double>(sz(modes), 0.0), std::vector<double>(sz(modes * modes), 0.0)};
+    for (std::size_t i = 0; i < stations.size(); ++i) {
+      const auto& sm = d.station_mass_[i];
+      if (!(sm.mass > 0.0)) continue;
+      const auto& bm = d.model().rotor.blade_modes.modes;
+      chord_inertia.I += sm.inertia;
+      for (int a = 0; a < modes; ++a) {
+        const double ta = bm[sz(a)].torsion[i];
+        chord_inertia.T1[sz(a)] += sm.inertia * ta;
+        for (int b = 0; b < modes; ++b) chord_inertia.T2[sz(a * modes + b)] += sm.inertia * ta * bm[sz(b)].torsion[i];
+      }
+    }
     strip_hints.assign(sz(nb) * stations.size(), {});
     if (d.model().rotor.airfoils != nullptr && !d.model().rotor.airfoils->sections().empty())
       for (std::size_t i = 0; i < stations.size(); ++i) station_airfoil[i] = &station_airfoil_of(d.model(), stations[i]);
@@ -1106,7 +1128,10 @@ namespace {
 //   hub x hub:  w_h' Theta w_l, Theta = tr(Q) I - Q with Q = sum m p p' + I chord chord' (the blade's inertia
 //               tensor about the hub, the chordwise inertia's included: 6 sums a station, not 6 x 6 products),
 //   hub x own:  w_h . X_j with X_j = sum m p x B_j + I chord x B1_j (3 sums a column, not 3 x 6 products),
-//   own x own:  m B'B + I B1'B1, per station,
+//   own x own:  m B'B per station; I B1'B1 = I (g g' + sin^2(pitch) e_beta e_beta') since dp and db are
+//               orthogonal with |dp| = 1, |db| = |sin(pitch)|, and g = the control's gradient (per blade) plus
+//               the station's modal torsion (constant): sums formed once (ChordInertiaSums), per blade only
+//               sum I sin^2(pitch) (chord_inertia_rows),
 // and likewise f_u(hub h) = w_h . sum (p x f + chord x fr), sJ(hub h) = w_h x sum m p. The station adds to
 // `acc` and its own columns' rows to M_u, f_u, sJ; station_mass_hub forms the hub rows once per blade. NB =
 // nu - kPsiK own columns as a compile-time count (0: run time), so the small products unroll. The sums are
@@ -1117,6 +1142,7 @@ namespace {
 // coordinates: J1's own columns are dp g' + db e_beta' (station_affine).
 struct StationRowsFrame {
   const double *p, *chord, *dp, *db, *g;
+  double sin_pitch;
 };
 template <int NB>
 [[gnu::always_inline]] inline void station_mass_rows_n(int nu, const double* J0, const double* J1, const double* j1_psi,
@@ -1152,6 +1178,7 @@ template <int NB>
   cross3(p, f, t);
   cross3(chord, fr, u);
   for (int a = 0; a < 3; ++a) acc.mp[a] += mp[a], acc.pf[a] += t[a] + u[a];
+  acc.I_sp2 += I * (fr3.sin_pitch * fr3.sin_pitch);
   // X_i += m p x B_i + I chord x B1_i = m p x J0_i + r x B1_i with r = m c p + I chord (B = J0 + c B1), and
   // r x B1_i = g_i (r x dp) + [i = beta] (r x db); J0's own columns are zero but for beta and the modes.
   const double r[3] = {c * mp[0] + Ic[0], c * mp[1] + Ic[1], c * mp[2] + Ic[2]};
@@ -1182,12 +1209,7 @@ template <int NB>
     s[2] += m * b2[i];
     const double a0 = m * b0[i], a1 = m * b1[i], a2 = m * b2[i];
     double* row = Mu + (kPsiK + i) * nu + kPsiK;
-    if (I > 0.0) {
-      const double e0 = I * k0[i], e1 = I * k1[i], e2 = I * k2[i];
-      for (int j = 0; j <= i; ++j) row[j] += (a0 * b0[j] + a1 * b1[j] + a2 * b2[j]) + (e0 * k0[j] + e1 * k1[j] + e2 * k2[j]);
-    } else {
-      for (int j = 0; j <= i; ++j) row[j] += a0 * b0[j] + a1 * b1[j] + a2 * b2[j];
-    }
+    for (int j = 0; j <= i; ++j) row[j] += a0 * b0[j] + a1 * b1[j] + a2 * b2[j];
     fu[kPsiK + i] += (b0[i] * f[0] + b1[i] * f[1] + b2[i] * f[2]) + (k0[i] * fr[0] + k1[i] * fr[1] + k2[i] * fr[2]);
   }
 }
@@ -1203,6 +1225,28 @@ template <int NB>
     default: return station_mass_rows_n<0>(nu, J0, J1, j1_psi, fr3, c, m, I, f, fr, Mu, fu, sJ, acc);
   }
 }
+// The blade's chordwise inertia on its own columns (after its stations): sum_s I_s J1_s'J1_s with J1_s = dp g_s' +
+// db e_beta' (station_mass_rows_n), g_s = c + t_s, c the control's gradient (pitch_ctrl: psi_k, beta_k, collective
+// entries, the same at every station) and t_s the station's modal torsion (the mode entries):
+//   sum I (c + t)(c + t)' = (sum I) c c' + c T1' + T1 c' + T2,  T1 = sum I t, T2 = sum I t t',
+// plus e_beta e_beta' sum I sin^2(pitch). Lower triangle of M_u's own block.
+void chord_inertia_rows(int nu, const double* c, const ChordInertiaSums& cs, double I_sp2, double* Mu) {
+  constexpr int kBetaBody = kBetaK - kPsiK, kFirstModeBody = kFirstMode - kPsiK;
+  const int nb = nu - kPsiK, modes = nb - kFirstModeBody;
+  for (int i = 0; i < kFirstModeBody; ++i) {
+    double* row = Mu + (kPsiK + i) * nu + kPsiK;
+    for (int j = 0; j <= i; ++j) row[j] += cs.I * c[i] * c[j];
+  }
+  Mu[(kPsiK + kBetaBody) * nu + kPsiK + kBetaBody] += I_sp2;
+  for (int a = 0; a < modes; ++a) {
+    const int i = kFirstModeBody + a;
+    double* row = Mu + (kPsiK + i) * nu + kPsiK;
+    const double t1 = cs.T1[static_cast<std::size_t>(a)];
+    for (int j = 0; j < kFirstModeBody; ++j) row[j] += t1 * c[j];
+    for (int b = 0; b <= a; ++b) row[kFirstModeBody + b] += cs.T2[static_cast<std::size_t>(a * modes + b)];
+  }
+}
+
 // The hub angles' rows of the blade (after its stations): with w_h (h = 0, 1, 2: theta_p, psi_p, psi_k) the
 // axial vectors of W_h, M_u(h, l) += w_h' Theta w_l, M_u(own j, h) += w_h . X_j (psi_k's diagonal twice: its
 // column is both a hub angle and the blade's own), f_u(h) += w_h . sum (p x f + chord x fr),
@@ -1268,7 +1312,7 @@ struct FeatherStopDynamics::BladeInertia {
     e.m_sum += m;
     for (int a = 0; a < 3; ++a) e.f_sum[z(a)] += f[a];
     if constexpr (is_double) {
-      const StationRowsFrame fr3{p.b, b.chord, b.chord_dp, b.chord_db, b.gp.data()};
+      const StationRowsFrame fr3{p.b, b.chord, b.chord_dp, b.chord_db, b.gp.data(), b.sin_pitch};
       station_mass_rows(nu, b.J0.data(), J1, b.j1_psi, fr3, sm.cg, m, I, f, fr, Mu, fu, e.sJ.data(), e.mass_sums);
     } else {
       for (int a = 0; a < 3; ++a)
@@ -1333,7 +1377,10 @@ struct FeatherStopDynamics::BladeInertia {
     S* Mu = e.M_u.data() + static_cast<std::size_t>(k * nu * nu);
     S* fu = e.f_u.data() + static_cast<std::size_t>(k * nu);
     // Doubles: the hub angles' rows from the stations' sums (station_mass_hub), before sJ is used below.
-    if constexpr (std::is_same_v<S, double>) station_mass_hub(nu, b.w_hub, e.mass_sums, Mu, fu, e.sJ.data());
+    if constexpr (std::is_same_v<S, double>) {
+      station_mass_hub(nu, b.w_hub, e.mass_sums, Mu, fu, e.sJ.data());
+      chord_inertia_rows(nu, b.pc_g.data(), e.chord_inertia, e.mass_sums.I_sp2, Mu);
+    }
     // The translations' rows: J_X0 = e_X (fixed), so M_u(X0_a, c) = (A sum m j_c)_a, f_u(X0_a) = (A sum f)_a.
     const auto& Av = b.Av;
     for (int a = 0; a < 3; ++a) {
