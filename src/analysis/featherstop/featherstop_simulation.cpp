@@ -5,7 +5,8 @@
 #include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
+#include <sundials/sundials_dense.h>
+#include <sundials/sundials_linearsolver.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
@@ -15,6 +16,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -196,6 +198,115 @@ void err_handler(int, const char* module, const char* function, char* msg, void*
 // error against an rtol-1e-9 run (docs/VALIDATION.md, Benchmarks).
 constexpr long kJacobianReuseSteps = 1000;
 
+// The Newton matrix's solve for CVODE's BDF (a custom SUNLinearSolver over the dense matrix CVODE forms). The
+// state is (q, q_dot, extras) and the rows of q_dot = q_dot are exact in the Jacobian, so the rows of
+// A = I - gamma J for q are e_i' - gamma e_{n+i}' (or e_i' alone where q_dot is held at zero: a locked gimbal).
+// With x = (x1, x2), x1 the coordinates: x1 = b1 - D x2 (D the -gamma or 0 of each row), and the Schur
+// complement S = A22 - A21 D on the rates and extras gives S x2 = b2 - A21 b1: an LU of n + e instead of
+// 2n + e unknowns (the same partial-pivoting routines CVODE's dense solver uses). A matrix without that
+// structure (difference-quotient Jacobians) is factored whole.
+struct NewtonSolve {
+  sunindextype size = 0, n = 0;  // state size, coordinates
+  bool reduced = false;
+  std::vector<double> d;        // D's diagonal (coordinate i's entry in column n + i)
+  std::vector<double> s;        // S (reduced) or A (whole), column-major
+  std::vector<double*> cols;    // column pointers of s for the SUNDlsMat routines
+  std::vector<sunindextype> pivots;
+  std::vector<double> b2;       // work: the reduced right-hand side
+  sunindextype last_flag = 0;
+
+  int setup(SUNMatrix A) {
+    const double* a = SM_DATA_D(A);
+    const sunindextype N = size;
+    const auto at = [&](sunindextype i, sunindextype j) { return a[j * N + i]; };
+    reduced = n > 0 && 2 * n <= N;
+    for (sunindextype i = 0; reduced && i < n; ++i) {
+      for (sunindextype j = 0; j < N && reduced; ++j) {
+        const double v = at(i, j);
+        if (j == i) reduced = v == 1.0;
+        else if (j != n + i) reduced = v == 0.0;
+      }
+      d[static_cast<std::size_t>(i)] = at(i, n + i);
+    }
+    const sunindextype m = reduced ? N - n : N;
+    s.resize(static_cast<std::size_t>(m * m));
+    cols.resize(static_cast<std::size_t>(m));
+    for (sunindextype j = 0; j < m; ++j) cols[static_cast<std::size_t>(j)] = s.data() + j * m;
+    if (reduced) {
+      for (sunindextype j = 0; j < m; ++j)
+        for (sunindextype r = 0; r < m; ++r) {
+          double v = at(n + r, n + j);
+          if (j < n) v -= at(n + r, j) * d[static_cast<std::size_t>(j)];
+          s[static_cast<std::size_t>(j * m + r)] = v;
+        }
+    } else {
+      std::copy(a, a + N * N, s.begin());
+    }
+    last_flag = SUNDlsMat_denseGETRF(cols.data(), m, m, pivots.data());
+    return last_flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
+  }
+
+  int solve(SUNMatrix A, N_Vector x, N_Vector b) {
+    const double* a = SM_DATA_D(A);
+    const sunindextype N = size;
+    double* xv = N_VGetArrayPointer(x);
+    const double* bv = N_VGetArrayPointer(b);
+    if (!reduced) {
+      std::copy(bv, bv + N, xv);
+      SUNDlsMat_denseGETRS(cols.data(), N, pivots.data(), xv);
+      return SUNLS_SUCCESS;
+    }
+    const sunindextype m = N - n;
+    // b2 - A21 b1 (A21: rows n.., columns 0..n-1 of A, unchanged since setup: CVODE re-forms A only there)
+    for (sunindextype r = 0; r < m; ++r) b2[static_cast<std::size_t>(r)] = bv[n + r];
+    for (sunindextype j = 0; j < n; ++j) {
+      const double bj = bv[j];
+      if (bj == 0.0) continue;
+      const double* col = a + j * N + n;
+      for (sunindextype r = 0; r < m; ++r) b2[static_cast<std::size_t>(r)] -= col[r] * bj;
+    }
+    SUNDlsMat_denseGETRS(cols.data(), m, pivots.data(), b2.data());
+    for (sunindextype r = 0; r < m; ++r) xv[n + r] = b2[static_cast<std::size_t>(r)];
+    for (sunindextype i = 0; i < n; ++i) xv[i] = bv[i] - d[static_cast<std::size_t>(i)] * b2[static_cast<std::size_t>(i)];
+    return SUNLS_SUCCESS;
+  }
+};
+
+// The SUNLinearSolver over a NewtonSolve (content): a direct solver, so CVODE treats it as its dense one
+// (the matrix I - gamma J formed by CVODE, the solution scaled on a gamma change).
+SUNLinearSolver_Type newton_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+SUNLinearSolver_ID newton_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+int newton_setup(SUNLinearSolver S, SUNMatrix A) { return static_cast<NewtonSolve*>(S->content)->setup(A); }
+int newton_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype) {
+  return static_cast<NewtonSolve*>(S->content)->solve(A, x, b);
+}
+sunindextype newton_last_flag(SUNLinearSolver S) { return static_cast<NewtonSolve*>(S->content)->last_flag; }
+int newton_free(SUNLinearSolver S) {
+  if (S == nullptr) return SUNLS_SUCCESS;
+  delete static_cast<NewtonSolve*>(S->content);
+  S->content = nullptr;
+  SUNLinSolFreeEmpty(S);
+  return SUNLS_SUCCESS;
+}
+SUNLinearSolver newton_solver(sunindextype size, sunindextype coordinates, SUNContext ctx) {
+  SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
+  if (S == nullptr) throw SolverError("featherstop: SUNLinSolNewEmpty failed");
+  auto* c = new NewtonSolve;
+  c->size = size;
+  c->n = coordinates;
+  c->d.assign(static_cast<std::size_t>(coordinates), 0.0);
+  c->pivots.assign(static_cast<std::size_t>(size), 0);
+  c->b2.assign(static_cast<std::size_t>(size), 0.0);
+  S->content = c;
+  S->ops->gettype = newton_type;
+  S->ops->getid = newton_id;
+  S->ops->setup = newton_setup;
+  S->ops->solve = newton_solve;
+  S->ops->lastflag = newton_last_flag;
+  S->ops->free = newton_free;
+  return S;
+}
+
 class Integrator_ {
  public:
   Integrator_(const RunOptions& o, Context& c, const VectorXd& x0, double max_step) : opt_(o), ctx_data_(c) {
@@ -221,7 +332,7 @@ class Integrator_ {
       if (max_step > 0) check(CVodeSetMaxStep(mem_, max_step), "CVodeSetMaxStep");
       if (bdf) {
         A_ = SUNDenseMatrix(n, n, sun_);
-        ls_ = SUNLinSol_Dense(y_, A_, sun_);
+        ls_ = newton_solver(n, c.dyn->layout().n, sun_);
         check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
         if (o.exact_jacobian) check(CVodeSetJacFn(mem_, jac_fn), "CVodeSetJacFn");  // else difference quotients
         check(CVodeSetJacEvalFrequency(mem_, kJacobianReuseSteps), "CVodeSetJacEvalFrequency");
