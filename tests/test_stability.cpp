@@ -530,6 +530,10 @@ TEST(Stability, FloquetResolvesAStronglyDampedRootBesideAnUnstableOne) {
   o.method = Method::floquet;
   const PointResult flq = analyse_point(m, omega, U, o);
   ASSERT_TRUE(mbc.ok() && flq.ok());
+  // Each real multiplier is double (the cyclic pair) and its two Floquet solutions are one fixed-frame mode's
+  // conjugate pair (s +- i Omega): listed once, as the multiblade analysis lists it (twice before the partner
+  // test in floquet(): 4 modes).
+  EXPECT_EQ(flq.modes.size(), mbc.modes.size());
   const cd I(0, 1);
   for (double s : {s_up, s_down}) {
     const cd target = s + I * omega;

@@ -811,6 +811,9 @@ FloquetResult floquet(const LinearModel& model, int steps) {
         C[static_cast<std::size_t>(hh + hmax)] += y * std::exp(-I * static_cast<double>(hh) * omega * t) / static_cast<double>(steps);
     }
     Eigen::MatrixXcd basis = Eigen::MatrixXcd::Identity(cs, cs);  // remaining cluster directions
+    // A repeated real multiplier's picks come as conjugate pairs (harmonics h and -h about lambda0: the two real
+    // Floquet solutions of one fixed-frame mode whirling both ways): the kept picks still without their partner.
+    std::vector<std::complex<double>> unpartnered;
     for (int pick = 0; pick < cs; ++pick) {
       double best = -1, total = 0;
       int best_h = 0;
@@ -840,12 +843,22 @@ FloquetResult floquet(const LinearModel& model, int steps) {
       // A real multiplier's Floquet solution is real: its harmonics h and -h (about lambda0's) carry the same
       // content and either exponent describes it; report the one with a non-negative frequency (the list
       // keeps one of each conjugate pair, and this mode has no partner in it).
-      if (std::abs(mu(i).imag()) <= 1e-12 * std::abs(mu(i)) && fm.exponent.imag() < 0.0) {
+      const bool real_multiplier = std::abs(mu(i).imag()) <= 1e-12 * std::abs(mu(i));
+      bool partner = false;  // the conjugate of a pick already listed: the same mode, listed once
+      if (real_multiplier && std::abs(fm.exponent.imag()) > 1e-9 * std::abs(fm.exponent))
+        for (auto it = unpartnered.begin(); it != unpartnered.end(); ++it)
+          if (std::abs(fm.exponent - std::conj(*it)) <= 1e-9 * std::abs(fm.exponent)) {
+            unpartnered.erase(it);
+            partner = true;
+            break;
+          }
+      if (real_multiplier && !partner) unpartnered.push_back(fm.exponent);
+      if (real_multiplier && fm.exponent.imag() < 0.0) {
         fm.exponent = std::conj(fm.exponent);
         fm.harmonic = mu(i).real() < 0.0 ? -1 - best_h : -best_h;
         fm.shape = fm.shape.conjugate().eval();
       }
-      res.modes.push_back(fm);
+      if (!partner) res.modes.push_back(fm);
       // Deflate: keep the directions orthogonal to the one just taken.
       if (pick + 1 < cs) {
         Eigen::MatrixXcd P = Eigen::MatrixXcd::Identity(basis.cols(), basis.cols()) - best_u * best_u.adjoint();
