@@ -209,8 +209,9 @@ struct NewtonSolve {
   sunindextype size = 0, n = 0;  // state size, coordinates
   bool reduced = false;
   std::vector<double> d;        // D's diagonal (coordinate i's entry in column n + i)
-  std::vector<double> s;        // S (reduced) or A (whole), column-major
+  std::vector<double> s;        // S (reduced) or A (whole), column-major in its first m x m entries
   std::vector<double*> cols;    // column pointers of s for the SUNDlsMat routines
+  // (every buffer sized once for the whole matrix: no allocation in setup or solve)
   std::vector<sunindextype> pivots;
   std::vector<double> b2;       // work: the reduced right-hand side
   sunindextype last_flag = 0;
@@ -229,8 +230,6 @@ struct NewtonSolve {
       d[static_cast<std::size_t>(i)] = at(i, n + i);
     }
     const sunindextype m = reduced ? N - n : N;
-    s.resize(static_cast<std::size_t>(m * m));
-    cols.resize(static_cast<std::size_t>(m));
     for (sunindextype j = 0; j < m; ++j) cols[static_cast<std::size_t>(j)] = s.data() + j * m;
     if (reduced) {
       for (sunindextype j = 0; j < m; ++j)
@@ -297,6 +296,8 @@ SUNLinearSolver newton_solver(sunindextype size, sunindextype coordinates, SUNCo
   c->d.assign(static_cast<std::size_t>(coordinates), 0.0);
   c->pivots.assign(static_cast<std::size_t>(size), 0);
   c->b2.assign(static_cast<std::size_t>(size), 0.0);
+  c->s.assign(static_cast<std::size_t>(size * size), 0.0);
+  c->cols.assign(static_cast<std::size_t>(size), nullptr);
   S->content = c;
   S->ops->gettype = newton_type;
   S->ops->getid = newton_id;
