@@ -569,14 +569,15 @@ TEST(FeatherStopSim, TrimmedStartIsTheStaticEquilibriumUnderGravity) {
 }
 
 TEST(FeatherStopSim, TheThreeIntegratorsAgreeAndReportProgress) {
-  // Gimbal free decay on a hub spring: the same trajectory from CVODE BDF, CVODE Adams and ARKODE ERK.
+  // Gimbal free decay on a hub spring: the same trajectory from CVODE BDF, CVODE Adams (fixed-point and Newton
+  // iterations) and ARKODE ERK.
   FeatherStopModel m;
   m.rotor = point_mass_rotor(3, {1.0, 2.0}, {3.0, 3.0});
   m.rotor.flapping = FlappingModel::gimbal;
   m.rotor.gimbal.restraint = rotor::HubRestraint(1000.0, 1000.0);
   m.rotor.speed.schedule = rotor::CollectiveSchedule::constant(25.0);
   std::vector<double> finals;
-  for (Integrator in : {Integrator::cvode_bdf, Integrator::cvode_adams, Integrator::arkode_erk}) {
+  for (Integrator in : {Integrator::cvode_bdf, Integrator::cvode_adams, Integrator::arkode_erk, Integrator::cvode_adams_newton}) {
     RunOptions opt;
     opt.integrator = in;
     opt.end_time = 0.2;
@@ -601,6 +602,7 @@ TEST(FeatherStopSim, TheThreeIntegratorsAgreeAndReportProgress) {
   constexpr double kIntegratorAgreement = 1e-6 * 0.02;
   EXPECT_NEAR(finals[1], finals[0], kIntegratorAgreement);
   EXPECT_NEAR(finals[2], finals[0], kIntegratorAgreement);
+  EXPECT_NEAR(finals[3], finals[0], kIntegratorAgreement);
 }
 
 TEST(FeatherStopSim, GimbalFlappingStopsLimitTheFlapAndConserveEnergy) {

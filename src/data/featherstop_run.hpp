@@ -15,6 +15,7 @@ namespace ff::featherstop {
 enum class Integrator {
   cvode_bdf,    ///< SUNDIALS CVODE, BDF with Newton and a dense Jacobian (default: blade torsion is stiff)
   cvode_adams,  ///< SUNDIALS CVODE, Adams-Moulton with fixed-point iteration
+  cvode_adams_newton,  ///< CVODE Adams-Moulton with Newton on the exact Jacobian (as BDF's; fewer steps at equal error)
   arkode_erk,   ///< SUNDIALS ARKODE ERKStep, adaptive explicit Runge-Kutta (default table)
 };
 

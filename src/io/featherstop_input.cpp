@@ -729,8 +729,9 @@ struct Reader {
     // every sample is kept in memory: end_time x sample_rate bounded (1e308 s would overflow the count)
     if (const double n = O.end_time * O.sample_rate; !(n <= kMaxSamples))
       r.problem("end_time", fmt::format("end_time x sample_rate at most {:.0e} samples", kMaxSamples), fmt::format("{:.3g} samples", n));
-    const auto integ = r.choice_or("integrator", {"cvode_bdf", "cvode_adams", "arkode_erk"}, "cvode_bdf");
+    const auto integ = r.choice_or("integrator", {"cvode_bdf", "cvode_adams", "cvode_adams_newton", "arkode_erk"}, "cvode_bdf");
     O.integrator = integ == "cvode_adams" ? Integrator::cvode_adams
+                   : integ == "cvode_adams_newton" ? Integrator::cvode_adams_newton
                    : integ == "arkode_erk" ? Integrator::arkode_erk
                                            : Integrator::cvode_bdf;
     O.relative_tolerance = r.number_or("relative_tolerance", dim::none, 1e-6, Check::in_range(1e-14, 0.1));

@@ -331,7 +331,9 @@ class Integrator_ {
       check(CVodeSetErrHandlerFn(mem_, err_handler, &c), "CVodeSetErrHandlerFn");
       check(CVodeSetMaxNumSteps(mem_, 2000000), "CVodeSetMaxNumSteps");
       if (max_step > 0) check(CVodeSetMaxStep(mem_, max_step), "CVodeSetMaxStep");
-      if (bdf) {
+      // Newton on I - gamma J (the exact Jacobian, NewtonSolve) for BDF and for Adams when asked; Adams with the
+      // fixed-point iteration otherwise.
+      if (bdf || o.integrator == Integrator::cvode_adams_newton) {
         A_ = SUNDenseMatrix(n, n, sun_);
         ls_ = newton_solver(n, c.dyn->layout().n, sun_);
         check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
