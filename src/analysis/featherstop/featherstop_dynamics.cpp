@@ -27,7 +27,8 @@ enum Local : int { kX0 = 0, kY0, kZ0, kThetaP, kPsiP, kPsiK, kBetaK, kCollective
 // The local coordinates whose rows of the map u_k = L_k q are every blade's (the hub's motion, the azimuth).
 constexpr int kCommonRows = kBetaK;
 
-[[gnu::always_inline]] inline void cross3(const double* a, const double* b, double* r) {
+template <class S>
+[[gnu::always_inline]] inline void cross3(const S* a, const S* b, S* r) {
   r[0] = a[1] * b[2] - a[2] * b[1];
   r[1] = a[2] * b[0] - a[0] * b[2];
   r[2] = a[0] * b[1] - a[1] * b[0];
@@ -57,13 +58,6 @@ double schedule_integral(const rotor::CollectiveSchedule& s, double t) {
 }
 
 }  // namespace
-
-// The stations' chordwise inertia I (StationMass::inertia, stations with mass) summed with their modal torsion t:
-// sum I, T1 = sum I t, T2 = sum I t t' (row-major, modes x modes); formed once (chord_inertia_rows).
-struct ChordInertiaSums {
-  double I = 0;
-  std::vector<double> T1, T2;
-};
 
 // A blade's sums for its hub angles' rows (double evaluations: station_mass_rows, BladeAero, station_mass_hub).
 struct StationMassSums {
@@ -184,6 +178,20 @@ FeatherStopDynamics::FeatherStopDynamics(const FeatherStopModel& model) : model_
   for (const Point& p : points_) {
     StationMass& sm = station_mass_[p.station];
     sm.inertia += p.mass * (p.chordwise - sm.cg) * (p.chordwise - sm.cg);
+  }
+  {
+    const auto sz = [](int k) { return static_cast<std::size_t>(k); };
+    chord_inertia_ = {0.0, std::vector<double>(sz(modes_), 0.0), std::vector<double>(sz(modes_ * modes_), 0.0)};
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      const StationMass& sm = station_mass_[i];
+      if (!(sm.mass > 0.0)) continue;
+      chord_inertia_.I += sm.inertia;
+      for (int a = 0; a < modes_; ++a) {
+        const double ta = bm.modes[sz(a)].torsion[i];
+        chord_inertia_.T1[sz(a)] += sm.inertia * ta;
+        for (int b = 0; b < modes_; ++b) chord_inertia_.T2[sz(a * modes_ + b)] += sm.inertia * ta * bm.modes[sz(b)].torsion[i];
+      }
+    }
   }
 
   // ---- foreshortening forms: delta_i = 1/2 zeta' S_i zeta, S_i(j,l) = sum over intervals from the first
@@ -411,11 +419,7 @@ struct FeatherStopDynamics::BladeKinematics {
     for (std::size_t i = 0; i < 3; ++i) r[i] = Mx[3 * i] * v[0] + Mx[3 * i + 1] * v[1] + Mx[3 * i + 2] * v[2];
   }
   // w x v: a skew-symmetric A' dA (W_c, A' A_dot: A' A = I) applied by its axial vector (6 products, not 9).
-  static void cross(const S* w, const S* v, S* r) {
-    r[0] = w[1] * v[2] - w[2] * v[1];
-    r[1] = w[2] * v[0] - w[0] * v[2];
-    r[2] = w[0] * v[1] - w[1] * v[0];
-  }
+  static void cross(const S* w, const S* v, S* r) { cross3(w, v, r); }
   static void axial(const std::array<S, 9>& Wx, S* w) { w[0] = Wx[7], w[1] = Wx[2], w[2] = Wx[3]; }
   void mul3_t(const S* v, S* r) const {  // A' v
     for (std::size_t i = 0; i < 3; ++i) r[i] = Av[i] * v[0] + Av[3 + i] * v[1] + Av[6 + i] * v[2];
@@ -694,7 +698,6 @@ struct Evaluation {
   std::array<S, 3 * kMaxLocalCoordinates> sJ;  // per blade: sum m J over its points, column-major
   std::array<S, 3> f_sum;  // per blade: sum of the points' forces (rotating components)
   StationMassSums mass_sums;  // per blade (double evaluations): the stations' sums for the hub angles' rows
-  ChordInertiaSums chord_inertia;  // of the model (size())
   double m_sum = 0;        // per blade: sum of the point masses
   Vec3S<S> strip_interference;        // the wing's perturbation at the station's strip point
   aero::WingFieldTrig interference_trig;  // the wing placement's trigonometry, formed once (size())
@@ -795,18 +798,6 @@ struct Evaluation {
     interference_trig = aero::wing_field_trig(placement);
     const auto& stations = d.model().rotor.stations;
     station_airfoil.assign(stations.size(), nullptr);
-    chord_inertia = {0.0, std::vector<double>(sz(modes), 0.0), std::vector<double>(sz(modes * modes), 0.0)};
-    for (std::size_t i = 0; i < stations.size(); ++i) {
-      const auto& sm = d.station_mass_[i];
-      if (!(sm.mass > 0.0)) continue;
-      const auto& bm = d.model().rotor.blade_modes.modes;
-      chord_inertia.I += sm.inertia;
-      for (int a = 0; a < modes; ++a) {
-        const double ta = bm[sz(a)].torsion[i];
-        chord_inertia.T1[sz(a)] += sm.inertia * ta;
-        for (int b = 0; b < modes; ++b) chord_inertia.T2[sz(a * modes + b)] += sm.inertia * ta * bm[sz(b)].torsion[i];
-      }
-    }
     strip_hints.assign(sz(nb) * stations.size(), {});
     if (d.model().rotor.airfoils != nullptr && !d.model().rotor.airfoils->sections().empty())
       for (std::size_t i = 0; i < stations.size(); ++i) station_airfoil[i] = &station_airfoil_of(d.model(), stations[i]);
@@ -1130,7 +1121,7 @@ namespace {
 //   hub x own:  w_h . X_j with X_j = sum m p x B_j + I chord x B1_j (3 sums a column, not 3 x 6 products),
 //   own x own:  m B'B per station; I B1'B1 = I (g g' + sin^2(pitch) e_beta e_beta') since dp and db are
 //               orthogonal with |dp| = 1, |db| = |sin(pitch)|, and g = the control's gradient (per blade) plus
-//               the station's modal torsion (constant): sums formed once (ChordInertiaSums), per blade only
+//               the station's modal torsion (constant): sums formed once (FeatherStopDynamics::ChordInertiaSums), per blade only
 //               sum I sin^2(pitch) (chord_inertia_rows),
 // and likewise f_u(hub h) = w_h . sum (p x f + chord x fr), sJ(hub h) = w_h x sum m p. The station adds to
 // `acc` and its own columns' rows to M_u, f_u, sJ; station_mass_hub forms the hub rows once per blade. NB =
@@ -1230,20 +1221,22 @@ template <int NB>
 // entries, the same at every station) and t_s the station's modal torsion (the mode entries):
 //   sum I (c + t)(c + t)' = (sum I) c c' + c T1' + T1 c' + T2,  T1 = sum I t, T2 = sum I t t',
 // plus e_beta e_beta' sum I sin^2(pitch). Lower triangle of M_u's own block.
-void chord_inertia_rows(int nu, const double* c, const ChordInertiaSums& cs, double I_sp2, double* Mu) {
+// I_sum, T1, T2: FeatherStopDynamics::ChordInertiaSums.
+void chord_inertia_rows(int nu, const double* c, double I_sum, const double* T1, const double* T2, double I_sp2,
+                        double* Mu) {
   constexpr int kBetaBody = kBetaK - kPsiK, kFirstModeBody = kFirstMode - kPsiK;
   const int nb = nu - kPsiK, modes = nb - kFirstModeBody;
   for (int i = 0; i < kFirstModeBody; ++i) {
     double* row = Mu + (kPsiK + i) * nu + kPsiK;
-    for (int j = 0; j <= i; ++j) row[j] += cs.I * c[i] * c[j];
+    for (int j = 0; j <= i; ++j) row[j] += I_sum * c[i] * c[j];
   }
   Mu[(kPsiK + kBetaBody) * nu + kPsiK + kBetaBody] += I_sp2;
   for (int a = 0; a < modes; ++a) {
     const int i = kFirstModeBody + a;
     double* row = Mu + (kPsiK + i) * nu + kPsiK;
-    const double t1 = cs.T1[static_cast<std::size_t>(a)];
+    const double t1 = T1[a];
     for (int j = 0; j < kFirstModeBody; ++j) row[j] += t1 * c[j];
-    for (int b = 0; b <= a; ++b) row[kFirstModeBody + b] += cs.T2[static_cast<std::size_t>(a * modes + b)];
+    for (int b = 0; b <= a; ++b) row[kFirstModeBody + b] += T2[a * modes + b];
   }
 }
 
@@ -1379,7 +1372,8 @@ struct FeatherStopDynamics::BladeInertia {
     // Doubles: the hub angles' rows from the stations' sums (station_mass_hub), before sJ is used below.
     if constexpr (std::is_same_v<S, double>) {
       station_mass_hub(nu, b.w_hub, e.mass_sums, Mu, fu, e.sJ.data());
-      chord_inertia_rows(nu, b.pc_g.data(), e.chord_inertia, e.mass_sums.I_sp2, Mu);
+      const auto& ci = c.d.chord_inertia_;
+      chord_inertia_rows(nu, b.pc_g.data(), ci.I, ci.T1.data(), ci.T2.data(), e.mass_sums.I_sp2, Mu);
     }
     // The translations' rows: J_X0 = e_X (fixed), so M_u(X0_a, c) = (A sum m j_c)_a, f_u(X0_a) = (A sum f)_a.
     const auto& Av = b.Av;

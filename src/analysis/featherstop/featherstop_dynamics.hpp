@@ -303,6 +303,13 @@ class FeatherStopDynamics {
     double mass = 0, cg = 0, inertia = 0;  // of a station's points: sum m, cg, sum m (y - cg)^2
   };
   std::vector<StationMass> station_mass_;
+  // The stations' chordwise inertia I summed with their modal torsion t (stations with mass): sum I,
+  // T1 = sum I t, T2 = sum I t t' (row-major, modes_ x modes_), for the rows' identity I J1'J1 (chord_inertia_rows).
+  struct ChordInertiaSums {
+    double I = 0;
+    std::vector<double> T1, T2;
+  };
+  ChordInertiaSums chord_inertia_;
   std::vector<Eigen::MatrixXd> s_eta_, s_xi_;  // per station, modes_ x modes_
   std::vector<Eigen::MatrixXd> blade_map_;     // per blade: modes_ x n (zeta_k = W_k q)
   BladeModeStiffness stiffness_;               // at the collective at t = 0
